@@ -1,0 +1,43 @@
+# The two commands a newcomer needs: `make sim NET=networks/junction.net.xml` and `make test`.
+# The virtual environment is created and filled on first use.
+
+PYTHON  ?= python3
+VENV    := .venv
+BIN     := $(VENV)/bin
+STAMP   := $(VENV)/.installed-stamp
+
+NET     ?= networks/junction.net.xml
+ROUTES  ?= $(wildcard routes/$(notdir $(NET:.net.xml=.rou.xml)))
+PLANNER ?= pdm
+SECONDS ?= 60
+SEED    ?= 0
+OUT     ?=
+
+.PHONY: help venv sim test networks clean
+
+help:
+	@echo "make sim NET=networks/junction.net.xml [ROUTES=...] [PLANNER=pdm|idm|cv|expert] [SECONDS=60] [SEED=0] [OUT=dir]"
+	@echo "make test       run the test suite"
+	@echo "make networks   rebuild networks/*.net.xml from their plain-XML sources with netconvert"
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	$(BIN)/python -m pip install -q torch==2.13.0
+	$(BIN)/python -m pip install -q -e '.[test]'
+	touch $(STAMP)
+
+venv: $(STAMP)
+
+sim: $(STAMP)
+	$(BIN)/cosim sim --net $(NET) $(if $(ROUTES),--routes $(ROUTES)) --planner $(PLANNER) \
+		--seconds $(SECONDS) --seed $(SEED) $(if $(OUT),--out $(OUT))
+
+test: $(STAMP)
+	$(BIN)/python -m pytest
+
+networks: $(STAMP)
+	$(BIN)/python networks/build.py
+
+clean:
+	rm -rf runs .pytest_cache

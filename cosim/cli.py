@@ -1,0 +1,107 @@
+"""`cosim`: run, score and replay closed-loop SUMO rollouts of driving planners."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+
+from cosim.errors import InputError
+
+DESCRIPTION = """SUMO co-simulation evaluator for driving planners.
+
+The ego is a real SUMO vehicle moved every 0.1 s to the pose of a kinematic controller (LQR +
+bicycle, NAVSIM's constants) that tracks the planner's latest plan; background traffic is SUMO's
+own drivers and reacts to it. Rollouts are summarised and written to a run folder."""
+
+
+def _sim_parser(sub) -> None:
+    p = sub.add_parser("sim", help="run one closed-loop rollout", description=(
+        "Run one closed-loop rollout and write a run folder (config.json, rollout.npz, summary.json).\n"
+        "Without --routes, seeded background traffic is generated with SUMO's randomTrips and a seeded\n"
+        "ego route that crosses at least one junction is picked."), formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--net", required=True, help="SUMO network (*.net.xml)")
+    p.add_argument("--routes", default=None, help="SUMO demand (*.rou.xml); a <route id=\"ego\"> in it is the ego's route")
+    p.add_argument("--planner", default="pdm", help="momadv2[:options] | pdm | idm | cv | expert (default: %(default)s)")
+    p.add_argument("--seconds", type=float, default=60.0, help="simulated duration (default: %(default)s)")
+    p.add_argument("--seed", type=int, default=0, help="seed for SUMO, generated traffic and the ego route (default: %(default)s)")
+    p.add_argument("--out", default=None, help="run folder (default: runs/<net>-<planner>-s<seed>-<time>)")
+    p.add_argument("--warmup", type=float, default=30.0, help="seconds of background traffic before the ego enters (default: %(default)s)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def cmd_sim(a: argparse.Namespace) -> int:
+    from cosim.map import load_map
+    from cosim.map.route import build_route, continuation
+    from cosim.planners import make_planner
+    from cosim.rollout import RolloutConfig, run_rollout
+    from cosim.runio import save_rollout, write_json
+    from cosim.summary import format_summary, summarize
+    from cosim.traffic import prepare_scenario
+    from cosim.world import World, WorldConfig
+
+    if a.seconds <= 0:
+        raise InputError("--seconds must be positive")
+    planner = make_planner(a.planner)
+    m = load_map(a.net)
+    net_name = os.path.basename(a.net).removesuffix(".net.xml")
+    out = a.out or os.path.join("runs", f"{net_name}-{a.planner.replace(':', '_')}-s{a.seed}-{time.strftime('%Y%m%d-%H%M%S')}")
+    os.makedirs(out, exist_ok=True)
+    scenario = prepare_scenario(m, a.routes, out, a.seed, a.seconds)
+    route = build_route(m, list(scenario.ego_route))
+    write_json(os.path.join(out, "config.json"), {
+        "net": os.path.abspath(a.net), "routes": a.routes and os.path.abspath(a.routes), "planner": a.planner,
+        "seconds": a.seconds, "seed": a.seed, "warmup_s": a.warmup, "ego_route": list(scenario.ego_route),
+        "generated_traffic": scenario.generated, "argv": sys.argv})
+    world = World(WorldConfig(a.net, scenario.route_files, scenario.additional_files, seed=a.seed,
+                              warmup_s=a.warmup, controlled_ego=planner.controls_ego), m.tls_ids,
+                  continuation=lambda e: continuation(m, e))
+    print(f"cosim sim: {net_name}, planner {a.planner}, seed {a.seed}, {a.seconds:.0f} s, "
+          f"ego route {len(route.edge_ids)} edges / {route.length_m:.0f} m", flush=True)
+    observers = () if a.quiet or not sys.stderr.isatty() else (_progress(a.seconds),)
+    world.start()
+    try:
+        log = run_rollout(world, m, route, planner, a.seed, RolloutConfig(seconds=a.seconds), observers)
+    finally:
+        world.close()
+    save_rollout(log, os.path.join(out, "rollout.npz"))
+    summary = summarize(log, route)
+    write_json(os.path.join(out, "summary.json"), summary)
+    print(format_summary(summary))
+    print(f"  run folder: {out}")
+    if log.error:
+        raise InputError(log.error + f" (the rollout so far is saved in {out})")
+    return 0
+
+
+def _progress(seconds: float):
+    from tqdm import tqdm
+
+    bar = tqdm(total=int(round(seconds * 10)), unit="step", leave=False)
+
+    def update(log, step):
+        bar.update(1)
+        if step + 1 >= bar.total:
+            bar.close()
+    return update
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="cosim", description=DESCRIPTION,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True)
+    _sim_parser(sub)
+    a = parser.parse_args(argv)
+    try:
+        return {"sim": cmd_sim}[a.command](a)
+    except InputError as e:
+        print(f"cosim: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("cosim: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,208 @@
+"""Batched LQR trajectory tracker (navsim-metrics §2.3; NAVSIM ``BatchLQRTracker``).
+
+Two decoupled one-step LQR problems per simulation step:
+
+* longitudinal: v_{k+N} = v_k + (N dt) a, acceleration held over the horizon;
+* lateral (small-angle, Euler, zero-order hold), error state (e_lat, e_psi, delta):
+  e_lat' = v e_psi,  e_psi' = v (delta / L - kappa),  delta' = u.
+
+Reference speed and curvature come from two regularised least-squares fits of the reference
+*poses* only (:func:`fit_reference_profiles`).
+
+Implementation notes (mathematically identical to NAVSIM, written for speed):
+
+* Velocity fit. Each displacement is modelled as dt * v_j * (cos th_j, sin th_j) with unit
+  direction, so the normal equations only involve s_j = projection of the j-th displacement
+  onto the reference heading, and the normal matrix is the same for every trajectory. It is
+  inverted once per (T, dt, penalty) and cached.
+* Curvature fit. The design matrix is diag(v) @ L0 with the same lower-triangular L0, so the
+  normal matrix L0^T diag(v^2) L0 + Q is assembled directly and solved batched.
+* Lateral LQR. The 10-step products of the sparse 3x3 step matrices are expanded into
+  cumulative sums instead of 10 batched matrix products.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from cosim.control.state import StateIndex as S
+from cosim.vehicle import PACIFICA, wrap_angle
+
+
+@dataclass(frozen=True)
+class LQRConfig:
+    q_longitudinal: float = 10.0  # velocity error weight
+    r_longitudinal: float = 1.0  # acceleration weight
+    q_lateral: tuple[float, float, float] = (1.0, 10.0, 0.0)  # lateral error, heading error, steering angle
+    r_lateral: float = 1.0  # steering-rate weight
+    tracking_horizon: int = 10  # steps of dt (NAVSIM sets dt = proposal interval, 0.1 s)
+    jerk_penalty: float = 1e-4
+    curvature_rate_penalty: float = 1e-2
+    initial_curvature_penalty: float = 1e-10
+    stopping_proportional_gain: float = 0.5
+    stopping_velocity_mps: float = 0.2
+    wheel_base_m: float = PACIFICA.wheel_base_m
+
+
+@dataclass(frozen=True)
+class ReferenceProfiles:
+    """Least-squares profiles fitted to T+1 reference poses (T displacements)."""
+
+    velocity_mps: np.ndarray  # (B, T)
+    acceleration_mps2: np.ndarray  # (B, T-1)
+    curvature_1pm: np.ndarray  # (B, T)
+    curvature_rate_1pms: np.ndarray  # (B, T-1)
+    dt_s: float
+
+
+@lru_cache(maxsize=32)
+def _integration_matrix(n: int, dt_s: float) -> np.ndarray:
+    """(n, n) L0: row j maps [x0, d_0..d_{n-2}] to dt * (x0 + dt * sum_{i<j} d_i)."""
+    m = np.tril(np.full((n, n), dt_s * dt_s))
+    m[:, 0] = dt_s
+    m.setflags(write=False)
+    return m
+
+
+def _difference_penalty(n: int) -> np.ndarray:
+    """(n-2, n) matrix: differences of consecutive entries 1..n-1 (entry 0 unpenalised)."""
+    d = np.zeros((max(n - 2, 0), n))
+    idx = np.arange(n - 2)
+    d[idx, idx + 1] = -1.0
+    d[idx, idx + 2] = 1.0
+    return d
+
+
+@lru_cache(maxsize=32)
+def _velocity_fit_operator(n: int, dt_s: float, jerk_penalty: float) -> np.ndarray:
+    """(n, n) K with [v0, a_0..a_{n-2}] = K @ s, s = displacements projected on headings."""
+    l0 = _integration_matrix(n, dt_s)
+    r = _difference_penalty(n)
+    k = np.linalg.pinv(l0.T @ l0 + jerk_penalty * (r.T @ r)) @ l0.T
+    k.setflags(write=False)
+    return k
+
+
+@lru_cache(maxsize=32)
+def _max_index(n: int) -> np.ndarray:
+    i = np.arange(n)
+    m = np.maximum(i[:, None], i[None, :])
+    m.setflags(write=False)
+    return m
+
+
+def _integrate(initial: np.ndarray, derivatives: np.ndarray, dt_s: float) -> np.ndarray:
+    """(B,), (B, n) -> (B, n+1): initial, initial + dt*d_0, ..."""
+    out = np.empty((initial.shape[0], derivatives.shape[1] + 1))
+    out[:, 0] = 0.0
+    np.cumsum(derivatives * dt_s, axis=1, out=out[:, 1:])
+    return out + initial[:, None]
+
+
+def fit_reference_profiles(ref_poses: np.ndarray, dt_s: float, cfg: LQRConfig = LQRConfig()) -> ReferenceProfiles:
+    """ref_poses (B, T+1, 3) [x, y, heading] at dt_s spacing -> fitted velocity / curvature profiles."""
+    poses = np.asarray(ref_poses, dtype=np.float64)
+    if poses.ndim != 3 or poses.shape[1] < 3 or poses.shape[2] != 3:
+        raise ValueError(f"ref_poses must be (B, T+1>=3, 3), got {poses.shape}")
+    diff = np.diff(poses, axis=1)  # (B, T, 3)
+    n = diff.shape[1]
+    head = poses[:, :-1, 2]
+
+    # (a) initial speed + acceleration profile, jerk-regularised
+    s = diff[..., 0] * np.cos(head) + diff[..., 1] * np.sin(head)  # (B, T)
+    sol = s @ _velocity_fit_operator(n, float(dt_s), float(cfg.jerk_penalty)).T
+    accel = sol[:, 1:]
+    velocity = _integrate(sol[:, 0], accel, dt_s)  # (B, T)
+
+    # (b) initial curvature + curvature-rate profile given the fitted speeds
+    dtheta = wrap_angle(diff[..., 2])
+    # L0^T diag(v^2) L0 has entry coef_c * coef_d * sum_{i >= max(c, d)} v_i^2
+    coef = np.full(n, dt_s * dt_s)
+    coef[0] = dt_s
+    tail_v2 = np.cumsum((velocity * velocity)[:, ::-1], axis=1)[:, ::-1]  # (B, T)
+    gram = tail_v2[:, _max_index(n)] * np.outer(coef, coef)
+    diag = np.full(n, cfg.curvature_rate_penalty)
+    diag[0] = cfg.initial_curvature_penalty
+    gram[:, np.arange(n), np.arange(n)] += diag
+    rhs = (velocity * dtheta) @ _integration_matrix(n, float(dt_s))  # (B, T) = L0^T (v * dtheta)
+    sol_k = np.linalg.solve(gram, rhs[..., None])[..., 0]
+    curv_rate = sol_k[:, 1:]
+    curvature = _integrate(sol_k[:, 0], curv_rate, dt_s)
+    return ReferenceProfiles(velocity, accel, curvature, curv_rate, float(dt_s))
+
+
+def lqr_control(
+    states: np.ndarray,
+    ref_poses: np.ndarray,
+    profiles: ReferenceProfiles,
+    k: int,
+    cfg: LQRConfig = LQRConfig(),
+) -> tuple[np.ndarray, np.ndarray]:
+    """Commands for simulation step k.
+
+    states (B, 11) current ego states; ref_poses (B, T+1, 3); profiles from
+    :func:`fit_reference_profiles` on the same poses. Returns (accel_cmd (B,) [m/s^2],
+    steer_rate_cmd (B,) [rad/s]).
+    """
+    dt = profiles.dt_s
+    n_h = cfg.tracking_horizon
+    vel_prof, curv_prof = profiles.velocity_mps, profiles.curvature_1pm
+    t = vel_prof.shape[1]
+
+    # initial errors relative to reference pose k
+    ref = ref_poses[:, k]
+    dx = states[:, S.X] - ref[:, 0]
+    dy = states[:, S.Y] - ref[:, 1]
+    sin_r, cos_r = np.sin(ref[:, 2]), np.cos(ref[:, 2])
+    e_lat = -dx * sin_r + dy * cos_r
+    e_psi = wrap_angle(states[:, S.HEADING] - ref[:, 2])
+    delta = states[:, S.STEERING_ANGLE]
+    v = states[:, S.VELOCITY_X]
+
+    # reference velocity at the look-ahead, curvature over the horizon padded with the last value
+    ref_idx = min(k + n_h, t - 1)
+    v_ref = vel_prof[:, ref_idx]
+    n_avail = ref_idx - k
+    if n_avail >= n_h:
+        kappa = curv_prof[:, k : k + n_h]
+    else:
+        kappa = np.empty((vel_prof.shape[0], n_h))
+        kappa[:, :n_avail] = curv_prof[:, k:ref_idx]
+        kappa[:, n_avail:] = curv_prof[:, ref_idx, None]
+
+    # longitudinal one-step LQR, or P stopping controller
+    stop = (v_ref <= cfg.stopping_velocity_mps) & (v <= cfg.stopping_velocity_mps)
+    b_lon = n_h * dt
+    accel_lqr = -(b_lon * cfg.q_longitudinal * (v - v_ref)) / (b_lon * b_lon * cfg.q_longitudinal + cfg.r_longitudinal)
+    accel = np.where(stop, -cfg.stopping_proportional_gain * (v - v_ref), accel_lqr)
+
+    # lateral: affine map over the horizon, linearised along v_i = v + a*dt*i
+    steps = np.arange(n_h)
+    v_i = v[:, None] + (accel_lqr * dt)[:, None] * steps  # (B, N)
+    a_i = v_i * dt  # d e_lat / d e_psi per step
+    b_i = a_i / cfg.wheel_base_m  # d e_psi / d delta per step
+    # zero-input propagation (delta stays delta0)
+    dpsi = b_i * delta[:, None] - v_i * kappa * dt
+    psi_before = np.empty_like(v_i)  # e_psi before step i
+    psi_before[:, 0] = 0.0
+    np.cumsum(dpsi[:, :-1], axis=1, out=psi_before[:, 1:])
+    psi_before += e_psi[:, None]
+    z0 = e_lat + np.sum(a_i * psi_before, axis=1)
+    z1 = wrap_angle(psi_before[:, -1] + dpsi[:, -1])
+    z2 = wrap_angle(delta)
+    # input column: delta after i steps = i*dt*u
+    db1 = b_i * (steps * dt)
+    beta1_before = np.empty_like(v_i)
+    beta1_before[:, 0] = 0.0
+    np.cumsum(db1[:, :-1], axis=1, out=beta1_before[:, 1:])
+    beta0 = np.sum(a_i * beta1_before, axis=1)
+    beta1 = beta1_before[:, -1] + db1[:, -1]
+    beta2 = n_h * dt
+    q0, q1, q2 = cfg.q_lateral
+    num = q0 * beta0 * z0 + q1 * beta1 * z1 + q2 * beta2 * z2
+    den = q0 * beta0 * beta0 + q1 * beta1 * beta1 + q2 * beta2 * beta2 + cfg.r_lateral
+    steer_rate = np.where(stop, 0.0, -num / den)
+    return accel, steer_rate

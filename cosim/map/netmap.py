@@ -1,0 +1,222 @@
+"""Read a SUMO net once (sumolib) into plain immutable arrays: lanes, connectors, junctions.
+
+Only lanes that allow passenger cars are part of the drivable map; sidewalks, bike lanes,
+crossings and walking areas are left out. Map layers follow NAVSIM (navsim-metrics §2.6):
+ROADBLOCK = an edge's drivable lanes together, LANE = one lane, LANE_CONNECTOR = an internal
+junction lane, INTERSECTION = a junction shape.
+"""
+
+from __future__ import annotations
+
+import os
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from cosim.errors import InputError
+from cosim.map.polyline import Polyline
+
+POLYLINE_POINTS = 20  # resampled points per lane polyline in observations
+
+
+@dataclass(frozen=True)
+class Connection:
+    """A lane-to-lane link across a junction. `via` is the chain of internal lanes (lane indices)."""
+
+    from_lane: int
+    to_lane: int
+    via: tuple[int, ...]
+    direction: str  # SUMO: s, l, r, t, L, R
+    tls: int  # index into MapData.tls_ids, -1 when unsignalised
+    link_index: int
+
+
+@dataclass(frozen=True)
+class MapData:
+    """The drivable map. L lanes (normal and connector), E normal edges, J junctions.
+
+    lane_center_pts / lane_left_pts / lane_right_pts: (L, POLYLINE_POINTS, 2) resampled lines;
+    lane_bbox: (L, 4) min x, min y, max x, max y of the lane polygon.
+    """
+
+    path: str
+    lane_ids: tuple[str, ...]
+    lane_edge: np.ndarray  # (L,) index into edge_ids, -1 for connectors
+    lane_is_connector: np.ndarray  # (L,) bool
+    lane_speed_mps: np.ndarray  # (L,)
+    lane_width_m: np.ndarray  # (L,)
+    lane_centers: tuple[Polyline, ...]
+    lane_polygons: tuple[np.ndarray, ...]
+    lane_center_pts: np.ndarray
+    lane_left_pts: np.ndarray
+    lane_right_pts: np.ndarray
+    lane_bbox: np.ndarray
+    lane_tls: np.ndarray  # (L,) tls index of the connection a connector belongs to, -1 otherwise
+    lane_link: np.ndarray  # (L,) link index in that tls' state string, -1 otherwise
+    edge_ids: tuple[str, ...]
+    edge_lanes: tuple[np.ndarray, ...]  # lane indices of each edge, by SUMO lane index (right to left)
+    edge_polygons: tuple[np.ndarray, ...]
+    edge_length_m: np.ndarray
+    junction_ids: tuple[str, ...]
+    junction_polygons: tuple[np.ndarray, ...]
+    tls_ids: tuple[str, ...]
+    all_edge_ids: frozenset  # every non-internal edge of the net, drivable or not
+    connections: tuple[Connection, ...]
+    lane_index: dict = field(repr=False)
+    edge_index: dict = field(repr=False)
+    out_connections: dict = field(repr=False)  # lane index -> tuple of Connection
+    edge_successors: dict = field(repr=False)  # edge index -> tuple of edge indices
+
+    @property
+    def num_lanes(self) -> int:
+        return len(self.lane_ids)
+
+    def edge_connections(self, from_edge: int, to_edge: int) -> list[Connection]:
+        return [c for ln in self.edge_lanes[from_edge] for c in self.out_connections.get(int(ln), ())
+                if self.lane_edge[c.to_lane] == to_edge]
+
+    def lanes_near(self, xy: np.ndarray, radius_m: float) -> np.ndarray:
+        """Indices of lanes whose bounding box comes within radius_m of xy (vectorised)."""
+        b = self.lane_bbox
+        dx = np.maximum(np.maximum(b[:, 0] - xy[0], xy[0] - b[:, 2]), 0.0)
+        dy = np.maximum(np.maximum(b[:, 1] - xy[1], xy[1] - b[:, 3]), 0.0)
+        return np.flatnonzero(dx * dx + dy * dy <= radius_m * radius_m)
+
+
+def _ring(left: np.ndarray, right: np.ndarray) -> np.ndarray:
+    return np.vstack([right, left[::-1]])
+
+
+def _check_xml(path: str) -> None:
+    if not os.path.isfile(path):
+        raise InputError(f"network file not found: {path}")
+    try:
+        root = ET.parse(path).getroot()
+    except ET.ParseError as e:
+        raise InputError(f"malformed network XML {path}: {e}") from None
+    if root.tag != "net":
+        raise InputError(f"{path} is not a SUMO network (root element <{root.tag}>, expected <net>)")
+
+
+def load_map(path: str) -> MapData:
+    """Read a SUMO .net.xml into MapData. Raises InputError on a missing/malformed/undrivable net."""
+    import sumolib  # sumolib is pure Python; libsumo stays confined to cosim.world
+
+    _check_xml(path)
+    try:
+        net = sumolib.net.readNet(path, withInternal=True, withPrograms=False)
+    except Exception as e:  # sumolib raises assorted errors on inconsistent nets
+        raise InputError(f"cannot read network {path}: {e}") from None
+
+    lanes = []
+    for edge in net.getEdges(withInternal=True):
+        if edge.getFunction() in ("walkingarea", "crossing"):
+            continue
+        for lane in edge.getLanes():
+            if lane.allows("passenger") and len(lane.getShape()) >= 2:
+                lanes.append(lane)
+    if not any(ln.getEdge().getFunction() != "internal" for ln in lanes):
+        raise InputError(f"network {path} has no lane that passenger cars may drive on")
+
+    lane_index = {ln.getID(): i for i, ln in enumerate(lanes)}
+    edges = []
+    for ln in lanes:
+        e = ln.getEdge()
+        if e.getFunction() != "internal" and (not edges or edges[-1] is not e):
+            edges.append(e)
+    edge_index = {e.getID(): i for i, e in enumerate(edges)}
+
+    centers, polys, c_pts, l_pts, r_pts, bbox = [], [], [], [], [], []
+    for ln in lanes:
+        c = Polyline.from_points(np.array(ln.getShape(), float)[:, :2])
+        w = ln.getWidth()
+        left, right = c.offset(w / 2), c.offset(-w / 2)
+        ring = _ring(left.points, right.points)
+        centers.append(c)
+        polys.append(ring)
+        c_pts.append(c.resample(POLYLINE_POINTS))
+        l_pts.append(left.resample(POLYLINE_POINTS))
+        r_pts.append(right.resample(POLYLINE_POINTS))
+        bbox.append([*ring.min(0), *ring.max(0)])
+
+    L = len(lanes)
+    lane_edge = np.array([edge_index.get(ln.getEdge().getID(), -1) for ln in lanes], int)
+    edge_lanes = tuple(np.array(sorted((lane_index[ln.getID()] for ln in e.getLanes() if ln.getID() in lane_index),
+                                       key=lambda i: lanes[i].getIndex()), int) for e in edges)
+    edge_polys = []
+    for e, idx in zip(edges, edge_lanes):
+        right = Polyline.from_points(np.array(lanes[idx[0]].getShape(), float)[:, :2]).offset(-lanes[idx[0]].getWidth() / 2)
+        left = Polyline.from_points(np.array(lanes[idx[-1]].getShape(), float)[:, :2]).offset(lanes[idx[-1]].getWidth() / 2)
+        edge_polys.append(_ring(left.points, right.points))
+
+    tls_ids: list[str] = []
+    tls_index: dict[str, int] = {}
+    lane_tls = np.full(L, -1, int)
+    lane_link = np.full(L, -1, int)
+    conns: list[Connection] = []
+    out: dict[int, list[Connection]] = {}
+    succ: dict[int, set[int]] = {}
+    for ln in lanes:
+        if ln.getEdge().getFunction() == "internal":
+            continue
+        a = lane_index[ln.getID()]
+        for c in ln.getOutgoing():
+            b = lane_index.get(c.getToLane().getID())
+            if b is None:
+                continue
+            via, v = [], c.getViaLaneID()
+            while v and v in lane_index:  # follow split internal lanes (internal junctions)
+                via.append(lane_index[v])
+                nxt = [o for o in lanes[lane_index[v]].getOutgoing()]
+                v = nxt[0].getViaLaneID() if nxt else ""
+            tid = c.getTLSID()
+            t = -1
+            if tid:
+                t = tls_index.setdefault(tid, len(tls_ids))
+                if t == len(tls_ids):
+                    tls_ids.append(tid)
+                for vi in via:
+                    lane_tls[vi], lane_link[vi] = t, c.getTLLinkIndex()
+            conn = Connection(a, b, tuple(via), c.getDirection(), t, c.getTLLinkIndex() if tid else -1)
+            conns.append(conn)
+            out.setdefault(a, []).append(conn)
+            succ.setdefault(int(lane_edge[a]), set()).add(int(lane_edge[b]))
+
+    jids, jpolys = [], []
+    for node in net.getNodes():
+        shape = np.array([p[:2] for p in node.getShape()], float).reshape(-1, 2)
+        touches = any(e.getID() in edge_index for e in node.getIncoming() + node.getOutgoing())
+        if touches and len(shape) >= 3:
+            jids.append(node.getID())
+            jpolys.append(shape)
+
+    return MapData(
+        path=os.path.abspath(path),
+        lane_ids=tuple(ln.getID() for ln in lanes),
+        lane_edge=lane_edge,
+        lane_is_connector=lane_edge < 0,
+        lane_speed_mps=np.array([ln.getSpeed() for ln in lanes], float),
+        lane_width_m=np.array([ln.getWidth() for ln in lanes], float),
+        lane_centers=tuple(centers),
+        lane_polygons=tuple(polys),
+        lane_center_pts=np.array(c_pts),
+        lane_left_pts=np.array(l_pts),
+        lane_right_pts=np.array(r_pts),
+        lane_bbox=np.array(bbox, float),
+        lane_tls=lane_tls,
+        lane_link=lane_link,
+        edge_ids=tuple(e.getID() for e in edges),
+        edge_lanes=edge_lanes,
+        edge_polygons=tuple(edge_polys),
+        edge_length_m=np.array([e.getLength() for e in edges], float),
+        junction_ids=tuple(jids),
+        junction_polygons=tuple(jpolys),
+        tls_ids=tuple(tls_ids),
+        all_edge_ids=frozenset(e.getID() for e in net.getEdges(withInternal=False)),
+        connections=tuple(conns),
+        lane_index=lane_index,
+        edge_index=edge_index,
+        out_connections={k: tuple(v) for k, v in out.items()},
+        edge_successors={k: tuple(sorted(v)) for k, v in succ.items()},
+    )

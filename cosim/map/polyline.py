@@ -1,0 +1,82 @@
+"""Arc-length parameterised polylines: projection and interpolation, vectorised."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Polyline:
+    """A 2-D polyline with cumulative arc length.
+
+    points: (N, 2) world coordinates, consecutive duplicates removed; s_m: (N,) arc length.
+    """
+
+    points: np.ndarray
+    s_m: np.ndarray = field(repr=False)
+
+    @staticmethod
+    def from_points(points: np.ndarray) -> "Polyline":
+        p = np.asarray(points, dtype=float).reshape(-1, 2)
+        if len(p) > 1:
+            keep = np.ones(len(p), bool)
+            keep[1:] = np.linalg.norm(np.diff(p, axis=0), axis=1) > 1e-6
+            p = p[keep]
+        if len(p) == 1:
+            p = np.vstack([p, p + [1e-3, 0.0]])
+        s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(p, axis=0), axis=1))])
+        return Polyline(p, s)
+
+    @property
+    def length_m(self) -> float:
+        return float(self.s_m[-1])
+
+    def interpolate(self, s_m: np.ndarray) -> np.ndarray:
+        """(...,) arc lengths -> (..., 3) poses (x, y, heading); clamped to the ends."""
+        s = np.clip(np.asarray(s_m, dtype=float), 0.0, self.length_m)
+        i = np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, len(self.s_m) - 2)
+        seg = self.points[i + 1] - self.points[i]
+        seg_len = np.maximum(self.s_m[i + 1] - self.s_m[i], 1e-9)
+        t = ((s - self.s_m[i]) / seg_len)[..., None]
+        xy = self.points[i] + t * seg
+        heading = np.arctan2(seg[..., 1], seg[..., 0])
+        return np.concatenate([xy, heading[..., None]], axis=-1)
+
+    def project(self, xy: np.ndarray, s_range_m: tuple[float, float] | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(..., 2) points -> (arc length (...,), signed lateral offset (...,), left positive).
+
+        s_range_m restricts the search to the segments overlapping that arc-length window (cheaper
+        on long routes, and disambiguates routes that pass the same place twice).
+        """
+        q = np.asarray(xy, dtype=float)
+        flat = q.reshape(-1, 2)
+        i0, i1 = 0, len(self.points) - 1
+        if s_range_m is not None:
+            i0 = max(int(np.searchsorted(self.s_m, s_range_m[0], side="right")) - 1, 0)
+            i1 = min(max(int(np.searchsorted(self.s_m, s_range_m[1])), i0 + 1), len(self.points) - 1)
+        a = self.points[i0:i1]
+        d = self.points[i0 + 1:i1 + 1] - a
+        dd = np.maximum((d * d).sum(-1), 1e-12)
+        rel = flat[:, None, :] - a[None]
+        t = np.clip((rel * d[None]).sum(-1) / dd[None], 0.0, 1.0)
+        foot = a[None] + t[..., None] * d[None]
+        dist2 = ((flat[:, None, :] - foot) ** 2).sum(-1)
+        k = np.argmin(dist2, axis=1)
+        rows = np.arange(len(flat))
+        s = self.s_m[i0 + k] + t[rows, k] * np.sqrt(dd[k])
+        cross = d[k, 0] * rel[rows, k, 1] - d[k, 1] * rel[rows, k, 0]
+        lat = np.sign(cross) * np.sqrt(dist2[rows, k])
+        return s.reshape(q.shape[:-1]), lat.reshape(q.shape[:-1])
+
+    def resample(self, n: int) -> np.ndarray:
+        """(n, 2) points equally spaced in arc length."""
+        return self.interpolate(np.linspace(0.0, self.length_m, n))[:, :2]
+
+    def offset(self, lateral_m: float) -> "Polyline":
+        """A parallel polyline, `lateral_m` to the left (negative: right)."""
+        tang = np.gradient(self.points, axis=0)
+        tang /= np.maximum(np.linalg.norm(tang, axis=1, keepdims=True), 1e-9)
+        normal = np.stack([-tang[:, 1], tang[:, 0]], axis=1)
+        return Polyline.from_points(self.points + lateral_m * normal)

@@ -1,0 +1,128 @@
+"""IDM proposals along the route centre line (PDM-Closed's generator, planner-notes §5, navsim-metrics §7).
+
+Everything is batched over proposals (lateral offset × target speed) and agents; the only loop is
+over the 40 time steps of the 4 s horizon. Agents are forecast at constant velocity; red lights on
+the route are static obstacles at the stop line.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cosim.map.route import Route
+from cosim.types import AgentStates, Observation, PolylineKind, TLState
+from cosim.vehicle import PACIFICA
+
+
+@dataclass(frozen=True)
+class IDMConfig:
+    min_gap_m: float = 1.0
+    headway_s: float = 1.5
+    accel_max_mps2: float = 1.5
+    decel_max_mps2: float = 3.0
+    exponent: float = 10.0  # hard-coded in PDM's BatchIDMPolicy
+    fallback_speed_mps: float = 15.0
+    lead_update_steps: int = 2  # the leading object is re-searched every 2 steps, as in PDM
+    corridor_margin_m: float = 0.0
+
+
+def idm_accel(v: np.ndarray, v0: np.ndarray, gap_m: np.ndarray, v_lead: np.ndarray, cfg: IDMConfig) -> np.ndarray:
+    a, b = cfg.accel_max_mps2, cfg.decel_max_mps2
+    s_star = cfg.min_gap_m + v * cfg.headway_s + v * (v - v_lead) / (2.0 * np.sqrt(a * b))
+    gap = np.maximum(gap_m, cfg.min_gap_m)
+    acc = a * (1.0 - (v / np.maximum(v0, 0.1)) ** cfg.exponent - (s_star / gap) ** 2)
+    return np.clip(acc, -b, a)
+
+
+@dataclass(frozen=True)
+class Obstacles:
+    """Forecast obstacles projected on the centre line. T steps, N obstacles.
+
+    s_m: (T, N) arc length of the centre; lat_m: (T, N) lateral offset; half_long_m / half_lat_m:
+    (T, N) the box's extent along / across the path; v_long_mps: (T, N) speed along the path.
+    """
+
+    s_m: np.ndarray
+    lat_m: np.ndarray
+    half_long_m: np.ndarray
+    half_lat_m: np.ndarray
+    v_long_mps: np.ndarray
+
+
+def forecast_obstacles(route: Route, agents: AgentStates, obs: Observation, steps: int, dt_s: float,
+                       window: tuple[float, float]) -> Obstacles:
+    """Constant-velocity agents and red route lights over `steps`+1 instants, projected on the route."""
+    t = np.arange(steps + 1) * dt_s
+    xy = agents.xy_m[None] + t[:, None, None] * (agents.speed_mps[:, None] * np.stack(
+        [np.cos(agents.yaw_rad), np.sin(agents.yaw_rad)], 1))[None]
+    yaw = np.broadcast_to(agents.yaw_rad, (steps + 1, len(agents)))
+    length = np.broadcast_to(agents.length_m, yaw.shape)
+    width = np.broadcast_to(agents.width_m, yaw.shape)
+    speed = np.broadcast_to(agents.speed_mps, yaw.shape)
+    # red lights: the first point of each red on-route connector, a static zero-size obstacle
+    mp = obs.map
+    red = (mp.kind == PolylineKind.CONNECTOR_CENTER) & (mp.tl_state == TLState.RED) & mp.on_route
+    if red.any():
+        stop = mp.points_m[red, 0]
+        xy = np.concatenate([xy, np.broadcast_to(stop, (steps + 1, *stop.shape))], axis=1)
+        z = np.zeros((steps + 1, len(stop)))
+        yaw = np.concatenate([yaw, z], 1)
+        length = np.concatenate([length, z + 0.2], 1)
+        width = np.concatenate([width, z + 0.2], 1)
+        speed = np.concatenate([speed, z], 1)
+    s, lat = route.centerline.project(xy, s_range_m=window)
+    heading = route.centerline.interpolate(s)[..., 2]
+    d = yaw - heading
+    c, sn = np.abs(np.cos(d)), np.abs(np.sin(d))
+    return Obstacles(s, lat, 0.5 * (length * c + width * sn), 0.5 * (length * sn + width * c), speed * np.cos(d))
+
+
+def idm_proposals(route: Route, obs: Observation, s_start_m: float, lateral_offsets_m: np.ndarray,
+                  speed_fractions: np.ndarray, steps: int = 40, dt_s: float = 0.1,
+                  cfg: IDMConfig = IDMConfig()) -> np.ndarray:
+    """(len(offsets) * len(fractions), steps + 1, 3) rear-axle poses at dt_s, offsets major.
+
+    Each proposal follows the centre line shifted by its lateral offset, with IDM speed control
+    towards fraction × speed limit behind the nearest obstacle in its corridor.
+    """
+    offs = np.repeat(np.asarray(lateral_offsets_m, float), len(speed_fractions))
+    fracs = np.tile(np.asarray(speed_fractions, float), len(lateral_offsets_m))
+    Q = len(offs)
+    v = np.full(Q, max(float(obs.ego_state[3]), 0.0))
+    s = np.full(Q, s_start_m)
+    horizon_m = max(v[0], 15.0) * steps * dt_s + 60.0
+    ob = forecast_obstacles(route, obs.agents, obs, steps, dt_s, (max(s_start_m - 20.0, 0.0), s_start_m + horizon_m))
+    half_w = PACIFICA.width_m / 2 + cfg.corridor_margin_m
+    # agents overlapping the ego now are ignored, as PDM ignores tracks it already collides with
+    ego_front0 = s_start_m + PACIFICA.front_length_m
+    ego_rear0 = s_start_m - PACIFICA.rear_length_m
+    overlapping0 = (np.abs(ob.lat_m[0]) < half_w + ob.half_lat_m[0]) & \
+                   (ob.s_m[0] + ob.half_long_m[0] > ego_rear0) & (ob.s_m[0] - ob.half_long_m[0] < ego_front0)
+    s_hist = np.empty((steps + 1, Q))
+    s_hist[0] = s
+    gap = np.full(Q, np.inf)
+    v_lead = np.zeros(Q)
+    for k in range(steps):
+        if k % cfg.lead_update_steps == 0:
+            in_corr = np.abs(ob.lat_m[k][None, :] - offs[:, None]) < half_w + ob.half_lat_m[k][None, :]
+            ahead = ob.s_m[k][None, :] > s[:, None]
+            cand = in_corr & ahead & ~overlapping0[None, :]
+            g = np.where(cand, (ob.s_m[k] - ob.half_long_m[k])[None, :] - (s[:, None] + PACIFICA.front_length_m), np.inf)
+            if g.shape[1] == 0:
+                gap, v_lead = np.full(Q, np.inf), np.zeros(Q)
+            else:
+                j = np.argmin(g, axis=1)
+                gap = g[np.arange(Q), j]
+                v_lead = np.where(np.isfinite(gap), np.maximum(ob.v_long_mps[k][j], 0.0), 0.0)
+        v0 = fracs * route.speed_limit_at(s)
+        a = idm_accel(v, v0, np.where(np.isfinite(gap), gap, 1e6), v_lead, cfg)
+        v_new = np.maximum(v + a * dt_s, 0.0)
+        s = s + 0.5 * (v + v_new) * dt_s
+        v = v_new
+        s_hist[k + 1] = s
+    poses = route.centerline.interpolate(s_hist.T)  # (Q, T+1, 3)
+    n = np.stack([-np.sin(poses[..., 2]), np.cos(poses[..., 2])], -1)
+    poses[..., :2] += offs[:, None, None] * n
+    return poses

@@ -1,0 +1,190 @@
+"""The closed loop, nuPlan-shaped: observation -> planner -> plan -> LQR + bicycle -> ego pose -> SUMO.
+
+Recording and scoring hang off the loop (observers and the finished RolloutLog), not inside it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from cosim.control import StateIndex as S
+from cosim.control import fit_reference_profiles, lqr_control, make_state, plan_to_reference, propagate
+from cosim.errors import InputError
+from cosim.map.netmap import MapData
+from cosim.map.route import Route
+from cosim.observation import ObservationBuilder
+from cosim.planners.base import Planner
+from cosim.types import AgentStates, Observation, Plan
+from cosim.vehicle import PACIFICA, wrap_angle
+from cosim.world import EgoLost, Snapshot, World
+
+
+@dataclass(frozen=True)
+class RolloutConfig:
+    seconds: float = 60.0
+    step_s: float = 0.1
+    plan_every_steps: int = 5  # 2 Hz planning frames
+    history_steps: int = 20  # 2 s of ego history in each observation
+    tracking_horizon_s: float = 4.0  # the controller needs at least this much plan
+    route_end_margin_m: float = 1.0  # the front bumper this close to the route's end completes it
+    off_road_limit_s: float = 1.0  # ego outside every SUMO lane this long ends the rollout
+
+
+@dataclass(frozen=True)
+class FrameRecord:
+    """One planning frame: the observation's ids and command, and the plan (world frame)."""
+
+    frame_id: int
+    prev_frame_id: int
+    step: int
+    time_s: float
+    command: int
+    progress_m: float
+    plan_poses: np.ndarray | None  # (N, 3), None for the expert
+    plan_dt_s: float
+    candidates: np.ndarray | None  # (M, N, 3)
+
+
+@dataclass
+class RolloutLog:
+    """Everything a finished rollout produced. S+1 instants (index 0 = when the ego took over)."""
+
+    planner: str
+    seed: int
+    network: str
+    route_edges: tuple[str, ...]
+    times_s: list = field(default_factory=list)
+    ego: list = field(default_factory=list)  # (11,) rear-axle states
+    agents: list = field(default_factory=list)  # AgentStates per instant
+    tls: list = field(default_factory=list)  # per-TLS state strings per instant
+    progress_m: list = field(default_factory=list)
+    sumo_pose_error_m: list = field(default_factory=list)  # |SUMO ego - controller ego| per step
+    frames: list = field(default_factory=list)
+    teleports: int = 0
+    sumo_collisions: int = 0
+    end_reason: str = ""
+    error: str | None = None  # set when bad planner output stopped the run (exit code 2)
+    wall_s: float = 0.0
+
+
+def _expert_state(snap: Snapshot, prev: np.ndarray | None, dt: float) -> np.ndarray:
+    e = snap.ego
+    st = make_state(float(e.rear_xy_m[0]), float(e.rear_xy_m[1]), e.yaw_rad, e.speed_mps, e.accel_mps2)
+    if prev is not None:
+        st[S.ANGULAR_VELOCITY] = wrap_angle(st[S.HEADING] - prev[S.HEADING]) / dt
+    return st
+
+
+def _check_plan(plan: Plan, planner: str, frame: int, min_horizon_s: float) -> np.ndarray:
+    poses = np.asarray(getattr(plan, "poses", None), dtype=float) if plan is not None else None
+    if poses is None or poses.ndim != 2 or poses.shape[1] != 3 or len(poses) == 0:
+        raise InputError(f"planner '{planner}' returned a malformed plan at frame {frame} (expected (N, 3) poses)")
+    if not np.isfinite(poses).all():
+        raise InputError(f"planner '{planner}' returned NaN/inf poses at frame {frame}")
+    if plan.dt_s * len(poses) < min_horizon_s - 1e-6:
+        raise InputError(f"planner '{planner}' returned a {plan.dt_s * len(poses):.1f} s plan at frame {frame}; "
+                         f"at least {min_horizon_s:.0f} s is required")
+    return poses
+
+
+def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: int,
+                cfg: RolloutConfig = RolloutConfig(),
+                observers: tuple[Callable[[RolloutLog, int], None], ...] = ()) -> RolloutLog:
+    """Drive one rollout to its end (time, route completed, ego lost, or bad planner output)."""
+    import time
+
+    t_wall = time.perf_counter()
+    log = RolloutLog(planner.name, seed, m.path, route.edge_ids)
+    builder = ObservationBuilder(m, route)
+    controlled = planner.controls_ego
+    snap = world.insert_ego(route.edge_ids)
+    state = _expert_state(snap, None, cfg.step_s)
+    planner.reset(m, route, seed)
+    progress = float(route.centerline.project(state[:2])[0])
+    history: list[np.ndarray] = [state]
+
+    def record(snap: Snapshot, st: np.ndarray, prog: float) -> None:
+        log.times_s.append(snap.time_s)
+        log.ego.append(st)
+        log.agents.append(snap.agents)
+        log.tls.append(snap.tls_states)
+        log.progress_m.append(prog)
+        log.teleports, log.sumo_collisions = snap.teleports, snap.sumo_collisions
+
+    record(snap, state, progress)
+    n_steps = int(round(cfg.seconds / cfg.step_s))
+    ref = prof = None
+    k_in_plan = 0
+    off_road_steps = 0
+    frame_id = -1
+    log.end_reason = "time limit reached"
+    for step in range(n_steps):
+        if step % cfg.plan_every_steps == 0:
+            prev_id, frame_id = frame_id, frame_id + 1
+            obs = builder.build(frame_id, prev_id, snap.time_s, state, np.array(history[-cfg.history_steps:]),
+                                snap.agents, snap.tls_states, progress)
+            poses, cands, dt_plan = None, None, 0.5
+            if controlled:
+                try:
+                    plan = planner.plan(obs)
+                    poses = _check_plan(plan, planner.name, frame_id, cfg.tracking_horizon_s)
+                except InputError as e:
+                    log.error = str(e)
+                    log.end_reason = "planner error"
+                    break
+                dt_plan, cands = plan.dt_s, plan.candidates
+                ref = plan_to_reference(state, poses, dt_plan, cfg.tracking_horizon_s, cfg.step_s)[None]
+                prof = fit_reference_profiles(ref, cfg.step_s)
+                k_in_plan = 0
+            log.frames.append(FrameRecord(frame_id, prev_id, step, snap.time_s, obs.command, progress,
+                                          poses, dt_plan, cands))
+        if controlled:
+            acc, sr = lqr_control(state[None], ref, prof, min(k_in_plan, ref.shape[1] - 2))
+            state = propagate(state[None], acc, sr, cfg.step_s)[0]
+            k_in_plan += 1
+        try:
+            snap = world.step(state if controlled else None)
+        except EgoLost as e:
+            log.end_reason = str(e)
+            break
+        if controlled:
+            log.sumo_pose_error_m.append(float(np.linalg.norm(snap.ego.rear_xy_m - state[:2])))
+        else:
+            state = _expert_state(snap, state, cfg.step_s)
+        progress = max(progress, float(route.centerline.project(state[:2], (progress - 5.0, progress + 60.0))[0]))
+        history.append(state)
+        record(snap, state, progress)
+        for ob in observers:
+            ob(log, step)
+        off_road_steps = off_road_steps + 1 if not snap.ego.lane_id else 0
+        if off_road_steps * cfg.step_s >= cfg.off_road_limit_s:
+            log.end_reason = "ego left the road network"
+            break
+        if progress + PACIFICA.front_length_m >= route.length_m - cfg.route_end_margin_m:
+            log.end_reason = "route completed"
+            break
+    log.wall_s = time.perf_counter() - t_wall
+    return log
+
+
+def agent_table(log: RolloutLog) -> tuple[np.ndarray, np.ndarray]:
+    """Pad the per-instant agents to (S+1, N, 5) boxes with a (S+1, N) validity mask and (S+1, N) uids."""
+    n = max((len(a) for a in log.agents), default=0)
+    T = len(log.agents)
+    boxes = np.zeros((T, max(n, 1), 5))
+    uid = np.full((T, max(n, 1)), -1, int)
+    for t, a in enumerate(log.agents):  # one vectorised copy per instant
+        if len(a):
+            boxes[t, : len(a)] = a.boxes()
+            uid[t, : len(a)] = a.uid
+    return boxes, uid
+
+
+def empty_agents() -> AgentStates:
+    return AgentStates.empty()
+
+
+__all__ = ["FrameRecord", "Observation", "RolloutConfig", "RolloutLog", "agent_table", "run_rollout"]

@@ -1,0 +1,137 @@
+"""Scenario inputs: the routes file (validated against the net) or seeded generated traffic, and the ego route.
+
+Uses sumolib and SUMO's randomTrips tool; never libsumo.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+
+import numpy as np
+
+from cosim.errors import InputError
+from cosim.map.netmap import MapData
+
+EGO_ROUTE_ID = "ego"
+
+# Background driver mix for generated traffic: overriding DEFAULT_VEHTYPE gives every random trip one
+# of these types. Impatient drivers accept smaller gaps and keep shorter headways.
+_VTYPES_XML = """<additional>
+  <vTypeDistribution id="DEFAULT_VEHTYPE">
+    <vType id="car" vClass="passenger" probability="0.78" lcDuration="3"/>
+    <vType id="impatient" vClass="passenger" probability="0.12" impatience="1.0" tau="0.6" speedFactor="1.2"
+           lcAssertive="2.0" lcSpeedGain="2.0" jmIgnoreFoeProb="0" color="255,160,0"/>
+    <vType id="truck" vClass="truck" probability="0.10" length="10.0" width="2.5" maxSpeed="25" accel="1.0" decel="3.5"/>
+  </vTypeDistribution>
+</additional>
+"""
+
+
+@dataclass(frozen=True)
+class Scenario:
+    route_files: tuple[str, ...]
+    additional_files: tuple[str, ...]
+    ego_route: tuple[str, ...]
+    generated: bool
+
+
+def _parse(path: str, what: str) -> ET.Element:
+    if not os.path.isfile(path):
+        raise InputError(f"{what} file not found: {path}")
+    try:
+        return ET.parse(path).getroot()
+    except ET.ParseError as e:
+        raise InputError(f"malformed {what} XML {path}: {e}") from None
+
+
+def read_routes(path: str, m: MapData) -> tuple[str, ...] | None:
+    """Validate a .rou.xml against the net; return the ego route's edges (route id 'ego') if it has one."""
+    root = _parse(path, "routes")
+    if root.tag not in ("routes", "additional"):
+        raise InputError(f"{path} is not a SUMO routes file (root element <{root.tag}>)")
+    ego = None
+    for el in root.iter():
+        names: list[str] = []
+        if el.tag == "route" and el.get("edges"):
+            names = el.get("edges").split()
+        elif el.tag in ("trip", "flow") or el.tag in ("walk", "personTrip", "ride"):
+            names = [el.get(a) for a in ("from", "to") if el.get(a)] + (el.get("via") or "").split()
+            if el.get("edges"):
+                names += el.get("edges").split()
+        bad = [n for n in names if n not in m.all_edge_ids]
+        if bad:
+            raise InputError(f"routes file {path} names edge '{bad[0]}' that the network lacks")
+        if el.tag == "route" and el.get("id") == EGO_ROUTE_ID:
+            ego = tuple(names)
+    return ego
+
+
+def generate_traffic(net_path: str, out_dir: str, seed: int, seconds: float, density_per_km_h: float = 60.0) -> str:
+    """Seeded background trips with SUMO's randomTrips; returns the trips file path."""
+    import sumo
+
+    tool = os.path.join(sumo.SUMO_HOME, "tools", "randomTrips.py")
+    out = os.path.join(out_dir, "generated.trips.xml")
+    env = dict(os.environ, SUMO_HOME=sumo.SUMO_HOME)
+    cmd = [sys.executable, tool, "-n", net_path, "-o", out, "--seed", str(seed), "-b", "0",
+           "-e", str(int(seconds + 120)), "--insertion-density", str(density_per_km_h), "--fringe-factor", "5",
+           "--min-distance", "100", "--vehicle-class", "passenger", "--validate", "--prefix", "bg"]
+    r = subprocess.run(cmd, capture_output=True, text=True, env=env)
+    if r.returncode != 0 or not os.path.isfile(out):
+        msg = (r.stderr or r.stdout).strip().splitlines()
+        raise InputError(f"randomTrips could not generate traffic for {net_path}: {msg[-1] if msg else 'no output'}")
+    return out
+
+
+def write_vtypes(out_dir: str) -> str:
+    path = os.path.join(out_dir, "generated.vtypes.xml")
+    with open(path, "w") as f:
+        f.write(_VTYPES_XML)
+    return path
+
+
+def pick_ego_route(m: MapData, seed: int, target_length_m: float, tries: int = 60) -> tuple[str, ...]:
+    """A seeded ego route that crosses at least one junction, as close to target_length_m as the net allows."""
+    rng = np.random.default_rng(seed)
+    E = len(m.edge_ids)
+    starts = [e for e in range(E) if m.edge_successors.get(e)]
+    if not starts:
+        raise InputError(f"network {m.path} has no pair of connected drivable edges for an ego route")
+    best, best_cost = None, np.inf
+    for _ in range(tries):
+        path = [int(rng.choice(starts))]
+        length = float(m.edge_length_m[path[0]])
+        visited = {path[0]}
+        while length < target_length_m:  # seeded random walk without revisits
+            nxt = [e for e in m.edge_successors.get(path[-1], ()) if e not in visited
+                   and any(c.direction != "t" for c in m.edge_connections(path[-1], e))]  # no U-turns
+            if not nxt:
+                break
+            e = int(nxt[rng.integers(len(nxt))])
+            path.append(e)
+            visited.add(e)
+            length += float(m.edge_length_m[e])
+        if len(path) < 2:
+            continue
+        cost = abs(length - target_length_m)
+        if cost < best_cost:
+            best, best_cost = path, cost
+    if best is None:
+        raise InputError(f"network {m.path}: no ego route crossing a junction could be found")
+    return tuple(m.edge_ids[e] for e in best)
+
+
+def prepare_scenario(m: MapData, routes_path: str | None, out_dir: str, seed: int, seconds: float) -> Scenario:
+    if routes_path:
+        ego = read_routes(routes_path, m)
+        if ego is None:
+            ego = pick_ego_route(m, seed, target_length_m=12.0 * seconds)
+        return Scenario((routes_path,), (), ego, generated=False)
+    trips = generate_traffic(m.path, out_dir, seed, seconds)
+    vtypes = write_vtypes(out_dir)
+    ego = pick_ego_route(m, seed, target_length_m=12.0 * seconds)
+    return Scenario((trips,), (vtypes,), ego, generated=True)

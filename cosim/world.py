@@ -1,0 +1,281 @@
+"""The SUMO world: the only module that imports libsumo.
+
+Background traffic is SUMO's own drivers; the ego is a real SUMO vehicle. When the ego is
+controlled by a planner it is moved to the controller's pose every step (platform-notes §1:
+moveToXY with keepRoute=2 every step, speed mode 0, lane-change mode 0, high speedFactor), so
+followers brake for it and crossing traffic yields to it. When it is not (the `expert`), SUMO's
+driver drives it along its route and the world only reads it back.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import sys
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from cosim.errors import InputError
+from cosim.types import AgentStates, agent_type_of_vclass
+from cosim.vehicle import PACIFICA, front_to_rear_axle, rear_axle_to_front, sumo_angle_to_yaw, yaw_to_sumo_angle
+
+EGO_ID = "ego"
+EGO_MAX_DECEL_MPS2 = 4.05  # NAVSIM comfort bound; followers keep their gap for this braking (platform-notes §1)
+
+
+@contextlib.contextmanager
+def _quiet_stdout():
+    """libsumo prints a harmless pyarrow warning on import (platform-notes §2); keep the CLI clean."""
+    fd = sys.stdout.fileno() if hasattr(sys.stdout, "fileno") else None
+    try:
+        saved = os.dup(1)
+    except OSError:
+        yield
+        return
+    sys.stdout.flush()
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, 1)
+    try:
+        yield
+    finally:
+        sys.stdout.flush()
+        os.dup2(saved, 1)
+        os.close(devnull)
+        os.close(saved)
+    del fd
+
+
+with _quiet_stdout():
+    import libsumo as traci  # noqa: E402
+    from libsumo import constants as tc  # noqa: E402
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    net_path: str
+    route_files: tuple[str, ...] = ()
+    additional_files: tuple[str, ...] = ()
+    seed: int = 0
+    step_s: float = 0.1
+    warmup_s: float = 30.0  # background traffic fills the network before the ego appears
+    controlled_ego: bool = True
+    lanechange_duration_s: float = 3.0  # smooth background lane changes (platform-notes §1)
+    extra_args: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class EgoReadout:
+    """The ego as SUMO sees it after a step (rear axle derived from SUMO's front bumper)."""
+
+    rear_xy_m: np.ndarray  # (2,)
+    yaw_rad: float
+    speed_mps: float
+    accel_mps2: float
+    road_id: str
+    lane_id: str
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    time_s: float
+    ego: EgoReadout
+    agents: AgentStates
+    tls_states: tuple[str, ...]  # per MapData.tls_ids, SUMO's red-yellow-green string
+    teleports: int  # cumulative
+    sumo_collisions: int  # cumulative, SUMO's own detector (informational only)
+
+
+class EgoLost(Exception):
+    """The rollout cannot go on: the reason says why (ego left the network, removed, ...)."""
+
+
+@dataclass
+class World:
+    READOUT_RADIUS_M = 120.0
+
+    cfg: WorldConfig
+    tls_ids: tuple[str, ...] = ()
+    # edge id -> edges that may follow it; keeps the controlled ego's SUMO route from running out
+    continuation: Callable[[str], list[str]] | None = None
+    _uids: dict = field(default_factory=dict)
+    _static: dict = field(default_factory=dict)
+    _teleports: int = 0
+    _collisions: int = 0
+    _running: bool = False
+    _route_len: int = 0
+
+    # ---- lifecycle -------------------------------------------------------------------------
+    def start(self) -> None:
+        import sumolib
+
+        args = [sumolib.checkBinary("sumo"), "-n", self.cfg.net_path,
+                "--step-length", str(self.cfg.step_s), "--seed", str(self.cfg.seed),
+                "--time-to-teleport", "-1", "--collision.action", "warn", "--collision.check-junctions", "false",
+                "--lanechange.duration", str(self.cfg.lanechange_duration_s),
+                "--no-step-log", "true", "--no-warnings", "true", "--ignore-route-errors", "true",
+                "--default.action-step-length", str(self.cfg.step_s)]
+        if self.cfg.route_files:
+            args += ["-r", ",".join(self.cfg.route_files)]
+        if self.cfg.additional_files:
+            args += ["-a", ",".join(self.cfg.additional_files)]
+        args += list(self.cfg.extra_args)
+        if self._running:
+            self.close()
+        try:
+            with _quiet_stdout():
+                traci.start(args)
+        except traci.TraCIException as e:
+            raise InputError(f"SUMO refused the scenario: {e}") from None
+        except Exception as e:  # libsumo raises a generic error for bad route files
+            raise InputError(f"SUMO refused the scenario: {str(e).strip().splitlines()[-1]}") from None
+        self._running = True
+        self._uids.clear()
+        self._static.clear()
+        self._teleports = self._collisions = 0
+
+    def close(self) -> None:
+        if self._running:
+            with contextlib.suppress(Exception):
+                traci.close()
+        self._running = False
+
+    # ---- ego ---------------------------------------------------------------------------------
+    def insert_ego(self, route_edges: tuple[str, ...], max_wait_s: float = 60.0) -> Snapshot:
+        """Run the warm-up, insert the ego on its route and step until it is in the network."""
+        self._advance(self.cfg.warmup_s)
+        ego_type = "cosim_ego"
+        traci.vehicletype.copy("DEFAULT_VEHTYPE", ego_type)
+        traci.vehicletype.setLength(ego_type, PACIFICA.length_m)
+        traci.vehicletype.setWidth(ego_type, PACIFICA.width_m)
+        traci.vehicletype.setHeight(ego_type, PACIFICA.height_m)
+        traci.vehicletype.setVehicleClass(ego_type, "passenger")
+        traci.vehicletype.setImperfection(ego_type, 0.0)  # the expert is a clean driver
+        traci.vehicletype.setDecel(ego_type, EGO_MAX_DECEL_MPS2)
+        traci.vehicletype.setApparentDecel(ego_type, EGO_MAX_DECEL_MPS2)
+        traci.vehicletype.setColor(ego_type, (255, 40, 40, 255))
+        traci.vehicletype.setSpeedFactor(ego_type, 1.0)  # enters at a normal speed, deterministically
+        traci.vehicletype.setParameter(ego_type, "speedDev", "0")
+        route_edges = list(route_edges) + (self.continuation(route_edges[-1]) if self.continuation else [])
+        self._route_len = len(route_edges)
+        try:
+            traci.route.add("cosim_ego_route", route_edges)
+            traci.vehicle.add(EGO_ID, "cosim_ego_route", typeID=ego_type, depart="now",
+                              departLane="best", departPos="base", departSpeed="max")
+        except traci.TraCIException as e:
+            raise InputError(f"cannot insert the ego on its route: {e}") from None
+        waited = 0.0
+        while EGO_ID not in traci.vehicle.getIDList():
+            traci.simulationStep()
+            waited += self.cfg.step_s
+            if waited > max_wait_s:
+                raise InputError(f"the ego could not enter its first edge '{route_edges[0]}' within {max_wait_s:.0f} s")
+        if self.cfg.controlled_ego:
+            traci.vehicle.setSpeedMode(EGO_ID, 0)
+            traci.vehicle.setLaneChangeMode(EGO_ID, 0)
+            traci.vehicle.setSpeedFactor(EGO_ID, 2.0)  # SUMO must not clamp the reported speed
+            traci.vehicle.setMaxSpeed(EGO_ID, 70.0)
+        vars_ = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION]
+        traci.vehicle.subscribeContext(EGO_ID, tc.CMD_GET_VEHICLE_VARIABLE, self.READOUT_RADIUS_M, vars_)
+        traci.vehicle.subscribeContext(EGO_ID, tc.CMD_GET_PERSON_VARIABLE, self.READOUT_RADIUS_M,
+                                       [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED])
+        return self._snapshot()
+
+    def step(self, ego_rear_state: np.ndarray | None = None) -> Snapshot:
+        """Move the controlled ego to `ego_rear_state` (x, y, yaw, v, ...) for the end of this step and advance 0.1 s."""
+        if self.cfg.controlled_ego:
+            if ego_rear_state is None:
+                raise ValueError("a controlled ego needs its next state every step")
+            x, y, yaw, v = (float(ego_rear_state[i]) for i in range(4))
+            fx, fy = rear_axle_to_front(np.array([x, y]), np.array(yaw))
+            try:
+                traci.vehicle.setPreviousSpeed(EGO_ID, max(v, 0.0))
+                traci.vehicle.moveToXY(EGO_ID, "", -1, float(fx), float(fy), float(yaw_to_sumo_angle(yaw)), keepRoute=2)
+            except traci.TraCIException as e:
+                raise EgoLost(f"ego left the road network ({e})") from None
+        traci.simulationStep()
+        self._teleports += traci.simulation.getStartingTeleportNumber()
+        self._collisions += traci.simulation.getCollidingVehiclesNumber()
+        if EGO_ID in traci.simulation.getArrivedIDList():
+            raise EgoLost("SUMO removed the ego (it reached the end of its SUMO route)")
+        snap = self._snapshot()
+        if self.cfg.controlled_ego:
+            self._keep_route_alive(snap.ego.road_id)
+        return snap
+
+    def _keep_route_alive(self, road: str) -> None:
+        # moveToXY(keepRoute=2) replaces the ego's SUMO route by the edge it lands on when that edge is
+        # off-route; at that edge's end SUMO would retire the ego. Extend the route before that happens.
+        if not road or road.startswith(":") or self.continuation is None:
+            return
+        if traci.vehicle.getRouteIndex(EGO_ID) < self._route_len - 1:
+            return
+        ext = self.continuation(road)
+        if ext:
+            with contextlib.suppress(traci.TraCIException):
+                traci.vehicle.setRoute(EGO_ID, [road] + ext)
+                self._route_len = 1 + len(ext)
+
+    # ---- readout -----------------------------------------------------------------------------
+    def _advance(self, seconds: float) -> None:
+        for _ in range(int(round(seconds / self.cfg.step_s))):
+            traci.simulationStep()
+            self._teleports += traci.simulation.getStartingTeleportNumber()
+
+    def _uid(self, sid: str, is_person: bool) -> tuple[int, float, float, int]:
+        st = self._static.get(sid)
+        if st is None:
+            dom = traci.person if is_person else traci.vehicle
+            vclass = "pedestrian" if is_person else dom.getVehicleClass(sid)
+            st = (len(self._static) + 1, dom.getLength(sid), dom.getWidth(sid), int(agent_type_of_vclass(vclass)))
+            self._static[sid] = st
+        return st
+
+    def _snapshot(self) -> Snapshot:
+        v = traci.vehicle
+        if EGO_ID not in v.getIDList():
+            raise EgoLost("the ego is no longer in the simulation")
+        res = v.getContextSubscriptionResults(EGO_ID)
+        pres = traci.person.getContextSubscriptionResults(EGO_ID)
+        if EGO_ID not in res:  # SUMO occasionally skips a context update (ego on some internal lanes)
+            res, pres = self._read_all(v), self._read_all(traci.person)
+        res.pop(EGO_ID, None)
+        agents = self._agents(res, pres)
+        eyaw = float(sumo_angle_to_yaw(v.getAngle(EGO_ID)))
+        rear = front_to_rear_axle(np.array(v.getPosition(EGO_ID)), np.array(eyaw))
+        ego_ro = EgoReadout(rear, eyaw, v.getSpeed(EGO_ID), v.getAcceleration(EGO_ID),
+                            v.getRoadID(EGO_ID), v.getLaneID(EGO_ID))
+        tls = tuple(traci.trafficlight.getRedYellowGreenState(t) for t in self.tls_ids)
+        return Snapshot(traci.simulation.getTime(), ego_ro, agents, tls, self._teleports, self._collisions)
+
+    @staticmethod
+    def _read_all(dom) -> dict:
+        ego = np.array(traci.vehicle.getPosition(EGO_ID))
+        out = {}
+        for i in dom.getIDList():
+            p = dom.getPosition(i)
+            if (p[0] - ego[0]) ** 2 + (p[1] - ego[1]) ** 2 <= World.READOUT_RADIUS_M ** 2:
+                out[i] = {tc.VAR_POSITION: p, tc.VAR_ANGLE: dom.getAngle(i), tc.VAR_SPEED: dom.getSpeed(i),
+                          tc.VAR_ACCELERATION: dom.getAcceleration(i) if dom is traci.vehicle else 0.0}
+        return out
+
+    def _agents(self, veh: dict, per: dict) -> AgentStates:
+        n_v, n_p = len(veh), len(per)
+        if n_v + n_p == 0:
+            return AgentStates.empty()
+        ids = list(veh) + list(per)
+        rows = list(veh.values()) + list(per.values())
+        pos = np.array([r[tc.VAR_POSITION] for r in rows], float)
+        ang = np.array([r[tc.VAR_ANGLE] for r in rows], float)
+        spd = np.array([r[tc.VAR_SPEED] for r in rows], float)
+        acc = np.array([r.get(tc.VAR_ACCELERATION, 0.0) for r in rows], float)
+        st = np.array([self._uid(s, i >= n_v) for i, s in enumerate(ids)], float)
+        yaw = sumo_angle_to_yaw(ang)
+        length = st[:, 1]
+        # SUMO reports the front bumper centre; the box centre is half a length behind it
+        xy = pos - (length / 2)[:, None] * np.stack([np.cos(yaw), np.sin(yaw)], axis=1)
+        return AgentStates(st[:, 0].astype(int), xy, yaw, spd, acc, length, st[:, 2], st[:, 3].astype(np.int8))
+
+    def agent_names(self) -> dict[int, str]:
+        return {v[0]: k for k, v in self._static.items()}

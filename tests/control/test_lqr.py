@@ -1,0 +1,164 @@
+"""LQR tracker pieces (navsim-metrics §2.3)."""
+
+import numpy as np
+import pytest
+
+from cosim.control import LQRConfig, StateIndex as S, fit_reference_profiles, lqr_control, make_state, make_states
+from cosim.vehicle import wrap_angle
+
+DT = 0.1
+T = 40
+
+
+def _straight(speed, heading=0.0, n=T):
+    s = speed * DT * np.arange(n + 1)
+    return np.stack([s * np.cos(heading), s * np.sin(heading), np.full(n + 1, heading)], -1)
+
+
+def test_config_defaults():
+    c = LQRConfig()
+    assert (c.q_longitudinal, c.r_longitudinal, c.q_lateral, c.r_lateral) == (10.0, 1.0, (1.0, 10.0, 0.0), 1.0)
+    assert c.tracking_horizon == 10
+    assert (c.jerk_penalty, c.curvature_rate_penalty, c.initial_curvature_penalty) == (1e-4, 1e-2, 1e-10)
+    assert (c.stopping_proportional_gain, c.stopping_velocity_mps) == (0.5, 0.2)
+    assert c.wheel_base_m == 3.089
+
+
+def test_fit_constant_speed_straight():
+    p = fit_reference_profiles(np.stack([_straight(10.0, 0.7), _straight(3.0, -2.0)]), DT)
+    assert p.velocity_mps.shape == (2, T) and p.curvature_1pm.shape == (2, T)
+    assert p.acceleration_mps2.shape == (2, T - 1) and p.curvature_rate_1pms.shape == (2, T - 1)
+    np.testing.assert_allclose(p.velocity_mps, [[10.0] * T, [3.0] * T], atol=1e-8)
+    np.testing.assert_allclose(p.curvature_1pm, 0.0, atol=1e-10)
+
+
+def test_fit_constant_acceleration_is_exact():
+    # Euler-consistent poses: displacement j = dt * (v0 + a * j * dt) -> zero-jerk exact fit
+    v0, a = 4.0, 1.5
+    v = v0 + a * DT * np.arange(T)
+    s = np.concatenate([[0.0], np.cumsum(DT * v)])
+    poses = np.stack([s, np.zeros(T + 1), np.zeros(T + 1)], -1)[None]
+    p = fit_reference_profiles(poses, DT)
+    np.testing.assert_allclose(p.velocity_mps[0], v, atol=1e-7)
+    np.testing.assert_allclose(p.acceleration_mps2[0], a, atol=1e-6)
+
+
+def test_fit_arc_curvature():
+    r, v = 40.0, 8.0
+    phi = v * DT * np.arange(T + 1) / r
+    poses = np.stack([r * np.sin(phi), r * (1 - np.cos(phi)), wrap_angle(phi)], -1)[None]
+    p = fit_reference_profiles(poses, DT)
+    # chord projected on the start heading is R sin(dphi): fitted speed R sin(v dt / R) / dt
+    np.testing.assert_allclose(p.velocity_mps, r * np.sin(v * DT / r) / DT, rtol=1e-9)
+    np.testing.assert_allclose(p.curvature_1pm, 1.0 / r, rtol=1e-3)
+
+
+def test_longitudinal_lqr_gain_and_zero_lateral_on_reference():
+    ref = _straight(10.0)[None]
+    p = fit_reference_profiles(ref, DT)
+    accel, steer = lqr_control(make_state(0.0, 0.0, 0.0, 12.0)[None], ref, p, 0)
+    # a = -(B q (v - v_ref)) / (B^2 q + r), B = 10 * 0.1 s
+    assert accel[0] == pytest.approx(-(1.0 * 10.0 * 2.0) / (1.0 * 10.0 + 1.0))
+    assert steer[0] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_lateral_sign():
+    ref = np.stack([_straight(10.0)] * 2)
+    p = fit_reference_profiles(ref, DT)
+    s = make_states([0.0, 0.0], [0.5, -0.5], 0.0, 10.0)
+    _, steer = lqr_control(s, ref, p, 0)
+    assert steer[0] < 0 < steer[1]  # left of the reference -> steer right, and vice versa
+    assert steer[0] == pytest.approx(-steer[1])
+
+
+def test_stopping_controller():
+    ref = np.zeros((1, T + 1, 3))
+    p = fit_reference_profiles(ref, DT)
+    s = make_state(0.0, 0.0, 0.0, 0.15)[None].copy()
+    s[:, S.STEERING_ANGLE] = 0.1
+    accel, steer = lqr_control(s, ref, p, 3)
+    assert accel[0] == pytest.approx(-0.5 * 0.15, abs=1e-9)
+    assert steer[0] == 0.0
+    # above the stopping velocity the LQR is used instead
+    accel2, _ = lqr_control(make_state(0.0, 0.0, 0.0, 0.3)[None], ref, p, 3)
+    assert accel2[0] == pytest.approx(-10.0 * 0.3 / 11.0, abs=1e-9)
+
+
+# ---- explicit matrix formulation of §2.3, written straight from the equations ----
+
+
+def _explicit_profiles(poses, dt, cfg):
+    d = np.diff(poses, axis=0)
+    m = d.shape[0]
+    a = np.zeros((2 * m, m))  # unknowns [v0, a_0..a_{m-2}]
+    for j in range(m):
+        u = np.array([np.cos(poses[j, 2]), np.sin(poses[j, 2])])
+        a[2 * j : 2 * j + 2, 0] = dt * u
+        a[2 * j : 2 * j + 2, 1 : j + 1] = dt * dt * u[:, None]
+    jerk = np.zeros((m - 2, m))
+    for i in range(m - 2):
+        jerk[i, i + 1], jerk[i, i + 2] = -1.0, 1.0
+    x = np.linalg.pinv(a.T @ a + cfg.jerk_penalty * jerk.T @ jerk) @ a.T @ d[:, :2].reshape(-1)
+    v = x[0] + np.concatenate([[0.0], dt * np.cumsum(x[1:])])
+    c = np.zeros((m, m))  # unknowns [kappa0, kappadot_0..]
+    for i in range(m):
+        c[i, 0] = v[i] * dt
+        c[i, 1 : i + 1] = v[i] * dt * dt
+    q = cfg.curvature_rate_penalty * np.eye(m)
+    q[0, 0] = cfg.initial_curvature_penalty
+    y = np.linalg.pinv(c.T @ c + q) @ c.T @ wrap_angle(d[:, 2])
+    kappa = y[0] + np.concatenate([[0.0], dt * np.cumsum(y[1:])])
+    return v, kappa
+
+
+def _explicit_control(state, poses, v_prof, k_prof, k, dt, cfg):
+    n, wb = cfg.tracking_horizon, cfg.wheel_base_m
+    ref = poses[k]
+    dx, dy = state[S.X] - ref[0], state[S.Y] - ref[1]
+    x0 = np.array([-dx * np.sin(ref[2]) + dy * np.cos(ref[2]), wrap_angle(state[S.HEADING] - ref[2]), state[S.STEERING_ANGLE]])
+    v = state[S.VELOCITY_X]
+    ri = min(k + n, len(v_prof) - 1)
+    if v_prof[ri] <= cfg.stopping_velocity_mps and v <= cfg.stopping_velocity_mps:
+        return -cfg.stopping_proportional_gain * (v - v_prof[ri]), 0.0
+    bl = n * dt
+    acc = -(bl * cfg.q_longitudinal * (v - v_prof[ri])) / (bl * bl * cfg.q_longitudinal + cfg.r_longitudinal)
+    a_m, b_m, g_m = np.eye(3), np.zeros(3), np.zeros(3)
+    for i in range(n):
+        vi = v + acc * dt * i
+        step = np.array([[1.0, vi * dt, 0.0], [0.0, 1.0, vi * dt / wb], [0.0, 0.0, 1.0]])
+        kap = k_prof[min(k + i, ri)]
+        a_m, b_m, g_m = step @ a_m, step @ b_m + [0.0, 0.0, dt], step @ g_m + [0.0, -vi * kap * dt, 0.0]
+    z = a_m @ x0 + g_m
+    z[1:] = wrap_angle(z[1:])
+    qm = np.diag(cfg.q_lateral)
+    return acc, -(b_m @ qm @ z) / (b_m @ qm @ b_m + cfg.r_lateral)
+
+
+def test_matches_explicit_matrix_formulation():
+    rng = np.random.default_rng(7)
+    cfg = LQRConfig()
+    b = 6
+    t = DT * np.arange(T + 1)
+    v0, acc, kap = rng.uniform(0, 15, b), rng.uniform(-3, 2, b), rng.uniform(-0.05, 0.05, b)
+    s = np.maximum.accumulate(np.clip(v0[:, None] * t + 0.5 * acc[:, None] * t**2, 0, None), axis=1)
+    th = 3.0 + kap[:, None] * s + rng.normal(0, 0.01, (b, T + 1))  # crosses +-pi for some
+    ds = np.gradient(s, axis=1)
+    poses = np.stack([np.cumsum(np.cos(th) * ds, 1), np.cumsum(np.sin(th) * ds, 1), wrap_angle(th)], -1)
+    poses[0] = poses[0, 0]  # a "stop here" reference
+    p = fit_reference_profiles(poses, DT, cfg)
+    states = make_states(
+        poses[:, 0, 0] + rng.normal(0, 0.5, b), poses[:, 0, 1] + rng.normal(0, 0.5, b),
+        poses[:, 0, 2] + rng.normal(0, 0.1, b), v0 + rng.normal(0, 1, b),
+    )
+    states[:, S.STEERING_ANGLE] = rng.normal(0, 0.1, b)
+    states[0, S.VELOCITY_X] = 0.1
+    for j in range(b):
+        v_e, k_e = _explicit_profiles(poses[j], DT, cfg)
+        np.testing.assert_allclose(p.velocity_mps[j], v_e, atol=1e-9)
+        np.testing.assert_allclose(p.curvature_1pm[j], k_e, atol=1e-9)
+    for k in (0, 7, 29, 30, 35, 39):
+        accel, steer = lqr_control(states, poses, p, k, cfg)
+        for j in range(b):
+            a_e, u_e = _explicit_control(states[j], poses[j], p.velocity_mps[j], p.curvature_1pm[j], k, DT, cfg)
+            assert accel[j] == pytest.approx(a_e, abs=1e-9)
+            assert steer[j] == pytest.approx(u_e, abs=1e-9)

@@ -1,0 +1,132 @@
+"""Closed-loop tracking (LQR + bicycle, NAVSIM PDMSimulator) and plan resampling."""
+
+import numpy as np
+import pytest
+
+from cosim.control import StateIndex as S, interpolate_poses, make_state, make_states, plan_to_reference, simulate
+from cosim.vehicle import PACIFICA, wrap_angle
+
+DT = 0.1
+T = 40
+TIME = DT * np.arange(T + 1)
+
+
+def _straight_ref(speed):
+    return np.stack([speed * TIME, np.zeros(T + 1), np.zeros(T + 1)], -1)
+
+
+def _arc_ref(radius, speed):
+    phi = speed * TIME / radius
+    return np.stack([radius * np.sin(phi), radius * (1 - np.cos(phi)), wrap_angle(phi)], -1)
+
+
+def test_shapes_and_initial_state():
+    init = make_states([0.0, 1.0], [0.0, 2.0], [0.0, 0.1], [10.0, 5.0], [0.5, -1.0])
+    out = simulate(np.stack([_straight_ref(10.0), _straight_ref(5.0)]), init)
+    assert out.shape == (2, T + 1, 11)
+    np.testing.assert_array_equal(out[:, 0], init)
+
+
+def test_batch_equals_individual_runs():
+    refs = np.stack([_straight_ref(10.0), _arc_ref(40.0, 8.0), np.zeros((T + 1, 3))])
+    init = make_states([0.0, 0.0, 0.0], [0.3, -0.2, 0.0], [0.05, 0.0, 0.0], [9.0, 8.0, 6.0])
+    batched = simulate(refs, init)
+    for b in range(3):
+        np.testing.assert_allclose(batched[b], simulate(refs[b : b + 1], init[b : b + 1])[0], atol=1e-12)
+
+
+def test_straight_tracking():
+    out = simulate(_straight_ref(10.0)[None], make_state(0.0, 0.0, 0.0, 10.0))[0]
+    assert np.abs(out[:, S.Y]).max() < 0.05
+    assert np.abs(out[:, S.VELOCITY_X] - 10.0).max() < 0.2
+    assert np.abs(out[:, S.X] - 10.0 * TIME).max() < 0.2
+
+
+def test_arc_tracking():
+    r, v = 40.0, 8.0
+    ref = _arc_ref(r, v)[None]
+
+    def radial_error(states):
+        return np.hypot(states[:, S.X], states[:, S.Y] - r) - r
+
+    # NAVSIM's initial state has steering angle 0: a transient of ~0.71 m at ~1.6 s (measured)
+    err = radial_error(simulate(ref, make_state(0.0, 0.0, 0.0, v))[0])
+    assert np.abs(err).max() < 0.85
+    assert np.abs(err[-1]) < 0.25  # measured -0.16 m at 4 s
+    # starting with the steady-state steering angle: ~0.12 m (measured; no integral action)
+    init = make_state(0.0, 0.0, 0.0, v)
+    init[S.STEERING_ANGLE] = np.arctan(PACIFICA.wheel_base_m / r)
+    out = simulate(ref, init)[0]
+    assert np.abs(radial_error(out)).max() < 0.2
+    assert np.abs(out[:, S.VELOCITY_X] - v).max() < 0.05
+
+
+def test_lateral_offset_decays():
+    out = simulate(_straight_ref(10.0)[None], make_state(0.0, 0.5, 0.0, 10.0))[0]
+    assert abs(out[-1, S.Y]) < abs(out[0, S.Y])
+    assert abs(out[-1, S.Y]) < 0.1  # measured -0.015 m
+    assert np.abs(out[:, S.Y]).max() <= 0.5 + 1e-9
+
+
+def test_stop_now_plan_navsim_fact():
+    """§2.4: all reference poses at the current position, from 10 m/s: ~10.9 m, peak decel ~ -6.8 m/s^2."""
+    out = simulate(np.zeros((1, T + 1, 3)), make_state(0.0, 0.0, 0.0, 10.0))[0]
+    assert out[-1, S.X] == pytest.approx(10.9, rel=0.03)  # measured 10.95
+    assert out[:, S.ACCELERATION_X].min() == pytest.approx(-6.8, rel=0.03)  # measured -6.85
+    assert np.all(np.diff(out[:, S.X]) >= 0.0)
+
+
+@pytest.mark.parametrize("shape", ["cosine", "min_jerk"])
+def test_aggressive_lane_change_overshoot_navsim_fact(shape):
+    """§2.4: a 3.5 m lane change in 2 s at 10 m/s overshoots by ~0.95 m.
+
+    The spec does not give the plan's shape; smooth lateral profiles with tangent headings sampled
+    at 0.1 s give 0.86 (cosine) and 0.87 (min-jerk) m.
+    """
+    v, width, dur = 10.0, 3.5, 2.0
+    t = DT * np.arange(1, T + 1)
+    u = np.clip(t / dur, 0.0, 1.0)
+    if shape == "cosine":
+        y, dy = width * (1 - np.cos(np.pi * u)) / 2, width * np.pi / (2 * dur) * np.sin(np.pi * u)
+    else:
+        y, dy = width * (10 * u**3 - 15 * u**4 + 6 * u**5), width / dur * 30 * (u**2 - 2 * u**3 + u**4)
+    plan = np.stack([v * t, y, np.arctan2(dy, v)], -1)
+    ego = make_state(0.0, 0.0, 0.0, v)
+    out = simulate(plan_to_reference(ego, plan, dt_plan_s=DT)[None], ego)[0]
+    assert out[:, S.Y].max() - width == pytest.approx(0.95, rel=0.15)
+
+
+def test_interpolate_heading_across_pi():
+    times = np.array([0.0, 1.0])
+    poses = np.array([[0.0, 0.0, np.pi - 0.1], [2.0, 4.0, -np.pi + 0.1]])
+    out = interpolate_poses(times, poses, np.array([0.25, 0.5, 0.75]))
+    np.testing.assert_allclose(out[:, 0], [0.5, 1.0, 1.5])
+    np.testing.assert_allclose(out[:, 1], [1.0, 2.0, 3.0])
+    np.testing.assert_allclose(wrap_angle(out[:, 2] - np.array([np.pi - 0.05, np.pi, np.pi + 0.05])), 0.0, atol=1e-12)
+    assert np.all((out[:, 2] >= -np.pi) & (out[:, 2] < np.pi))
+
+
+def test_interpolate_batched_and_clipped():
+    times = np.array([0.0, 0.5, 1.0])
+    poses = np.array([[[0.0, 0.0, 0.0], [1.0, 0.0, 0.2], [2.0, 1.0, 0.4]], [[5.0, 5.0, 1.0], [5.0, 6.0, 1.0], [5.0, 7.0, 1.0]]])
+    out = interpolate_poses(times, poses, np.array([-1.0, 0.25, 1.0, 3.0]))
+    assert out.shape == (2, 4, 3)
+    np.testing.assert_allclose(out[:, 0], poses[:, 0])  # before start: first pose
+    np.testing.assert_allclose(out[:, 2], poses[:, -1])
+    np.testing.assert_allclose(out[:, 3], poses[:, -1])  # past the end: holds the last pose
+    np.testing.assert_allclose(out[0, 1], [0.5, 0.0, 0.1])
+
+
+def test_plan_to_reference():
+    ego = make_state(1.0, 2.0, 0.1, 7.0)
+    plan = np.stack([1.0 + np.arange(1, 9) * 3.0, np.full(8, 2.0), np.full(8, 0.3)], -1)  # 8 poses @ 0.5 s
+    ref = plan_to_reference(ego, plan, dt_plan_s=0.5)
+    assert ref.shape == (T + 1, 3)
+    np.testing.assert_allclose(ref[0], [1.0, 2.0, 0.1])
+    np.testing.assert_allclose(ref[5::5], plan)
+    np.testing.assert_allclose(ref[2], [1.0 + 0.4 * 3.0, 2.0, 0.1 + 0.4 * 0.2])
+
+    # a 2 s plan holds its last pose for the rest of the 4 s horizon
+    short = plan_to_reference(ego, plan[:4], dt_plan_s=0.5)
+    assert short.shape == (T + 1, 3)
+    np.testing.assert_allclose(short[20:], np.broadcast_to(plan[3], (21, 3)))
