@@ -106,7 +106,7 @@ def pick_ego_route(m: MapData, seed: int, target_length_m: float, tries: int = 6
         path = [int(rng.choice(starts))]
         length = float(m.edge_length_m[path[0]])
         visited = {path[0]}
-        while length < target_length_m:  # seeded random walk without revisits
+        while length < target_length_m or len(path) < 2:  # seeded random walk without revisits
             nxt = [e for e in m.edge_successors.get(path[-1], ()) if e not in visited
                    and any(c.direction != "t" for c in m.edge_connections(path[-1], e))]  # no U-turns
             if not nxt:

@@ -28,7 +28,6 @@ EGO_MAX_DECEL_MPS2 = 4.05  # NAVSIM comfort bound; followers keep their gap for 
 @contextlib.contextmanager
 def _quiet_stdout():
     """libsumo prints a harmless pyarrow warning on import (platform-notes §2); keep the CLI clean."""
-    fd = sys.stdout.fileno() if hasattr(sys.stdout, "fileno") else None
     try:
         saved = os.dup(1)
     except OSError:
@@ -44,7 +43,6 @@ def _quiet_stdout():
         os.dup2(saved, 1)
         os.close(devnull)
         os.close(saved)
-    del fd
 
 
 with _quiet_stdout():

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Demand for networks/arterial.net.xml: 520 veh/h through traffic per direction on the
+<!-- Demand for networks/arterial.net.xml: 480 veh/h through traffic per direction on the
      arterial, turning traffic to/from the six side streets (~1.9k veh/h in all), bicycles and
      pedestrians along the sidewalks and across the arterial. -->
 <routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
@@ -15,7 +15,7 @@
          at junctions (impatience = 1) -->
     <vType id="impatient" vClass="passenger" length="4.60" width="1.80" minGap="1.50" accel="3.2" decel="5.0"
            emergencyDecel="9.0" sigma="0.6" tau="0.6" speedFactor="normc(1.20,0.05,1.10,1.30)"
-           impatience="1.0" lcAssertive="3.0" lcSpeedGain="3.0" lcCooperative="0.3" lcKeepRight="0.5"
+           impatience="1.0" lcAssertive="2.0" lcSpeedGain="3.0" lcCooperative="0.3" lcKeepRight="0.5"
            jmTimegapMinor="0.5" color="0.90,0.20,0.10"/>
     <vTypeDistribution id="mixed" vTypes="car impatient truck" probabilities="0.77 0.15 0.08"/>
 
@@ -30,8 +30,8 @@
     <route id="ego" edges="W_J1 J1_J2 J2_J3 J3_E"/>
 
     <!-- motor traffic, Poisson arrivals over one hour; rates in veh/h in the comments -->
-    <flow id="art_e" type="mixed" begin="0" end="3600" period="exp(0.144444)" from="W_J1" to="J3_E" departLane="best" departSpeed="max"/> <!-- 520 -->
-    <flow id="art_w" type="mixed" begin="0" end="3600" period="exp(0.144444)" from="E_J3" to="J1_W" departLane="best" departSpeed="max"/> <!-- 520 -->
+    <flow id="art_e" type="mixed" begin="0" end="3600" period="exp(0.133333)" from="W_J1" to="J3_E" departLane="best" departSpeed="max"/> <!-- 480 -->
+    <flow id="art_w" type="mixed" begin="0" end="3600" period="exp(0.133333)" from="E_J3" to="J1_W" departLane="best" departSpeed="max"/> <!-- 480 -->
     <flow id="e_n1" type="mixed" begin="0" end="3600" period="exp(0.008333)" from="W_J1" to="J1_N1" departLane="best" departSpeed="max"/> <!-- 30 -->
     <flow id="e_s1" type="mixed" begin="0" end="3600" period="exp(0.008333)" from="W_J1" to="J1_S1" departLane="best" departSpeed="max"/> <!-- 30 -->
     <flow id="w_n1" type="mixed" begin="0" end="3600" period="exp(0.008333)" from="E_J3" to="J1_N1" departLane="best" departSpeed="max"/> <!-- 30 -->

@@ -14,7 +14,7 @@
          at junctions (impatience = 1) -->
     <vType id="impatient" vClass="passenger" length="4.60" width="1.80" minGap="1.50" accel="3.2" decel="5.0"
            emergencyDecel="9.0" sigma="0.6" tau="0.6" speedFactor="normc(1.20,0.05,1.10,1.30)"
-           impatience="1.0" lcAssertive="3.0" lcSpeedGain="3.0" lcCooperative="0.3" lcKeepRight="0.5"
+           impatience="1.0" lcAssertive="2.0" lcSpeedGain="3.0" lcCooperative="0.3" lcKeepRight="0.5"
            jmTimegapMinor="0.5" color="0.90,0.20,0.10"/>
     <vTypeDistribution id="mixed" vTypes="car impatient truck" probabilities="0.73 0.15 0.12"/>
 

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Demand for networks/roundabout.net.xml: 340 veh/h entering on every arm (25 % first exit,
-     50 % straight on, 25 % third exit), a few bicycles. -->
+<!-- Demand for networks/roundabout.net.xml: 410 veh/h entering on every arm (~25 % first exit,
+     ~50 % straight on, ~25 % third exit), a few bicycles. -->
 <routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">
     <!-- passenger cars: Krauss car-following, normal drivers -->
     <vType id="car" vClass="passenger" length="4.60" width="1.80" minGap="2.50" accel="2.6" decel="4.5"
@@ -14,7 +14,7 @@
          at junctions (impatience = 1) -->
     <vType id="impatient" vClass="passenger" length="4.60" width="1.80" minGap="1.50" accel="3.2" decel="5.0"
            emergencyDecel="9.0" sigma="0.6" tau="0.6" speedFactor="normc(1.20,0.05,1.10,1.30)"
-           impatience="1.0" lcAssertive="3.0" lcSpeedGain="3.0" lcCooperative="0.3" lcKeepRight="0.5"
+           impatience="1.0" lcAssertive="2.0" lcSpeedGain="3.0" lcCooperative="0.3" lcKeepRight="0.5"
            jmTimegapMinor="0.5" color="0.90,0.20,0.10"/>
     <vTypeDistribution id="mixed" vTypes="car impatient truck" probabilities="0.80 0.15 0.05"/>
 
@@ -26,18 +26,18 @@
     <route id="ego" edges="south_in ring_SE ring_E ring_EN north_out"/>
 
     <!-- motor traffic, Poisson arrivals over one hour; rates in veh/h in the comments -->
-    <flow id="e_n" type="mixed" begin="0" end="3600" period="exp(0.025000)" from="east_in" to="north_out" departLane="best" departSpeed="max"/> <!-- 90 -->
-    <flow id="e_w" type="mixed" begin="0" end="3600" period="exp(0.047222)" from="east_in" to="west_out" departLane="best" departSpeed="max"/> <!-- 170 -->
-    <flow id="e_s" type="mixed" begin="0" end="3600" period="exp(0.022222)" from="east_in" to="south_out" departLane="best" departSpeed="max"/> <!-- 80 -->
-    <flow id="n_w" type="mixed" begin="0" end="3600" period="exp(0.025000)" from="north_in" to="west_out" departLane="best" departSpeed="max"/> <!-- 90 -->
-    <flow id="n_s" type="mixed" begin="0" end="3600" period="exp(0.047222)" from="north_in" to="south_out" departLane="best" departSpeed="max"/> <!-- 170 -->
-    <flow id="n_e" type="mixed" begin="0" end="3600" period="exp(0.022222)" from="north_in" to="east_out" departLane="best" departSpeed="max"/> <!-- 80 -->
-    <flow id="w_s" type="mixed" begin="0" end="3600" period="exp(0.025000)" from="west_in" to="south_out" departLane="best" departSpeed="max"/> <!-- 90 -->
-    <flow id="w_e" type="mixed" begin="0" end="3600" period="exp(0.047222)" from="west_in" to="east_out" departLane="best" departSpeed="max"/> <!-- 170 -->
-    <flow id="w_n" type="mixed" begin="0" end="3600" period="exp(0.022222)" from="west_in" to="north_out" departLane="best" departSpeed="max"/> <!-- 80 -->
-    <flow id="s_e" type="mixed" begin="0" end="3600" period="exp(0.025000)" from="south_in" to="east_out" departLane="best" departSpeed="max"/> <!-- 90 -->
-    <flow id="s_n" type="mixed" begin="0" end="3600" period="exp(0.047222)" from="south_in" to="north_out" departLane="best" departSpeed="max"/> <!-- 170 -->
-    <flow id="s_w" type="mixed" begin="0" end="3600" period="exp(0.022222)" from="south_in" to="west_out" departLane="best" departSpeed="max"/> <!-- 80 -->
+    <flow id="e_n" type="mixed" begin="0" end="3600" period="exp(0.030556)" from="east_in" to="north_out" departLane="best" departSpeed="max"/> <!-- 110 -->
+    <flow id="e_w" type="mixed" begin="0" end="3600" period="exp(0.055556)" from="east_in" to="west_out" departLane="best" departSpeed="max"/> <!-- 200 -->
+    <flow id="e_s" type="mixed" begin="0" end="3600" period="exp(0.027778)" from="east_in" to="south_out" departLane="best" departSpeed="max"/> <!-- 100 -->
+    <flow id="n_w" type="mixed" begin="0" end="3600" period="exp(0.030556)" from="north_in" to="west_out" departLane="best" departSpeed="max"/> <!-- 110 -->
+    <flow id="n_s" type="mixed" begin="0" end="3600" period="exp(0.055556)" from="north_in" to="south_out" departLane="best" departSpeed="max"/> <!-- 200 -->
+    <flow id="n_e" type="mixed" begin="0" end="3600" period="exp(0.027778)" from="north_in" to="east_out" departLane="best" departSpeed="max"/> <!-- 100 -->
+    <flow id="w_s" type="mixed" begin="0" end="3600" period="exp(0.030556)" from="west_in" to="south_out" departLane="best" departSpeed="max"/> <!-- 110 -->
+    <flow id="w_e" type="mixed" begin="0" end="3600" period="exp(0.055556)" from="west_in" to="east_out" departLane="best" departSpeed="max"/> <!-- 200 -->
+    <flow id="w_n" type="mixed" begin="0" end="3600" period="exp(0.027778)" from="west_in" to="north_out" departLane="best" departSpeed="max"/> <!-- 100 -->
+    <flow id="s_e" type="mixed" begin="0" end="3600" period="exp(0.030556)" from="south_in" to="east_out" departLane="best" departSpeed="max"/> <!-- 110 -->
+    <flow id="s_n" type="mixed" begin="0" end="3600" period="exp(0.055556)" from="south_in" to="north_out" departLane="best" departSpeed="max"/> <!-- 200 -->
+    <flow id="s_w" type="mixed" begin="0" end="3600" period="exp(0.027778)" from="south_in" to="west_out" departLane="best" departSpeed="max"/> <!-- 100 -->
     <!-- bicycles (mixed traffic on the vehicle lanes unless the net has bike lanes) -->
     <flow id="bike_s_n" type="bicycle" begin="0" end="3600" period="exp(0.002778)" from="south_in" to="north_out" departLane="best" departSpeed="max"/> <!-- 10 -->
     <flow id="bike_w_e" type="bicycle" begin="0" end="3600" period="exp(0.002778)" from="west_in" to="east_out" departLane="best" departSpeed="max"/> <!-- 10 -->

@@ -10,9 +10,39 @@ def available() -> list[str]:
     return ["momadv2", "pdm", "idm", "cv", "expert"]
 
 
+def _load_user_planner(spec: str) -> Planner:
+    """`package.module:Class` or `path/to/file.py:Class`: a researcher's own planner, built with no arguments."""
+    import importlib
+    import importlib.util
+    import os
+
+    target, _, cls_name = spec.rpartition(":")
+    try:
+        if target.endswith(".py"):
+            if not os.path.isfile(target):
+                raise InputError(f"planner file not found: {target}")
+            mod_spec = importlib.util.spec_from_file_location(os.path.basename(target)[:-3], target)
+            module = importlib.util.module_from_spec(mod_spec)
+            mod_spec.loader.exec_module(module)
+        else:
+            module = importlib.import_module(target)
+        planner = getattr(module, cls_name)()
+    except InputError:
+        raise
+    except Exception as e:
+        raise InputError(f"cannot load planner '{spec}': {type(e).__name__}: {e}") from None
+    for attr in ("name", "controls_ego", "reset", "plan"):
+        if not hasattr(planner, attr):
+            raise InputError(f"planner '{spec}' lacks '{attr}' (see cosim.planners.base.Planner)")
+    return planner
+
+
 def make_planner(spec: str) -> Planner:
-    """Build a planner from its name, optionally with ':'-separated options (MomADv2 ablations)."""
+    """Build a planner from its name, optionally with ':'-separated options (MomADv2 ablations),
+    or a researcher's own class given as `package.module:Class` or `file.py:Class`."""
     name, _, opts = spec.partition(":")
+    if "." in name or "/" in name:
+        return _load_user_planner(spec)
     if name == "cv":
         from cosim.planners.simple import ConstantVelocityPlanner
         return ConstantVelocityPlanner()

@@ -1,0 +1,79 @@
+"""Bad input: one line naming the problem, exit code 2, no traceback, nothing computed lost."""
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+from cosim.cli import main
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def _write(tmp_path, name, text):
+    p = tmp_path / name
+    p.write_text(text)
+    return str(p)
+
+
+def _run(args, capsys):
+    rc = main(args)
+    err = capsys.readouterr().err.strip().splitlines()
+    return rc, err
+
+
+@pytest.mark.parametrize("case", ["missing_net", "malformed_net", "not_a_net", "no_drivable_lane",
+                                  "routes_unknown_edge", "ego_route_unconnected", "malformed_routes",
+                                  "missing_routes", "unknown_planner", "bad_user_planner"])
+def test_bad_input_is_one_line_and_exit_2(case, nets, tmp_path, capsys):
+    net, extra = nets["cross"], []
+    expect = {
+        "missing_net": "not found", "malformed_net": "malformed network XML", "not_a_net": "not a SUMO network",
+        "no_drivable_lane": "no lane that passenger cars", "routes_unknown_edge": "names edge 'ghost'",
+        "ego_route_unconnected": "not connected", "malformed_routes": "malformed routes XML",
+        "missing_routes": "routes file not found", "unknown_planner": "unknown planner 'nope'",
+        "bad_user_planner": "cannot load planner",
+    }[case]
+    planner = "idm"
+    if case == "missing_net":
+        net = str(tmp_path / "absent.net.xml")
+    elif case == "malformed_net":
+        net = _write(tmp_path, "bad.net.xml", "<net><edge id='x'></net>")
+    elif case == "not_a_net":
+        net = _write(tmp_path, "routes.net.xml", "<routes/>")
+    elif case == "no_drivable_lane":
+        net = nets["footpath"]
+    elif case == "routes_unknown_edge":
+        extra = ["--routes", _write(tmp_path, "r.rou.xml", '<routes><route id="r" edges="w_in ghost"/></routes>')]
+    elif case == "ego_route_unconnected":
+        extra = ["--routes", _write(tmp_path, "r.rou.xml", '<routes><route id="ego" edges="w_in c_w"/></routes>')]
+    elif case == "malformed_routes":
+        extra = ["--routes", _write(tmp_path, "r.rou.xml", "<routes><route id=")]
+    elif case == "missing_routes":
+        extra = ["--routes", str(tmp_path / "none.rou.xml")]
+    elif case == "unknown_planner":
+        planner = "nope"
+    elif case == "bad_user_planner":
+        planner = "tests/planners_for_tests.py:DoesNotExist"
+    rc, err = _run(["sim", "--net", net, "--planner", planner, "--seconds", "2", "--out", str(tmp_path / "run"),
+                    "--quiet"] + extra, capsys)
+    assert rc == 2
+    assert len(err) == 1 and err[0].startswith("cosim: error:") and expect in err[0], err
+
+
+def test_nan_planner_exits_2_and_keeps_the_rollout(nets, tmp_path):
+    out = tmp_path / "run"
+    r = subprocess.run([sys.executable, "-m", "cosim", "sim", "--net", nets["cross"], "--seconds", "10", "--warmup", "0",
+                        "--planner", "tests/planners_for_tests.py:NaNAfterTwoFrames", "--out", str(out), "--quiet"],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 2
+    assert "Traceback" not in r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and "NaN" in lines[0] and "frame 2" in lines[0]
+    assert (out / "rollout.npz").exists() and (out / "summary.json").exists()
+
+
+def test_help_explains_itself():
+    r = subprocess.run([sys.executable, "-m", "cosim", "sim", "--help"], cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0 and "--planner" in r.stdout and "randomTrips" in r.stdout

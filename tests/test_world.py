@@ -1,0 +1,101 @@
+"""Closed-loop behaviour with SUMO: reactive traffic, ego pose contract, determinism."""
+
+import os
+
+import numpy as np
+import pytest
+
+from cosim.map import load_map
+from cosim.map.route import build_route, continuation
+from cosim.rollout import RolloutConfig, run_rollout
+from cosim.summary import summarize
+from cosim.world import World, WorldConfig
+from planners_for_tests import CruiseThenStop, NaNAfterTwoFrames
+
+FOLLOWER_ROUTES = """<routes>
+  <vType id="car" vClass="passenger" sigma="0"/>
+  <vehicle id="follower" type="car" depart="3" departSpeed="max"><route edges="ab"/></vehicle>
+</routes>"""
+
+
+def _rollout(net, routes, planner, seconds, tmp_path, seed=0):
+    m = load_map(net)
+    route = build_route(m, ["ab"])
+    rf = ()
+    if routes:
+        rf = (str(tmp_path / "demand.rou.xml"),)
+        with open(rf[0], "w") as f:
+            f.write(routes)
+    w = World(WorldConfig(net, rf, seed=seed, warmup_s=0.0, controlled_ego=planner.controls_ego), m.tls_ids,
+              continuation=lambda e: continuation(m, e))
+    w.start()
+    try:
+        log = run_rollout(w, m, route, planner, seed, RolloutConfig(seconds=seconds))
+    finally:
+        w.close()
+    return m, route, log
+
+
+@pytest.fixture(scope="module")
+def braking_rollout(nets, tmp_path_factory):
+    return _rollout(nets["straight"], FOLLOWER_ROUTES, CruiseThenStop(), 30.0, tmp_path_factory.mktemp("brake"))
+
+
+def _follower_track(log):
+    """(T,) speed and gap (m, box to box along x) of the follower behind the ego."""
+    speed, gap = [], []
+    for ego, ag in zip(log.ego, log.agents):
+        if len(ag) == 0:
+            speed.append(np.nan), gap.append(np.nan)
+            continue
+        ego_rear = ego[0] - 1.127
+        speed.append(ag.speed_mps[0])
+        gap.append(ego_rear - (ag.xy_m[0, 0] + ag.length_m[0] / 2))
+    return np.array(speed), np.array(gap)
+
+
+def test_follower_brakes_and_stops_behind_a_hard_braking_ego(braking_rollout):
+    m, route, log = braking_rollout
+    t = np.array(log.times_s) - log.times_s[0]
+    speed, gap = _follower_track(log)
+    ego_v = np.array([e[3] for e in log.ego])
+    brake = t >= CruiseThenStop.t_stop_s
+    assert ego_v[-1] < 0.05, "the ego came to a stop"
+    before = (t > 10) & ~brake
+    assert np.nanmax(gap[before]) < 60, "the follower caught up and followed the ego before it braked"
+    assert np.nanmin(speed[before]) > 8.0
+    # the follower starts decelerating within 1 s of the ego's brake and ends stopped behind it
+    decel = np.diff(speed) / 0.1
+    react = np.flatnonzero(decel[brake[1:]] < -1.0)
+    assert len(react) and react[0] * 0.1 <= 1.0
+    assert speed[-1] < 0.05
+    assert 0.5 < gap[-1] < 10.0
+    assert np.nanmin(gap) > 0.0
+    assert summarize(log, route)["collisions"] == 0
+
+
+def test_sumo_ego_pose_matches_controller_every_step(braking_rollout):
+    _, _, log = braking_rollout
+    assert len(log.sumo_pose_error_m) == len(log.ego) - 1 > 200
+    assert max(log.sumo_pose_error_m) < 0.01
+
+
+def test_nan_plan_stops_the_rollout_keeping_what_was_computed(nets, tmp_path):
+    _, _, log = _rollout(nets["straight"], None, NaNAfterTwoFrames(), 10.0, tmp_path)
+    assert log.error and "NaN" in log.error and "frame 2" in log.error
+    assert len(log.frames) == 2 and len(log.ego) == 11  # two frames of 5 steps each survived
+
+
+def test_same_seed_same_rollout(nets, tmp_path):
+    from cosim.cli import main
+
+    outs = []
+    for i, seed in enumerate((3, 3, 4)):
+        out = str(tmp_path / f"run{i}")
+        assert main(["sim", "--net", nets["cross"], "--planner", "idm", "--seconds", "15", "--seed", str(seed),
+                     "--warmup", "20", "--out", out, "--quiet"]) == 0
+        outs.append(np.load(os.path.join(out, "rollout.npz")))
+    a, b, c = outs
+    for k in ("ego", "agent_xy", "agent_uid", "agent_speed", "tls"):
+        assert np.array_equal(a[k], b[k]), k
+    assert not (a["agent_xy"].shape == c["agent_xy"].shape and np.array_equal(a["agent_xy"], c["agent_xy"]))
