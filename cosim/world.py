@@ -176,8 +176,8 @@ class World:
             traci.vehicle.setMaxSpeed(EGO_ID, 70.0)
         vars_ = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION]
         traci.vehicle.subscribeContext(EGO_ID, tc.CMD_GET_VEHICLE_VARIABLE, self.READOUT_RADIUS_M, vars_)
-        traci.vehicle.subscribeContext(EGO_ID, tc.CMD_GET_PERSON_VARIABLE, self.READOUT_RADIUS_M,
-                                       [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED])
+        # persons are read with getters: a second (person) context subscription on the same ego
+        # makes libsumo mix persons into the vehicle context results
         return self._snapshot()
 
     def step(self, ego_rear_state: np.ndarray | None = None) -> Snapshot:
@@ -235,10 +235,10 @@ class World:
         if EGO_ID not in v.getIDList():
             raise EgoLost("the ego is no longer in the simulation")
         res = v.getContextSubscriptionResults(EGO_ID)
-        pres = traci.person.getContextSubscriptionResults(EGO_ID)
         if EGO_ID not in res:  # SUMO occasionally skips a context update (ego on some internal lanes)
-            res, pres = self._read_all(v), self._read_all(traci.person)
+            res = self._read_all(v)
         res.pop(EGO_ID, None)
+        pres = self._read_all(traci.person) if traci.person.getIDCount() else {}
         agents = self._agents(res, pres)
         eyaw = float(sumo_angle_to_yaw(v.getAngle(EGO_ID)))
         rear = front_to_rear_axle(np.array(v.getPosition(EGO_ID)), np.array(eyaw))
