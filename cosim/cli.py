@@ -66,7 +66,7 @@ def cmd_sim(a: argparse.Namespace) -> int:
     finally:
         world.close()
     save_rollout(log, os.path.join(out, "rollout.npz"))
-    summary = summarize(log, route)
+    summary = summarize(log, log.route or route)
     write_json(os.path.join(out, "summary.json"), summary)
     print(format_summary(summary))
     print(f"  run folder: {out}")

@@ -14,7 +14,7 @@ from cosim.control import StateIndex as S
 from cosim.control import fit_reference_profiles, lqr_control, make_state, plan_to_reference, propagate
 from cosim.errors import InputError
 from cosim.map.netmap import MapData
-from cosim.map.route import Route
+from cosim.map.route import Route, build_route
 from cosim.observation import ObservationBuilder
 from cosim.planners.base import Planner
 from cosim.types import AgentStates, Observation, Plan
@@ -67,6 +67,7 @@ class RolloutLog:
     sumo_collisions: int = 0
     end_reason: str = ""
     error: str | None = None  # set when bad planner output stopped the run (exit code 2)
+    route: Route | None = None  # the route as driven (its centre line starts in the ego's lane)
     wall_s: float = 0.0
 
 
@@ -92,8 +93,13 @@ def _check_plan(plan: Plan, planner: str, frame: int, min_horizon_s: float) -> n
 
 def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: int,
                 cfg: RolloutConfig = RolloutConfig(),
-                observers: tuple[Callable[[RolloutLog, int], None], ...] = ()) -> RolloutLog:
-    """Drive one rollout to its end (time, route completed, ego lost, or bad planner output)."""
+                observers: tuple[Callable[[RolloutLog, int], None], ...] = (),
+                frame_hooks: tuple[Callable[[Observation, Plan | None], None], ...] = ()) -> RolloutLog:
+    """Drive one rollout to its end (time, route completed, ego lost, or bad planner output).
+
+    observers(log, step) run after every step (progress bars, recorders); frame_hooks(obs, plan) run
+    at every planning frame (data collection), with plan None for the expert.
+    """
     import time
 
     t_wall = time.perf_counter()
@@ -102,6 +108,10 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
     controlled = planner.controls_ego
     snap = world.insert_ego(route.edge_ids)
     state = _expert_state(snap, None, cfg.step_s)
+    start_lane = m.lane_index.get(snap.ego.lane_id)
+    if start_lane is not None and start_lane != route.lane_sequence[0] and m.lane_edge[start_lane] == route.edges[0]:
+        route = build_route(m, list(route.edge_ids), start_lane)  # the centre line starts in the ego's lane
+    log.route = route
     planner.reset(m, route, seed)
     progress = float(route.centerline.project(state[:2])[0])
     history: list[np.ndarray] = [state]
@@ -126,7 +136,7 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
             prev_id, frame_id = frame_id, frame_id + 1
             obs = builder.build(frame_id, prev_id, snap.time_s, state, np.array(history[-cfg.history_steps:]),
                                 snap.agents, snap.tls_states, progress)
-            poses, cands, dt_plan = None, None, 0.5
+            poses, cands, dt_plan, plan = None, None, 0.5, None
             if controlled:
                 try:
                     plan = planner.plan(obs)
@@ -141,6 +151,8 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
                 k_in_plan = 0
             log.frames.append(FrameRecord(frame_id, prev_id, step, snap.time_s, obs.command, progress,
                                           poses, dt_plan, cands))
+            for hook in frame_hooks:
+                hook(obs, plan)
         if controlled:
             acc, sr = lqr_control(state[None], ref, prof, min(k_in_plan, ref.shape[1] - 2))
             state = propagate(state[None], acc, sr, cfg.step_s)[0]

@@ -98,7 +98,9 @@ def pick_ego_route(m: MapData, seed: int, target_length_m: float, tries: int = 6
     """A seeded ego route that crosses at least one junction, as close to target_length_m as the net allows."""
     rng = np.random.default_rng(seed)
     E = len(m.edge_ids)
-    starts = [e for e in range(E) if m.edge_successors.get(e)]
+    # a long enough first edge: the ego enters a few metres in with its whole box on that edge
+    starts = [e for e in range(E) if m.edge_successors.get(e) and m.edge_length_m[e] >= 40.0]
+    starts = starts or [e for e in range(E) if m.edge_successors.get(e)]
     if not starts:
         raise InputError(f"network {m.path} has no pair of connected drivable edges for an ego route")
     best, best_cost = None, np.inf

@@ -159,8 +159,11 @@ class World:
         self._route_len = len(route_edges)
         try:
             traci.route.add("cosim_ego_route", route_edges)
+            # a few metres into the first edge, so that the whole box starts on the road
+            first_len = traci.lane.getLength(f"{route_edges[0]}_0")
+            depart_pos = min(PACIFICA.length_m + 5.0, 0.5 * first_len)
             traci.vehicle.add(EGO_ID, "cosim_ego_route", typeID=ego_type, depart="now",
-                              departLane="best", departPos="base", departSpeed="max")
+                              departLane="best", departPos=f"{depart_pos:.2f}", departSpeed="max")
         except traci.TraCIException as e:
             raise InputError(f"cannot insert the ego on its route: {e}") from None
         waited = 0.0

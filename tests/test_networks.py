@@ -25,7 +25,7 @@ NETWORKS = ["junction", "t_junction", "roundabout", "highway_merge", "arterial"]
 
 
 def _net(name: str, internal: bool = False):
-    return sumolib.net.readNet(str(NET_DIR / f"{name}.net.xml"), withInternal=internal)
+    return sumolib.net.readNet(str(NET_DIR / f"{name}.net.xml"), withInternal=internal, withPrograms=True)
 
 
 def _vehicle_lanes(edge) -> int:

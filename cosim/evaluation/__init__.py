@@ -1,0 +1,1 @@
+"""Rollout-level evaluation: SUMO map/rollout -> NAVSIM scoring scenes -> per-frame and closed-loop scores."""

@@ -1,0 +1,87 @@
+"""The SUMO map as NAVSIM scoring layers (issue #3): ROADBLOCK = an edge's lanes, LANE, LANE_CONNECTOR, INTERSECTION."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cosim.map.netmap import MapData
+from cosim.map.route import Route
+from cosim.scoring.scene import MapLayer, ScoringAgents, ScoringMap
+from cosim.types import AgentStates, TLState
+
+
+@dataclass(frozen=True, eq=False)
+class SumoScoringMap:
+    """A ScoringMap over the whole SUMO net, plus where each SUMO lane's polygon sits in it."""
+
+    smap: ScoringMap
+    lane_poly: np.ndarray  # (L,) polygon index of each lane (normal and connector)
+    connector_on_route: np.ndarray  # (L,) bool: on-route connector (can become a red-light polygon)
+
+    def red_light_mask(self, lane_states: np.ndarray) -> np.ndarray:
+        """(T, L) TLState per lane -> (T, P) red on-route connector polygons."""
+        red = (np.asarray(lane_states) == TLState.RED) & self.connector_on_route[None]
+        out = np.zeros((red.shape[0], self.smap.n_polygons), bool)
+        t, ln = np.nonzero(red)
+        out[t, self.lane_poly[ln]] = True
+        return out
+
+
+def scoring_map(m: MapData, route: Route) -> SumoScoringMap:
+    polys, types, ids = [], [], []
+    for eid, poly in zip(m.edge_ids, m.edge_polygons):
+        polys.append(poly), types.append(MapLayer.ROADBLOCK), ids.append(eid)
+    lane_poly = np.arange(m.num_lanes) + len(polys)
+    for lid, poly, conn in zip(m.lane_ids, m.lane_polygons, m.lane_is_connector):
+        polys.append(poly), types.append(MapLayer.LANE_CONNECTOR if conn else MapLayer.LANE), ids.append(lid)
+    for jid, poly in zip(m.junction_ids, m.junction_polygons):
+        polys.append(poly), types.append(MapLayer.INTERSECTION), ids.append(jid)
+    # Deviation from NAVSIM (which does not load roadblock connectors): SUMO junction shapes do not
+    # always cover the internal lanes (OpenStreetMap imports especially), so connector lanes are also
+    # drivable area, as roadblock-connector polygons in the DAC set.
+    for lid, poly in zip(np.array(m.lane_ids)[m.lane_is_connector], np.array(m.lane_polygons, dtype=object)[m.lane_is_connector]):
+        polys.append(poly), types.append(MapLayer.ROADBLOCK), ids.append(f"connector:{lid}")
+    on_route_ids = [m.lane_ids[i] for i in np.flatnonzero(route.on_route_lane)]
+    smap = ScoringMap.build(polys, types, ids, on_route_ids, route.centerline.points)
+    return SumoScoringMap(smap, lane_poly, m.lane_is_connector & route.on_route_lane)
+
+
+def agents_from_frames(frames: list[AgentStates], red_light: np.ndarray, n_frames: int = 41) -> ScoringAgents:
+    """Observed agents over consecutive 0.1 s instants (frame 0 = now) -> ScoringAgents aligned by uid.
+
+    Frames past the end of the list hold no agents (the rollout ended).
+    """
+    frames = frames[:n_frames]
+    uids = np.unique(np.concatenate([f.uid for f in frames])) if frames else np.zeros(0, int)
+    N = len(uids)
+    boxes = np.zeros((n_frames, N, 5))
+    valid = np.zeros((n_frames, N), bool)
+    speed = np.zeros((n_frames, N))
+    for t, f in enumerate(frames):  # one vectorised scatter per instant
+        if len(f):
+            j = np.searchsorted(uids, f.uid)
+            boxes[t, j] = f.boxes()
+            valid[t, j] = True
+            speed[t, j] = f.speed_mps
+    red = red_light[:n_frames]
+    if len(red) < n_frames:
+        red = np.concatenate([red, np.zeros((n_frames - len(red), red.shape[1]), bool)])
+    # every SUMO agent is dynamic (vehicle, bicycle, pedestrian); the net has no static objects
+    return ScoringAgents.build(boxes, valid, speed, np.ones(N, bool), red, ids=[str(u) for u in uids])
+
+
+def constant_velocity_agents(agents: AgentStates, red_light_now: np.ndarray, n_frames: int = 41,
+                             dt_s: float = 0.1) -> ScoringAgents:
+    """PDM-Closed's planning observation: current agents moved at constant velocity; lights held."""
+    t = np.arange(n_frames) * dt_s
+    N = len(agents)
+    boxes = np.repeat(agents.boxes()[None], n_frames, axis=0)
+    if N:
+        d = np.stack([np.cos(agents.yaw_rad), np.sin(agents.yaw_rad)], 1) * agents.speed_mps[:, None]
+        boxes[:, :, :2] += t[:, None, None] * d[None]
+    speed = np.repeat(agents.speed_mps[None], n_frames, axis=0)
+    red = np.repeat(np.asarray(red_light_now, bool)[None], n_frames, axis=0)
+    return ScoringAgents.build(boxes, np.ones((n_frames, N), bool), speed, np.ones(N, bool), red,
+                               ids=[str(u) for u in agents.uid])

@@ -1,0 +1,72 @@
+"""PDM-Closed (planner-notes §5, navsim-metrics §7): 15 IDM proposals, LQR-simulated, NAVSIM-scored.
+
+3 paths (route centre line and ±1 m) × 5 target speeds (0.2…1.0 × speed limit); agents forecast at
+constant velocity; red on-route connectors are obstacles; the best v2 `pdm_score` wins. When every
+proposal scores 0 it brakes at the comfort limit along the centre line (its emergency brake).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cosim.control import simulate
+from cosim.evaluation.layers import constant_velocity_agents, scoring_map
+from cosim.map.netmap import MapData
+from cosim.map.route import Route
+from cosim.planners.idm_policy import IDMConfig, idm_proposals
+from cosim.scoring.config import ScorerConfig
+from cosim.scoring.scene import ScoringScene
+from cosim.scoring.scorer import score_proposals
+from cosim.types import Observation, Plan
+
+LATERAL_OFFSETS_M = (-1.0, 0.0, 1.0)
+SPEED_FRACTIONS = (0.2, 0.4, 0.6, 0.8, 1.0)
+EMERGENCY_DECEL_MPS2 = 4.0  # inside NAVSIM's -4.05 m/s² comfort bound
+PLAN_DT_S = 0.5
+PLAN_STEPS = 60  # 6 s of plan at 0.1 s, the first 4 s scored
+
+
+class PDMClosedPlanner:
+    name = "pdm"
+    controls_ego = True
+
+    def __init__(self, idm: IDMConfig = IDMConfig(), scorer: ScorerConfig = ScorerConfig()):
+        self.idm, self.scorer = idm, scorer
+        self.last_scores: dict | None = None
+
+    def reset(self, m: MapData, route: Route, seed: int) -> None:
+        self.m, self.route = m, route
+        self.layers = scoring_map(m, route)
+
+    def plan(self, obs: Observation) -> Plan:
+        s0 = obs.route_progress_m
+        props = idm_proposals(self.route, obs, s0, np.array(LATERAL_OFFSETS_M), np.array(SPEED_FRACTIONS),
+                              steps=PLAN_STEPS, dt_s=0.1, cfg=self.idm)  # (15, 61, 3)
+        props[:, 0] = obs.ego_state[:3]  # tracking starts from where the ego really is
+        n = self.scorer.n_samples
+        states = simulate(props[:, :n], obs.ego_state, 0.1)
+        lane_states = np.zeros((1, self.m.num_lanes), np.int8)
+        lane_states[0, obs.map.lane] = obs.map.tl_state
+        red = self.layers.red_light_mask(lane_states)[0]
+        scene = ScoringScene(self.layers.smap, constant_velocity_agents(obs.agents, red, n))
+        scores = score_proposals(states, scene, self.scorer)
+        best = int(np.argmax(scores["pdm_score_v2"]))
+        self.last_scores = {k: v[best] for k, v in scores.items()}
+        if scores["pdm_score_v2"][best] <= 0.0:
+            poses = self._brake(obs)
+        else:
+            poses = props[best, 5::5]
+        cands = props[:, 5::5]
+        return Plan(poses, PLAN_DT_S, candidates=cands, info={"pdm_score": float(scores["pdm_score_v2"][best])})
+
+    def _brake(self, obs: Observation) -> np.ndarray:
+        v0 = max(float(obs.ego_state[3]), 0.0)
+        t = PLAN_DT_S * np.arange(1, PLAN_STEPS // 5 + 1)
+        t_stop = v0 / EMERGENCY_DECEL_MPS2
+        tc = np.minimum(t, t_stop)
+        ds = v0 * tc - 0.5 * EMERGENCY_DECEL_MPS2 * tc ** 2
+        s0, lat = self.route.centerline.project(obs.ego_state[:2])
+        poses = self.route.centerline.interpolate(s0 + ds)
+        nrm = np.stack([-np.sin(poses[:, 2]), np.cos(poses[:, 2])], 1)
+        poses[:, :2] += lat * nrm  # brake in place laterally, no swerve
+        return poses

@@ -1,0 +1,132 @@
+"""Ego footprint over time and the per-timestep "ego area" flags (navsim-metrics §3).
+
+Two :meth:`PolygonIndex.query` calls answer every map question of the scorer: for each simulated
+state the 4 box corners (DAC, multiple lanes, TLC containment) against all polygons, and the box
+centre (on-route lanes, intersections for DDC / LK) and rear axle (intersections for TTC)
+against the lane and intersection polygons.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cosim.control.state import StateIndex as S
+from cosim.geometry.boxes import box_corners
+from cosim.scoring.config import ScorerConfig
+from cosim.scoring.scene import ScoringMap
+
+__all__ = ["EgoArea", "EgoGeometry", "compute_ego_area", "ego_geometry"]
+
+@dataclass(frozen=True, eq=False)
+class EgoGeometry:
+    """Footprint of B simulated proposals over T samples.
+
+    Attributes:
+        states: ``(B, T, 11)`` rear-axle states (StateIndex layout).
+        boxes: ``(B, T, 5)`` box rows (cx, cy, yaw, length, width) at the box centre.
+        corners: ``(B, T, 4, 2)`` FL, RL, RR, FR.
+        center: ``(B, T, 2)`` box centre; rear_axle: ``(B, T, 2)``.
+        speed_mps: ``(B, T)`` hypot(vx, vy) at the rear axle.
+    """
+
+    states: np.ndarray
+    boxes: np.ndarray
+    corners: np.ndarray
+    center: np.ndarray
+    rear_axle: np.ndarray
+    speed_mps: np.ndarray
+
+
+def ego_geometry(states: np.ndarray, cfg: ScorerConfig) -> EgoGeometry:
+    """``(B, T, 11)`` states -> :class:`EgoGeometry` (box centre 1.461 m ahead of the rear axle)."""
+    states = np.asarray(states, dtype=np.float64)
+    if states.ndim != 3 or states.shape[2] != 11:
+        raise ValueError(f"states must be (B, T, 11), got {states.shape}")
+    yaw = states[..., S.HEADING]
+    rear = states[..., [S.X, S.Y]]
+    c, s = np.cos(yaw), np.sin(yaw)
+    d = cfg.ego_rear_axle_to_center_m
+    center = rear + d * np.stack([c, s], axis=-1)
+    boxes = np.empty(states.shape[:2] + (5,))
+    boxes[..., :2] = center
+    boxes[..., 2] = yaw
+    boxes[..., 3] = cfg.ego_length_m
+    boxes[..., 4] = cfg.ego_width_m
+    corners = box_corners(center[..., 0], center[..., 1], yaw, cfg.ego_length_m, cfg.ego_width_m)
+    speed = np.hypot(states[..., S.VELOCITY_X], states[..., S.VELOCITY_Y])
+    return EgoGeometry(states, boxes, corners, center, rear, speed)
+
+
+@dataclass(frozen=True, eq=False)
+class EgoArea:
+    """Per-(proposal, time) flags, all ``(B, T)`` bool.
+
+    Attributes:
+        non_drivable: some corner in no ROADBLOCK / INTERSECTION / CARPARK_AREA polygon.
+        multiple_lanes: > 1 lane polygon holds a corner and none holds all 4.
+        oncoming: centre in no on-route LANE / LANE_CONNECTOR polygon (incl. off any lane).
+        center_in_intersection: centre strictly inside an INTERSECTION (DDC v2.1+, LK).
+        rear_in_intersection: rear axle strictly inside an INTERSECTION (TTC).
+        corner_state, corner_poly: ``(K,)`` sparse pairs (flat state index b*T+t, polygon) for
+            polygons that strictly contain at least one corner of that state (reused by TLC).
+    """
+
+    non_drivable: np.ndarray
+    multiple_lanes: np.ndarray
+    oncoming: np.ndarray
+    center_in_intersection: np.ndarray
+    rear_in_intersection: np.ndarray
+    corner_state: np.ndarray
+    corner_poly: np.ndarray
+
+
+def compute_ego_area(geo: EgoGeometry, smap: ScoringMap) -> EgoArea:
+    """Flags of every (proposal, time) from two point queries: the corners against all polygons,
+    the centres and rear axles against the lane and intersection polygons only."""
+    b, t = geo.center.shape[:2]
+    n_state = b * t
+    c_pt, c_poly = smap.index.query(geo.corners.reshape(-1, 2))
+    c_state, k = c_pt // 4, c_pt % 4
+
+    # NON_DRIVABLE: union coverage of each corner by the DAC layers.
+    sel = smap.drivable_mask[c_poly]
+    covered = np.zeros(n_state * 4, dtype=bool)
+    covered[c_pt[sel]] = True
+    non_drivable = ~covered.reshape(n_state, 4).all(axis=1)
+
+    # MULTIPLE_LANES: count corners per (state, lane polygon).
+    sel = smap.lane_mask[c_poly]
+    multiple = np.zeros(n_state, dtype=bool)
+    if sel.any():
+        key = c_state[sel] * smap.n_polygons + c_poly[sel]
+        uniq, counts = np.unique(key, return_counts=True)
+        u_state = uniq // smap.n_polygons
+        n_lanes = np.bincount(u_state, minlength=n_state)
+        full = np.zeros(n_state, dtype=bool)
+        full[u_state[counts == 4]] = True
+        multiple = (n_lanes > 1) & ~full
+
+    # Centre (ONCOMING, intersections for DDC / LK) and rear axle (intersections for TTC).
+    pts = np.concatenate([geo.center.reshape(-1, 2), geo.rear_axle.reshape(-1, 2)])
+    o_pt, o_poly = smap.index.query(pts, smap.lane_mask | smap.intersection_mask)
+    is_center = o_pt < n_state
+    inter = smap.intersection_mask[o_poly]
+    on_route = np.zeros(n_state, dtype=bool)
+    on_route[o_pt[is_center & smap.on_route[o_poly]]] = True
+    c_inter = np.zeros(n_state, dtype=bool)
+    c_inter[o_pt[is_center & inter]] = True
+    r_inter = np.zeros(n_state, dtype=bool)
+    r_inter[o_pt[~is_center & inter] - n_state] = True
+
+    shape = (b, t)
+    return EgoArea(
+        non_drivable=non_drivable.reshape(shape),
+        multiple_lanes=multiple.reshape(shape),
+        oncoming=~on_route.reshape(shape),
+        center_in_intersection=c_inter.reshape(shape),
+        rear_in_intersection=r_inter.reshape(shape),
+        corner_state=c_state,
+        corner_poly=c_poly,
+    )

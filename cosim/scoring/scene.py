@@ -1,0 +1,235 @@
+"""The pure-data scoring scene (no SUMO): map layers, route, objects and red lights over 4 s.
+
+Mirrors what NAVSIM's metric cache hands the scorer (navsim-metrics §2.5, §2.6, §5.2):
+
+* :class:`ScoringMap`: map polygons tagged with a :class:`MapLayer`, the on-route lane set and the
+  route centerline, with one :class:`~cosim.geometry.polygons.PolygonIndex` over all polygons.
+* :class:`ScoringAgents`: T >= 41 frames at 0.1 s of oriented object boxes, their speeds, whether each
+  object is a dynamic agent, the first-appearance speed NAVSIM classifies collisions with (§4.1 ⚠),
+  and the per-frame red-light mask over the map polygons.
+* :class:`ScoringScene`: the two together.
+
+All arrays are read-only after ``build``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import IntEnum
+from typing import Sequence
+
+import numpy as np
+
+from cosim.geometry.polygons import PolygonIndex
+from cosim.map.polyline import Polyline
+
+__all__ = ["MapLayer", "ScoringAgents", "ScoringMap", "ScoringScene"]
+
+
+class MapLayer(IntEnum):
+    """nuPlan semantic layers that NAVSIM's drivable map loads (§2.6)."""
+
+    ROADBLOCK = 0
+    LANE = 1
+    LANE_CONNECTOR = 2
+    INTERSECTION = 3
+    CARPARK_AREA = 4
+
+
+DRIVABLE_LAYERS = (MapLayer.ROADBLOCK, MapLayer.INTERSECTION, MapLayer.CARPARK_AREA)  # DAC set (§3)
+LANE_LAYERS = (MapLayer.LANE, MapLayer.LANE_CONNECTOR)
+
+
+def _ro(a: np.ndarray) -> np.ndarray:
+    a = np.ascontiguousarray(a)
+    a.setflags(write=False)
+    return a
+
+
+@dataclass(frozen=True, eq=False)
+class ScoringMap:
+    """P map polygons with layer tags, route membership and the route centerline.
+
+    Attributes:
+        polygons: P rings ``(Ni, 2)`` (world frame, m).
+        poly_type: ``(P,)`` int8 :class:`MapLayer` values.
+        poly_id: P string ids (a roadblock and a lane may share an id; ids are matched per layer).
+        on_route: ``(P,)`` bool; True only for LANE / LANE_CONNECTOR polygons whose id is on the route.
+        index: grid index over all P polygons (strict containment, like shapely ``contains``).
+        centerline: route centerline (does not follow lane changes, §2.6).
+        drivable_mask, lane_mask, intersection_mask: ``(P,)`` bool layer masks (derived).
+    """
+
+    polygons: tuple[np.ndarray, ...]
+    poly_type: np.ndarray
+    poly_id: tuple[str, ...]
+    on_route: np.ndarray
+    index: PolygonIndex
+    centerline: Polyline
+    drivable_mask: np.ndarray
+    lane_mask: np.ndarray
+    intersection_mask: np.ndarray
+
+    @classmethod
+    def build(
+        cls,
+        polygons: Sequence[np.ndarray],
+        types: Sequence[int | str | MapLayer],
+        ids: Sequence[str],
+        on_route_ids: Sequence[str],
+        centerline_xy: np.ndarray,
+        cell_m: float = 20.0,
+    ) -> "ScoringMap":
+        """Build the map.
+
+        Args:
+            polygons: P arrays ``(Ni, 2)``.
+            types: P layer tags (:class:`MapLayer`, its int value or its name, e.g. ``"LANE"``).
+            ids: P string ids.
+            on_route_ids: route lane ids (NAVSIM ``route_lane_ids``); only LANE / LANE_CONNECTOR
+                polygons can be on route.
+            centerline_xy: ``(M, 2)`` route centerline points, M >= 2.
+            cell_m: grid cell of the polygon index (m).
+        """
+        polys = tuple(_ro(np.asarray(p, dtype=np.float64).reshape(-1, 2)) for p in polygons)
+        if not (len(polys) == len(types) == len(ids)):
+            raise ValueError(f"polygons, types and ids differ in length: {len(polys)}, {len(types)}, {len(ids)}")
+        ptype = np.array([_layer(t) for t in types], dtype=np.int8)
+        pid = tuple(str(i) for i in ids)
+        route = set(str(i) for i in on_route_ids)
+        lane = np.isin(ptype, [int(x) for x in LANE_LAYERS])
+        on_route = lane & np.array([i in route for i in pid], dtype=bool)
+        cl = np.asarray(centerline_xy, dtype=np.float64).reshape(-1, 2)
+        if cl.shape[0] < 2:
+            raise ValueError("centerline needs at least 2 points")
+        return cls(
+            polygons=polys,
+            poly_type=_ro(ptype),
+            poly_id=pid,
+            on_route=_ro(on_route),
+            index=PolygonIndex.build(polys, cell_m=cell_m),
+            centerline=Polyline.from_points(cl),
+            drivable_mask=_ro(np.isin(ptype, [int(x) for x in DRIVABLE_LAYERS])),
+            lane_mask=_ro(lane),
+            intersection_mask=_ro(ptype == int(MapLayer.INTERSECTION)),
+        )
+
+    @property
+    def n_polygons(self) -> int:
+        return len(self.polygons)
+
+    def red_light_mask(self, red_ids_per_frame: Sequence[Sequence[str]], on_route_only: bool = True) -> np.ndarray:
+        """Per-frame red lane ids -> ``(T, P)`` bool over this map's polygons (§5.2).
+
+        An id selects the LANE_CONNECTOR (or LANE) polygons with that id. With ``on_route_only``
+        (NAVSIM: only on-route connectors get red-light polygons) off-route ids are dropped.
+        Raises ``KeyError`` naming an id that matches no lane polygon.
+        """
+        lookup: dict[str, list[int]] = {}
+        for p in np.flatnonzero(self.lane_mask):
+            lookup.setdefault(self.poly_id[p], []).append(int(p))
+        out = np.zeros((len(red_ids_per_frame), self.n_polygons), dtype=bool)
+        for t, ids in enumerate(red_ids_per_frame):
+            for i in ids:
+                if str(i) not in lookup:
+                    raise KeyError(str(i))
+                out[t, lookup[str(i)]] = True
+        if on_route_only:
+            out &= self.on_route[None]
+        return out
+
+
+def _layer(t: int | str | MapLayer) -> int:
+    if isinstance(t, str):
+        try:
+            return int(MapLayer[t.upper()])
+        except KeyError:
+            raise ValueError(f"unknown map layer {t!r}; expected one of {[m.name for m in MapLayer]}") from None
+    return int(MapLayer(int(t)))
+
+
+@dataclass(frozen=True, eq=False)
+class ScoringAgents:
+    """Objects around the ego over T >= 41 frames at 0.1 s (frame 0 = now), and red lights.
+
+    Attributes:
+        boxes: ``(T, N, 5)`` box rows ``(cx, cy, yaw_rad, length_m, width_m)`` (box centre).
+        valid: ``(T, N)`` bool, object present in frame t.
+        speed_mps: ``(T, N)`` speed magnitude.
+        is_agent: ``(N,)`` bool, VEHICLE / PEDESTRIAN / BICYCLE (NC value 0, can be "moving");
+            False for static objects (cone, barrier, sign, generic: NC value 0.5, always "stopped").
+        first_speed_mps: ``(N,)`` speed in the object's first valid frame (NaN if never present);
+            NAVSIM's ``unique_objects`` classify collisions with it, not with the speed at t.
+        ids: N object ids.
+        red_light: ``(T_r, P)`` bool, map polygon p is a red on-route connector in frame t
+            (T_r >= 41; frames past T_r count as no red light).
+    Frames beyond 41 are used only by the v1.1 TTC (t + offset up to 49, §4.4).
+    """
+
+    boxes: np.ndarray
+    valid: np.ndarray
+    speed_mps: np.ndarray
+    is_agent: np.ndarray
+    first_speed_mps: np.ndarray
+    ids: tuple[str, ...]
+    red_light: np.ndarray
+
+    @classmethod
+    def build(
+        cls,
+        boxes: np.ndarray,
+        valid: np.ndarray,
+        speed_mps: np.ndarray,
+        is_agent: np.ndarray,
+        red_light: np.ndarray,
+        ids: Sequence[str] | None = None,
+    ) -> "ScoringAgents":
+        boxes = np.asarray(boxes, dtype=np.float64)
+        if boxes.ndim != 3 or boxes.shape[2] != 5:
+            raise ValueError(f"boxes must be (T, N, 5), got {boxes.shape}")
+        t, n = boxes.shape[:2]
+        valid = np.asarray(valid, dtype=bool)
+        speed = np.asarray(speed_mps, dtype=np.float64)
+        agent = np.asarray(is_agent, dtype=bool)
+        red = np.asarray(red_light, dtype=bool)
+        if valid.shape != (t, n) or speed.shape != (t, n) or agent.shape != (n,):
+            raise ValueError(f"valid/speed must be {(t, n)} and is_agent {(n,)}")
+        if red.ndim != 2:
+            raise ValueError(f"red_light must be (T, P), got {red.shape}")
+        ids = tuple(str(i) for i in (range(n) if ids is None else ids))
+        if len(ids) != n:
+            raise ValueError(f"{len(ids)} ids for {n} objects")
+        present = valid.any(axis=0)
+        first = np.argmax(valid, axis=0)
+        first_speed = np.where(present, speed[first, np.arange(n)], np.nan)
+        return cls(_ro(boxes), _ro(valid), _ro(speed), _ro(agent), _ro(first_speed), ids, _ro(red))
+
+    @classmethod
+    def empty(cls, n_frames: int, n_polygons: int) -> "ScoringAgents":
+        return cls.build(
+            np.zeros((n_frames, 0, 5)),
+            np.zeros((n_frames, 0), bool),
+            np.zeros((n_frames, 0)),
+            np.zeros(0, bool),
+            np.zeros((n_frames, n_polygons), bool),
+        )
+
+    @property
+    def n_frames(self) -> int:
+        return self.boxes.shape[0]
+
+    @property
+    def n_objects(self) -> int:
+        return self.boxes.shape[1]
+
+
+@dataclass(frozen=True, eq=False)
+class ScoringScene:
+    map: ScoringMap
+    agents: ScoringAgents
+
+    def __post_init__(self) -> None:
+        if self.agents.red_light.shape[1] != self.map.n_polygons:
+            raise ValueError(
+                f"red_light covers {self.agents.red_light.shape[1]} polygons, map has {self.map.n_polygons}"
+            )
