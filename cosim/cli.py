@@ -29,49 +29,47 @@ def _sim_parser(sub) -> None:
     p.add_argument("--out", default=None, help="run folder (default: runs/<net>-<planner>-s<seed>-<time>)")
     p.add_argument("--warmup", type=float, default=30.0, help="seconds of background traffic before the ego enters (default: %(default)s)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--no-score", action="store_true", help="skip NAVSIM scoring (scores.json)")
+    p.add_argument("--no-human", action="store_true",
+                   help="skip the expert run of the same scenario (the human for the penalty filter, EP/L2 references)")
 
 
 def cmd_sim(a: argparse.Namespace) -> int:
+    from cosim.evaluation.report import evaluate, format_table
     from cosim.map import load_map
-    from cosim.map.route import build_route, continuation
     from cosim.planners import make_planner
-    from cosim.rollout import RolloutConfig, run_rollout
     from cosim.runio import save_rollout, write_json
+    from cosim.session import ScenarioSpec, run_scenario
     from cosim.summary import format_summary, summarize
-    from cosim.traffic import prepare_scenario
-    from cosim.world import World, WorldConfig
 
     if a.seconds <= 0:
         raise InputError("--seconds must be positive")
-    planner = make_planner(a.planner)
+    make_planner(a.planner)  # fail fast on an unknown planner, before any SUMO work
     m = load_map(a.net)
     net_name = os.path.basename(a.net).removesuffix(".net.xml")
-    out = a.out or os.path.join("runs", f"{net_name}-{a.planner.replace(':', '_')}-s{a.seed}-{time.strftime('%Y%m%d-%H%M%S')}")
-    os.makedirs(out, exist_ok=True)
-    scenario = prepare_scenario(m, a.routes, out, a.seed, a.seconds)
-    route = build_route(m, list(scenario.ego_route))
+    out = a.out or os.path.join("runs", f"{net_name}-{a.planner.replace(':', '_').replace('/', '_')}-s{a.seed}-{time.strftime('%Y%m%d-%H%M%S')}")
+    spec = ScenarioSpec(a.net, a.routes, a.seconds, a.seed, a.warmup)
+    print(f"cosim sim: {net_name}, planner {a.planner}, seed {a.seed}, {a.seconds:.0f} s", flush=True)
+    observers = () if a.quiet or not sys.stderr.isatty() else (_progress(a.seconds),)
+    _, scenario, log = run_scenario(spec, a.planner, out, m, observers)
     write_json(os.path.join(out, "config.json"), {
         "net": os.path.abspath(a.net), "routes": a.routes and os.path.abspath(a.routes), "planner": a.planner,
         "seconds": a.seconds, "seed": a.seed, "warmup_s": a.warmup, "ego_route": list(scenario.ego_route),
         "generated_traffic": scenario.generated, "argv": sys.argv})
-    world = World(WorldConfig(a.net, scenario.route_files, scenario.additional_files, seed=a.seed,
-                              warmup_s=a.warmup, controlled_ego=planner.controls_ego), m.tls_ids,
-                  continuation=lambda e: continuation(m, e))
-    print(f"cosim sim: {net_name}, planner {a.planner}, seed {a.seed}, {a.seconds:.0f} s, "
-          f"ego route {len(route.edge_ids)} edges / {route.length_m:.0f} m", flush=True)
-    observers = () if a.quiet or not sys.stderr.isatty() else (_progress(a.seconds),)
-    world.start()
-    try:
-        log = run_rollout(world, m, route, planner, a.seed, RolloutConfig(seconds=a.seconds), observers)
-    finally:
-        world.close()
     save_rollout(log, os.path.join(out, "rollout.npz"))
-    summary = summarize(log, log.route or route)
+    summary = summarize(log, log.route)
     write_json(os.path.join(out, "summary.json"), summary)
     print(format_summary(summary))
-    print(f"  run folder: {out}")
     if log.error:
         raise InputError(log.error + f" (the rollout so far is saved in {out})")
+    if not a.no_score:
+        expert = None
+        if a.planner != "expert" and not a.no_human:
+            _, _, expert = run_scenario(spec, "expert", out, m)  # the human reference of the same scenario
+        scores = evaluate(log, m, expert)
+        write_json(os.path.join(out, "scores.json"), scores)
+        print(format_table(scores))
+    print(f"  run folder: {out}")
     return 0
 
 

@@ -22,6 +22,8 @@ from cosim.types import AgentStates, agent_type_of_vclass
 from cosim.vehicle import PACIFICA, front_to_rear_axle, rear_axle_to_front, sumo_angle_to_yaw, yaw_to_sumo_angle
 
 EGO_ID = "ego"
+EXPERT_ACCEL_MPS2 = 1.8
+EXPERT_DECEL_MPS2 = 3.0
 EGO_MAX_DECEL_MPS2 = 4.05  # NAVSIM comfort bound; followers keep their gap for this braking (platform-notes §1)
 
 
@@ -155,6 +157,10 @@ class World:
         traci.vehicletype.setColor(ego_type, (255, 40, 40, 255))
         traci.vehicletype.setSpeedFactor(ego_type, 1.0)  # enters at a normal speed, deterministically
         traci.vehicletype.setParameter(ego_type, "speedDev", "0")
+        if not self.cfg.controlled_ego:
+            # the expert is a comfortable human: SUMO's default 2.6 m/s² exceeds NAVSIM's 2.40 m/s² bound
+            traci.vehicletype.setAccel(ego_type, EXPERT_ACCEL_MPS2)
+            traci.vehicletype.setDecel(ego_type, EXPERT_DECEL_MPS2)
         route_edges = list(route_edges) + (self.continuation(route_edges[-1]) if self.continuation else [])
         self._route_len = len(route_edges)
         try:

@@ -42,8 +42,8 @@
         <lane id=":C_8_0" index="0" disallow="pedestrian" speed="7.33" length="7.08" shape="8.00,-13.60 8.35,-9.75 9.40,-7.00 9.60,-6.81"/>
     </edge>
     <edge id=":C_9" function="internal">
-        <lane id=":C_9_0" index="0" disallow="pedestrian" speed="13.89" length="27.45" shape="8.00,-13.60 7.50,-5.50 6.40,0.00 5.30,5.50 4.80,13.60"/>
-        <lane id=":C_9_1" index="1" disallow="pedestrian" speed="13.89" length="27.45" shape="4.80,-13.60 4.30,-5.50 3.20,0.00 2.10,5.50 1.60,13.60"/>
+        <lane id=":C_9_0" index="0" disallow="pedestrian" speed="13.89" length="27.45" shape="8.00,-13.60 7.50,-5.50 6.40,-0.00 5.30,5.50 4.80,13.60"/>
+        <lane id=":C_9_1" index="1" disallow="pedestrian" speed="13.89" length="27.45" shape="4.80,-13.60 4.30,-5.50 3.20,-0.00 2.10,5.50 1.60,13.60"/>
     </edge>
     <edge id=":C_11" function="internal">
         <lane id=":C_11_0" index="0" disallow="pedestrian" speed="10.36" length="6.91" shape="1.60,-13.60 0.65,-6.95 0.55,-6.78"/>
@@ -58,8 +58,8 @@
         <lane id=":C_12_0" index="0" disallow="pedestrian" speed="7.33" length="7.08" shape="-13.60,-8.00 -9.75,-8.35 -7.00,-9.40 -6.81,-9.60"/>
     </edge>
     <edge id=":C_13" function="internal">
-        <lane id=":C_13_0" index="0" disallow="pedestrian" speed="13.89" length="27.45" shape="-13.60,-8.00 -5.50,-7.50 0.00,-6.40 5.50,-5.30 13.60,-4.80"/>
-        <lane id=":C_13_1" index="1" disallow="pedestrian" speed="13.89" length="27.45" shape="-13.60,-4.80 -5.50,-4.30 0.00,-3.20 5.50,-2.10 13.60,-1.60"/>
+        <lane id=":C_13_0" index="0" disallow="pedestrian" speed="13.89" length="27.45" shape="-13.60,-8.00 -5.50,-7.50 -0.00,-6.40 5.50,-5.30 13.60,-4.80"/>
+        <lane id=":C_13_1" index="1" disallow="pedestrian" speed="13.89" length="27.45" shape="-13.60,-4.80 -5.50,-4.30 -0.00,-3.20 5.50,-2.10 13.60,-1.60"/>
     </edge>
     <edge id=":C_15" function="internal">
         <lane id=":C_15_0" index="0" disallow="pedestrian" speed="10.36" length="6.91" shape="-13.60,-1.60 -6.95,-0.65 -6.78,-0.55"/>
@@ -70,16 +70,16 @@
     <edge id=":C_23" function="internal">
         <lane id=":C_23_0" index="0" disallow="pedestrian" speed="10.36" length="17.60" shape="-6.78,-0.55 -2.20,2.20 0.65,6.95 1.60,13.60"/>
     </edge>
-    <edge id=":C_c0" function="crossing" crossingEdges="north_out north_pocket">
+    <edge id=":C_c0" function="crossing" crossingEdges="north_out north_in">
         <lane id=":C_c0_0" index="0" allow="pedestrian" speed="2.78" length="16.00" width="4.00" shape="6.40,11.60 -9.60,11.60" outlineShape="6.50,13.60 -9.70,13.60 -9.71,11.40 -10.04,9.60 -9.60,9.60 6.40,9.60 8.72,10.40 8.20,10.60 7.20,11.38 6.60,12.38"/>
     </edge>
-    <edge id=":C_c1" function="crossing" crossingEdges="east_out east_pocket">
+    <edge id=":C_c1" function="crossing" crossingEdges="east_out east_in">
         <lane id=":C_c1_0" index="0" allow="pedestrian" speed="2.78" length="16.00" width="4.00" shape="11.60,-6.40 11.60,9.60" outlineShape="13.60,-6.50 13.60,9.70 11.40,9.71 9.60,10.04 9.60,9.60 9.60,-6.40 10.40,-8.72 10.60,-8.20 11.38,-7.20 12.38,-6.60"/>
     </edge>
-    <edge id=":C_c2" function="crossing" crossingEdges="south_out south_pocket">
+    <edge id=":C_c2" function="crossing" crossingEdges="south_out south_in">
         <lane id=":C_c2_0" index="0" allow="pedestrian" speed="2.78" length="16.00" width="4.00" shape="-6.40,-11.60 9.60,-11.60" outlineShape="-6.50,-13.60 9.70,-13.60 9.71,-11.40 10.04,-9.60 9.60,-9.60 -6.40,-9.60 -8.72,-10.40 -8.20,-10.60 -7.20,-11.38 -6.60,-12.38"/>
     </edge>
-    <edge id=":C_c3" function="crossing" crossingEdges="west_out west_pocket">
+    <edge id=":C_c3" function="crossing" crossingEdges="west_out west_in">
         <lane id=":C_c3_0" index="0" allow="pedestrian" speed="2.78" length="16.00" width="4.00" shape="-11.60,6.40 -11.60,-9.60" outlineShape="-13.60,6.50 -13.60,-9.70 -11.40,-9.71 -9.60,-10.04 -9.60,-9.60 -9.60,6.40 -10.40,8.72 -10.60,8.20 -11.38,7.20 -12.38,6.60"/>
     </edge>
     <edge id=":C_w0" function="walkingarea">
@@ -97,111 +97,59 @@
     <edge id=":E_w0" function="walkingarea">
         <lane id=":E_w0_0" index="0" allow="pedestrian" speed="2.78" length="18.50" width="2.50" shape="280.00,9.60 280.00,12.10 280.00,-8.90 280.00,-6.40"/>
     </edge>
-    <edge id=":Ep_0" function="internal">
-        <lane id=":Ep_0_0" index="0" disallow="pedestrian" speed="13.89" length="8.27" shape="74.00,8.00 66.00,8.00"/>
-        <lane id=":Ep_0_1" index="1" disallow="pedestrian" speed="13.89" length="8.27" shape="74.00,4.80 66.00,4.80"/>
-        <lane id=":Ep_0_2" index="2" disallow="pedestrian" speed="13.89" length="8.27" shape="74.00,4.80 71.54,4.30 70.00,3.20 68.46,2.10 66.00,1.60"/>
-    </edge>
-    <edge id=":Ep_w0" function="walkingarea">
-        <lane id=":Ep_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.00" width="2.50" shape="66.00,9.60 66.00,12.10 74.00,12.10 74.00,9.60"/>
-    </edge>
     <edge id=":N_w0" function="walkingarea">
         <lane id=":N_w0_0" index="0" allow="pedestrian" speed="2.78" length="18.50" width="2.50" shape="-9.60,280.00 -12.10,280.00 8.90,280.00 6.40,280.00"/>
-    </edge>
-    <edge id=":Np_0" function="internal">
-        <lane id=":Np_0_0" index="0" disallow="pedestrian" speed="13.89" length="8.27" shape="-8.00,74.00 -8.00,66.00"/>
-        <lane id=":Np_0_1" index="1" disallow="pedestrian" speed="13.89" length="8.27" shape="-4.80,74.00 -4.80,66.00"/>
-        <lane id=":Np_0_2" index="2" disallow="pedestrian" speed="13.89" length="8.27" shape="-4.80,74.00 -4.30,71.54 -3.20,70.00 -2.10,68.46 -1.60,66.00"/>
-    </edge>
-    <edge id=":Np_w0" function="walkingarea">
-        <lane id=":Np_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.00" width="2.50" shape="-9.60,66.00 -12.10,66.00 -12.10,74.00 -9.60,74.00"/>
     </edge>
     <edge id=":S_w0" function="walkingarea">
         <lane id=":S_w0_0" index="0" allow="pedestrian" speed="2.78" length="18.50" width="2.50" shape="9.60,-280.00 12.10,-280.00 -8.90,-280.00 -6.40,-280.00"/>
     </edge>
-    <edge id=":Sp_0" function="internal">
-        <lane id=":Sp_0_0" index="0" disallow="pedestrian" speed="13.89" length="8.27" shape="8.00,-74.00 8.00,-66.00"/>
-        <lane id=":Sp_0_1" index="1" disallow="pedestrian" speed="13.89" length="8.27" shape="4.80,-74.00 4.80,-66.00"/>
-        <lane id=":Sp_0_2" index="2" disallow="pedestrian" speed="13.89" length="8.27" shape="4.80,-74.00 4.30,-71.54 3.20,-70.00 2.10,-68.46 1.60,-66.00"/>
-    </edge>
-    <edge id=":Sp_w0" function="walkingarea">
-        <lane id=":Sp_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.00" width="2.50" shape="9.60,-66.00 12.10,-66.00 12.10,-74.00 9.60,-74.00"/>
-    </edge>
     <edge id=":W_w0" function="walkingarea">
         <lane id=":W_w0_0" index="0" allow="pedestrian" speed="2.78" length="18.50" width="2.50" shape="-280.00,-9.60 -280.00,-12.10 -280.00,8.90 -280.00,6.40"/>
     </edge>
-    <edge id=":Wp_0" function="internal">
-        <lane id=":Wp_0_0" index="0" disallow="pedestrian" speed="13.89" length="8.27" shape="-74.00,-8.00 -66.00,-8.00"/>
-        <lane id=":Wp_0_1" index="1" disallow="pedestrian" speed="13.89" length="8.27" shape="-74.00,-4.80 -66.00,-4.80"/>
-        <lane id=":Wp_0_2" index="2" disallow="pedestrian" speed="13.89" length="8.27" shape="-74.00,-4.80 -71.54,-4.30 -70.00,-3.20 -68.46,-2.10 -66.00,-1.60"/>
-    </edge>
-    <edge id=":Wp_w0" function="walkingarea">
-        <lane id=":Wp_w0_0" index="0" allow="pedestrian" speed="2.78" length="8.00" width="2.50" shape="-66.00,-9.60 -66.00,-12.10 -74.00,-12.10 -74.00,-9.60"/>
-    </edge>
 
-    <edge id="east_in" from="E" to="Ep" priority="3" shape="280.00,3.20 70.00,3.20">
-        <lane id="east_in_0" index="0" allow="pedestrian" speed="13.89" length="206.00" width="2.50" shape="280.00,10.85 74.00,10.85"/>
-        <lane id="east_in_1" index="1" disallow="pedestrian" speed="13.89" length="206.00" shape="280.00,8.00 74.00,8.00"/>
-        <lane id="east_in_2" index="2" disallow="pedestrian" speed="13.89" length="206.00" shape="280.00,4.80 74.00,4.80"/>
+    <edge id="east_in" from="E" to="C" priority="3">
+        <lane id="east_in_0" index="0" allow="pedestrian" speed="13.89" length="266.40" width="2.50" shape="280.00,10.85 13.60,10.85"/>
+        <lane id="east_in_1" index="1" disallow="pedestrian" speed="13.89" length="266.40" shape="280.00,8.00 13.60,8.00"/>
+        <lane id="east_in_2" index="2" disallow="pedestrian" speed="13.89" length="266.40" shape="280.00,4.80 13.60,4.80"/>
+        <lane id="east_in_3" index="3" disallow="pedestrian" speed="13.89" length="266.40" shape="280.00,1.60 13.60,1.60"/>
     </edge>
     <edge id="east_out" from="C" to="E" priority="3">
         <lane id="east_out_0" index="0" allow="pedestrian" speed="13.89" length="266.40" width="2.50" shape="13.60,-7.65 280.00,-7.65"/>
         <lane id="east_out_1" index="1" disallow="pedestrian" speed="13.89" length="266.40" shape="13.60,-4.80 280.00,-4.80"/>
         <lane id="east_out_2" index="2" disallow="pedestrian" speed="13.89" length="266.40" shape="13.60,-1.60 280.00,-1.60"/>
     </edge>
-    <edge id="east_pocket" from="Ep" to="C" priority="3">
-        <lane id="east_pocket_0" index="0" allow="pedestrian" speed="13.89" length="52.40" width="2.50" shape="66.00,10.85 13.60,10.85"/>
-        <lane id="east_pocket_1" index="1" disallow="pedestrian" speed="13.89" length="52.40" shape="66.00,8.00 13.60,8.00"/>
-        <lane id="east_pocket_2" index="2" disallow="pedestrian" speed="13.89" length="52.40" shape="66.00,4.80 13.60,4.80"/>
-        <lane id="east_pocket_3" index="3" disallow="pedestrian" speed="13.89" length="52.40" shape="66.00,1.60 13.60,1.60"/>
-    </edge>
-    <edge id="north_in" from="N" to="Np" priority="3" shape="-3.20,280.00 -3.20,70.00">
-        <lane id="north_in_0" index="0" allow="pedestrian" speed="13.89" length="206.00" width="2.50" shape="-10.85,280.00 -10.85,74.00"/>
-        <lane id="north_in_1" index="1" disallow="pedestrian" speed="13.89" length="206.00" shape="-8.00,280.00 -8.00,74.00"/>
-        <lane id="north_in_2" index="2" disallow="pedestrian" speed="13.89" length="206.00" shape="-4.80,280.00 -4.80,74.00"/>
+    <edge id="north_in" from="N" to="C" priority="3">
+        <lane id="north_in_0" index="0" allow="pedestrian" speed="13.89" length="266.40" width="2.50" shape="-10.85,280.00 -10.85,13.60"/>
+        <lane id="north_in_1" index="1" disallow="pedestrian" speed="13.89" length="266.40" shape="-8.00,280.00 -8.00,13.60"/>
+        <lane id="north_in_2" index="2" disallow="pedestrian" speed="13.89" length="266.40" shape="-4.80,280.00 -4.80,13.60"/>
+        <lane id="north_in_3" index="3" disallow="pedestrian" speed="13.89" length="266.40" shape="-1.60,280.00 -1.60,13.60"/>
     </edge>
     <edge id="north_out" from="C" to="N" priority="3">
         <lane id="north_out_0" index="0" allow="pedestrian" speed="13.89" length="266.40" width="2.50" shape="7.65,13.60 7.65,280.00"/>
         <lane id="north_out_1" index="1" disallow="pedestrian" speed="13.89" length="266.40" shape="4.80,13.60 4.80,280.00"/>
         <lane id="north_out_2" index="2" disallow="pedestrian" speed="13.89" length="266.40" shape="1.60,13.60 1.60,280.00"/>
     </edge>
-    <edge id="north_pocket" from="Np" to="C" priority="3">
-        <lane id="north_pocket_0" index="0" allow="pedestrian" speed="13.89" length="52.40" width="2.50" shape="-10.85,66.00 -10.85,13.60"/>
-        <lane id="north_pocket_1" index="1" disallow="pedestrian" speed="13.89" length="52.40" shape="-8.00,66.00 -8.00,13.60"/>
-        <lane id="north_pocket_2" index="2" disallow="pedestrian" speed="13.89" length="52.40" shape="-4.80,66.00 -4.80,13.60"/>
-        <lane id="north_pocket_3" index="3" disallow="pedestrian" speed="13.89" length="52.40" shape="-1.60,66.00 -1.60,13.60"/>
-    </edge>
-    <edge id="south_in" from="S" to="Sp" priority="3" shape="3.20,-280.00 3.20,-70.00">
-        <lane id="south_in_0" index="0" allow="pedestrian" speed="13.89" length="206.00" width="2.50" shape="10.85,-280.00 10.85,-74.00"/>
-        <lane id="south_in_1" index="1" disallow="pedestrian" speed="13.89" length="206.00" shape="8.00,-280.00 8.00,-74.00"/>
-        <lane id="south_in_2" index="2" disallow="pedestrian" speed="13.89" length="206.00" shape="4.80,-280.00 4.80,-74.00"/>
+    <edge id="south_in" from="S" to="C" priority="3">
+        <lane id="south_in_0" index="0" allow="pedestrian" speed="13.89" length="266.40" width="2.50" shape="10.85,-280.00 10.85,-13.60"/>
+        <lane id="south_in_1" index="1" disallow="pedestrian" speed="13.89" length="266.40" shape="8.00,-280.00 8.00,-13.60"/>
+        <lane id="south_in_2" index="2" disallow="pedestrian" speed="13.89" length="266.40" shape="4.80,-280.00 4.80,-13.60"/>
+        <lane id="south_in_3" index="3" disallow="pedestrian" speed="13.89" length="266.40" shape="1.60,-280.00 1.60,-13.60"/>
     </edge>
     <edge id="south_out" from="C" to="S" priority="3">
         <lane id="south_out_0" index="0" allow="pedestrian" speed="13.89" length="266.40" width="2.50" shape="-7.65,-13.60 -7.65,-280.00"/>
         <lane id="south_out_1" index="1" disallow="pedestrian" speed="13.89" length="266.40" shape="-4.80,-13.60 -4.80,-280.00"/>
         <lane id="south_out_2" index="2" disallow="pedestrian" speed="13.89" length="266.40" shape="-1.60,-13.60 -1.60,-280.00"/>
     </edge>
-    <edge id="south_pocket" from="Sp" to="C" priority="3">
-        <lane id="south_pocket_0" index="0" allow="pedestrian" speed="13.89" length="52.40" width="2.50" shape="10.85,-66.00 10.85,-13.60"/>
-        <lane id="south_pocket_1" index="1" disallow="pedestrian" speed="13.89" length="52.40" shape="8.00,-66.00 8.00,-13.60"/>
-        <lane id="south_pocket_2" index="2" disallow="pedestrian" speed="13.89" length="52.40" shape="4.80,-66.00 4.80,-13.60"/>
-        <lane id="south_pocket_3" index="3" disallow="pedestrian" speed="13.89" length="52.40" shape="1.60,-66.00 1.60,-13.60"/>
-    </edge>
-    <edge id="west_in" from="W" to="Wp" priority="3" shape="-280.00,-3.20 -70.00,-3.20">
-        <lane id="west_in_0" index="0" allow="pedestrian" speed="13.89" length="206.00" width="2.50" shape="-280.00,-10.85 -74.00,-10.85"/>
-        <lane id="west_in_1" index="1" disallow="pedestrian" speed="13.89" length="206.00" shape="-280.00,-8.00 -74.00,-8.00"/>
-        <lane id="west_in_2" index="2" disallow="pedestrian" speed="13.89" length="206.00" shape="-280.00,-4.80 -74.00,-4.80"/>
+    <edge id="west_in" from="W" to="C" priority="3">
+        <lane id="west_in_0" index="0" allow="pedestrian" speed="13.89" length="266.40" width="2.50" shape="-280.00,-10.85 -13.60,-10.85"/>
+        <lane id="west_in_1" index="1" disallow="pedestrian" speed="13.89" length="266.40" shape="-280.00,-8.00 -13.60,-8.00"/>
+        <lane id="west_in_2" index="2" disallow="pedestrian" speed="13.89" length="266.40" shape="-280.00,-4.80 -13.60,-4.80"/>
+        <lane id="west_in_3" index="3" disallow="pedestrian" speed="13.89" length="266.40" shape="-280.00,-1.60 -13.60,-1.60"/>
     </edge>
     <edge id="west_out" from="C" to="W" priority="3">
         <lane id="west_out_0" index="0" allow="pedestrian" speed="13.89" length="266.40" width="2.50" shape="-13.60,7.65 -280.00,7.65"/>
         <lane id="west_out_1" index="1" disallow="pedestrian" speed="13.89" length="266.40" shape="-13.60,4.80 -280.00,4.80"/>
         <lane id="west_out_2" index="2" disallow="pedestrian" speed="13.89" length="266.40" shape="-13.60,1.60 -280.00,1.60"/>
-    </edge>
-    <edge id="west_pocket" from="Wp" to="C" priority="3">
-        <lane id="west_pocket_0" index="0" allow="pedestrian" speed="13.89" length="52.40" width="2.50" shape="-66.00,-10.85 -13.60,-10.85"/>
-        <lane id="west_pocket_1" index="1" disallow="pedestrian" speed="13.89" length="52.40" shape="-66.00,-8.00 -13.60,-8.00"/>
-        <lane id="west_pocket_2" index="2" disallow="pedestrian" speed="13.89" length="52.40" shape="-66.00,-4.80 -13.60,-4.80"/>
-        <lane id="west_pocket_3" index="3" disallow="pedestrian" speed="13.89" length="52.40" shape="-66.00,-1.60 -13.60,-1.60"/>
     </edge>
 
     <tlLogic id="C" type="static" programID="0" offset="0">
@@ -221,7 +169,7 @@
         <phase duration="2"  state="rrrrrrrrrrrrrrrrrrrr" name="all red"/>
     </tlLogic>
 
-    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="north_pocket_0 north_pocket_1 north_pocket_2 north_pocket_3 east_pocket_0 east_pocket_1 east_pocket_2 east_pocket_3 south_pocket_0 south_pocket_1 south_pocket_2 south_pocket_3 west_pocket_0 west_pocket_1 west_pocket_2 west_pocket_3 :C_w1_0 :C_w2_0 :C_w3_0 :C_w0_0" intLanes=":C_16_0 :C_1_0 :C_1_1 :C_17_0 :C_18_0 :C_5_0 :C_5_1 :C_19_0 :C_20_0 :C_9_0 :C_9_1 :C_21_0 :C_22_0 :C_13_0 :C_13_1 :C_23_0 :C_c0_0 :C_c1_0 :C_c2_0 :C_c3_0" shape="-12.10,13.60 8.90,13.60 9.42,12.77 10.08,12.47 10.99,12.27 12.16,12.14 13.60,12.10 13.60,-8.90 12.77,-9.42 12.47,-10.08 12.27,-10.99 12.14,-12.16 12.10,-13.60 -8.90,-13.60 -9.42,-12.77 -10.08,-12.47 -10.99,-12.27 -12.16,-12.14 -13.60,-12.10 -13.60,8.90 -12.77,9.42 -12.47,10.08 -12.27,10.99 -12.14,12.16">
+    <junction id="C" type="traffic_light" x="0.00" y="0.00" incLanes="north_in_0 north_in_1 north_in_2 north_in_3 east_in_0 east_in_1 east_in_2 east_in_3 south_in_0 south_in_1 south_in_2 south_in_3 west_in_0 west_in_1 west_in_2 west_in_3 :C_w1_0 :C_w2_0 :C_w3_0 :C_w0_0" intLanes=":C_16_0 :C_1_0 :C_1_1 :C_17_0 :C_18_0 :C_5_0 :C_5_1 :C_19_0 :C_20_0 :C_9_0 :C_9_1 :C_21_0 :C_22_0 :C_13_0 :C_13_1 :C_23_0 :C_c0_0 :C_c1_0 :C_c2_0 :C_c3_0" shape="-12.10,13.60 8.90,13.60 9.42,12.77 10.08,12.47 10.99,12.27 12.16,12.14 13.60,12.10 13.60,-8.90 12.77,-9.42 12.47,-10.08 12.27,-10.99 12.14,-12.16 12.10,-13.60 -8.90,-13.60 -9.42,-12.77 -10.08,-12.47 -10.99,-12.27 -12.16,-12.14 -13.60,-12.10 -13.60,8.90 -12.77,9.42 -12.47,10.08 -12.27,10.99 -12.14,12.16">
         <request index="0"  response="10010000000000000000" foes="10010000000001100000" cont="1"/>
         <request index="1"  response="01011001000000000000" foes="01011111100011100000" cont="0"/>
         <request index="2"  response="01011000000010000000" foes="01011111100011100000" cont="0"/>
@@ -243,68 +191,36 @@
         <request index="18" response="00000000000000000000" foes="00000001111110000110" cont="0"/>
         <request index="19" response="00000000000000000000" foes="00001111100001100001" cont="0"/>
     </junction>
-    <junction id="E" type="dead_end" x="280.00" y="0.00" incLanes="east_out_0 east_out_1 east_out_2" intLanes="" shape="280.00,3.20 280.00,-8.90 280.00,0.00"/>
-    <junction id="Ep" type="priority" x="70.00" y="0.00" incLanes="east_in_0 east_in_1 east_in_2" intLanes=":Ep_0_0 :Ep_0_1 :Ep_0_2" shape="74.00,12.10 74.00,3.20 70.97,2.37 69.03,0.83 67.79,0.24 66.00,0.00 66.00,12.10">
-        <request index="0" response="000" foes="000" cont="0"/>
-        <request index="1" response="000" foes="000" cont="0"/>
-        <request index="2" response="000" foes="000" cont="0"/>
-    </junction>
-    <junction id="N" type="dead_end" x="0.00" y="280.00" incLanes="north_out_0 north_out_1 north_out_2" intLanes="" shape="-3.20,280.00 8.90,280.00 0.00,280.00"/>
-    <junction id="Np" type="priority" x="0.00" y="70.00" incLanes="north_in_0 north_in_1 north_in_2" intLanes=":Np_0_0 :Np_0_1 :Np_0_2" shape="-12.10,74.00 -3.20,74.00 -2.37,70.97 -0.83,69.03 -0.24,67.79 0.00,66.00 -12.10,66.00">
-        <request index="0" response="000" foes="000" cont="0"/>
-        <request index="1" response="000" foes="000" cont="0"/>
-        <request index="2" response="000" foes="000" cont="0"/>
-    </junction>
-    <junction id="S" type="dead_end" x="0.00" y="-280.00" incLanes="south_out_0 south_out_1 south_out_2" intLanes="" shape="3.20,-280.00 -8.90,-280.00 0.00,-280.00"/>
-    <junction id="Sp" type="priority" x="0.00" y="-70.00" incLanes="south_in_0 south_in_1 south_in_2" intLanes=":Sp_0_0 :Sp_0_1 :Sp_0_2" shape="0.00,-66.00 12.10,-66.00 12.10,-74.00 3.20,-74.00 2.37,-70.97 0.83,-69.03 0.24,-67.79">
-        <request index="0" response="000" foes="000" cont="0"/>
-        <request index="1" response="000" foes="000" cont="0"/>
-        <request index="2" response="000" foes="000" cont="0"/>
-    </junction>
-    <junction id="W" type="dead_end" x="-280.00" y="0.00" incLanes="west_out_0 west_out_1 west_out_2" intLanes="" shape="-280.00,-3.20 -280.00,8.90 -280.00,0.00"/>
-    <junction id="Wp" type="priority" x="-70.00" y="0.00" incLanes="west_in_0 west_in_1 west_in_2" intLanes=":Wp_0_0 :Wp_0_1 :Wp_0_2" shape="-66.00,0.00 -66.00,-12.10 -74.00,-12.10 -74.00,-3.20 -70.97,-2.37 -69.03,-0.83 -67.79,-0.24">
-        <request index="0" response="000" foes="000" cont="0"/>
-        <request index="1" response="000" foes="000" cont="0"/>
-        <request index="2" response="000" foes="000" cont="0"/>
-    </junction>
+    <junction id="E" type="dead_end" x="280.00" y="0.00" incLanes="east_out_0 east_out_1 east_out_2" intLanes="" shape="280.00,0.00 280.00,-8.90 280.00,0.00"/>
+    <junction id="N" type="dead_end" x="0.00" y="280.00" incLanes="north_out_0 north_out_1 north_out_2" intLanes="" shape="0.00,280.00 8.90,280.00 0.00,280.00"/>
+    <junction id="S" type="dead_end" x="0.00" y="-280.00" incLanes="south_out_0 south_out_1 south_out_2" intLanes="" shape="0.00,-280.00 -8.90,-280.00 0.00,-280.00"/>
+    <junction id="W" type="dead_end" x="-280.00" y="0.00" incLanes="west_out_0 west_out_1 west_out_2" intLanes="" shape="-280.00,0.00 -280.00,8.90 -280.00,0.00"/>
 
     <junction id=":C_16_0" type="internal" x="-9.60" y="6.81" incLanes=":C_0_0" intLanes=":C_5_0 :C_5_1 :C_11_0 :C_c0_0 :C_c3_0"/>
-    <junction id=":C_17_0" type="internal" x="-0.55" y="6.78" incLanes=":C_3_0 south_pocket_1 south_pocket_2" intLanes=":C_5_0 :C_5_1 :C_7_0 :C_8_0 :C_9_0 :C_9_1 :C_13_0 :C_13_1 :C_15_0 :C_c0_0 :C_c1_0"/>
+    <junction id=":C_17_0" type="internal" x="-0.55" y="6.78" incLanes=":C_3_0 south_in_1 south_in_2" intLanes=":C_5_0 :C_5_1 :C_7_0 :C_8_0 :C_9_0 :C_9_1 :C_13_0 :C_13_1 :C_15_0 :C_c0_0 :C_c1_0"/>
     <junction id=":C_18_0" type="internal" x="6.81" y="9.60" incLanes=":C_4_0" intLanes=":C_9_0 :C_9_1 :C_15_0 :C_c0_0 :C_c1_0"/>
-    <junction id=":C_19_0" type="internal" x="6.78" y="0.55" incLanes=":C_7_0 west_pocket_1 west_pocket_2" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_9_0 :C_9_1 :C_11_0 :C_12_0 :C_13_0 :C_13_1 :C_c1_0 :C_c2_0"/>
+    <junction id=":C_19_0" type="internal" x="6.78" y="0.55" incLanes=":C_7_0 west_in_1 west_in_2" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_9_0 :C_9_1 :C_11_0 :C_12_0 :C_13_0 :C_13_1 :C_c1_0 :C_c2_0"/>
     <junction id=":C_20_0" type="internal" x="9.60" y="-6.81" incLanes=":C_8_0" intLanes=":C_3_0 :C_13_0 :C_13_1 :C_c1_0 :C_c2_0"/>
-    <junction id=":C_21_0" type="internal" x="0.55" y="-6.78" incLanes=":C_11_0 north_pocket_1 north_pocket_2" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_5_0 :C_5_1 :C_7_0 :C_13_0 :C_13_1 :C_15_0 :C_c2_0 :C_c3_0"/>
+    <junction id=":C_21_0" type="internal" x="0.55" y="-6.78" incLanes=":C_11_0 north_in_1 north_in_2" intLanes=":C_0_0 :C_1_0 :C_1_1 :C_5_0 :C_5_1 :C_7_0 :C_13_0 :C_13_1 :C_15_0 :C_c2_0 :C_c3_0"/>
     <junction id=":C_22_0" type="internal" x="-6.81" y="-9.60" incLanes=":C_12_0" intLanes=":C_1_0 :C_1_1 :C_7_0 :C_c2_0 :C_c3_0"/>
-    <junction id=":C_23_0" type="internal" x="-6.78" y="-0.55" incLanes=":C_15_0 east_pocket_1 east_pocket_2" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_4_0 :C_5_0 :C_5_1 :C_9_0 :C_9_1 :C_11_0 :C_c0_0 :C_c3_0"/>
+    <junction id=":C_23_0" type="internal" x="-6.78" y="-0.55" incLanes=":C_15_0 east_in_1 east_in_2" intLanes=":C_1_0 :C_1_1 :C_3_0 :C_4_0 :C_5_0 :C_5_1 :C_9_0 :C_9_1 :C_11_0 :C_c0_0 :C_c3_0"/>
 
-    <connection from="east_in" to="east_pocket" fromLane="1" toLane="1" via=":Ep_0_0" dir="s" state="M"/>
-    <connection from="east_in" to="east_pocket" fromLane="2" toLane="2" via=":Ep_0_1" dir="s" state="M"/>
-    <connection from="east_in" to="east_pocket" fromLane="2" toLane="3" via=":Ep_0_2" dir="s" state="M"/>
-    <connection from="east_pocket" to="north_out" fromLane="1" toLane="1" via=":C_4_0" tl="C" linkIndex="4" dir="r" state="o"/>
-    <connection from="east_pocket" to="west_out" fromLane="1" toLane="1" via=":C_5_0" tl="C" linkIndex="5" dir="s" state="o"/>
-    <connection from="east_pocket" to="west_out" fromLane="2" toLane="2" via=":C_5_1" tl="C" linkIndex="6" dir="s" state="o"/>
-    <connection from="east_pocket" to="south_out" fromLane="3" toLane="2" via=":C_7_0" tl="C" linkIndex="7" dir="l" state="o"/>
-    <connection from="north_in" to="north_pocket" fromLane="1" toLane="1" via=":Np_0_0" dir="s" state="M"/>
-    <connection from="north_in" to="north_pocket" fromLane="2" toLane="2" via=":Np_0_1" dir="s" state="M"/>
-    <connection from="north_in" to="north_pocket" fromLane="2" toLane="3" via=":Np_0_2" dir="s" state="M"/>
-    <connection from="north_pocket" to="west_out" fromLane="1" toLane="1" via=":C_0_0" tl="C" linkIndex="0" dir="r" state="o"/>
-    <connection from="north_pocket" to="south_out" fromLane="1" toLane="1" via=":C_1_0" tl="C" linkIndex="1" dir="s" state="o"/>
-    <connection from="north_pocket" to="south_out" fromLane="2" toLane="2" via=":C_1_1" tl="C" linkIndex="2" dir="s" state="o"/>
-    <connection from="north_pocket" to="east_out" fromLane="3" toLane="2" via=":C_3_0" tl="C" linkIndex="3" dir="l" state="o"/>
-    <connection from="south_in" to="south_pocket" fromLane="1" toLane="1" via=":Sp_0_0" dir="s" state="M"/>
-    <connection from="south_in" to="south_pocket" fromLane="2" toLane="2" via=":Sp_0_1" dir="s" state="M"/>
-    <connection from="south_in" to="south_pocket" fromLane="2" toLane="3" via=":Sp_0_2" dir="s" state="M"/>
-    <connection from="south_pocket" to="east_out" fromLane="1" toLane="1" via=":C_8_0" tl="C" linkIndex="8" dir="r" state="o"/>
-    <connection from="south_pocket" to="north_out" fromLane="1" toLane="1" via=":C_9_0" tl="C" linkIndex="9" dir="s" state="o"/>
-    <connection from="south_pocket" to="north_out" fromLane="2" toLane="2" via=":C_9_1" tl="C" linkIndex="10" dir="s" state="o"/>
-    <connection from="south_pocket" to="west_out" fromLane="3" toLane="2" via=":C_11_0" tl="C" linkIndex="11" dir="l" state="o"/>
-    <connection from="west_in" to="west_pocket" fromLane="1" toLane="1" via=":Wp_0_0" dir="s" state="M"/>
-    <connection from="west_in" to="west_pocket" fromLane="2" toLane="2" via=":Wp_0_1" dir="s" state="M"/>
-    <connection from="west_in" to="west_pocket" fromLane="2" toLane="3" via=":Wp_0_2" dir="s" state="M"/>
-    <connection from="west_pocket" to="south_out" fromLane="1" toLane="1" via=":C_12_0" tl="C" linkIndex="12" dir="r" state="o"/>
-    <connection from="west_pocket" to="east_out" fromLane="1" toLane="1" via=":C_13_0" tl="C" linkIndex="13" dir="s" state="o"/>
-    <connection from="west_pocket" to="east_out" fromLane="2" toLane="2" via=":C_13_1" tl="C" linkIndex="14" dir="s" state="o"/>
-    <connection from="west_pocket" to="north_out" fromLane="3" toLane="2" via=":C_15_0" tl="C" linkIndex="15" dir="l" state="o"/>
+    <connection from="east_in" to="north_out" fromLane="1" toLane="1" via=":C_4_0" tl="C" linkIndex="4" dir="r" state="o"/>
+    <connection from="east_in" to="west_out" fromLane="1" toLane="1" via=":C_5_0" tl="C" linkIndex="5" dir="s" state="o"/>
+    <connection from="east_in" to="west_out" fromLane="2" toLane="2" via=":C_5_1" tl="C" linkIndex="6" dir="s" state="o"/>
+    <connection from="east_in" to="south_out" fromLane="3" toLane="2" via=":C_7_0" tl="C" linkIndex="7" dir="l" state="o"/>
+    <connection from="north_in" to="west_out" fromLane="1" toLane="1" via=":C_0_0" tl="C" linkIndex="0" dir="r" state="o"/>
+    <connection from="north_in" to="south_out" fromLane="1" toLane="1" via=":C_1_0" tl="C" linkIndex="1" dir="s" state="o"/>
+    <connection from="north_in" to="south_out" fromLane="2" toLane="2" via=":C_1_1" tl="C" linkIndex="2" dir="s" state="o"/>
+    <connection from="north_in" to="east_out" fromLane="3" toLane="2" via=":C_3_0" tl="C" linkIndex="3" dir="l" state="o"/>
+    <connection from="south_in" to="east_out" fromLane="1" toLane="1" via=":C_8_0" tl="C" linkIndex="8" dir="r" state="o"/>
+    <connection from="south_in" to="north_out" fromLane="1" toLane="1" via=":C_9_0" tl="C" linkIndex="9" dir="s" state="o"/>
+    <connection from="south_in" to="north_out" fromLane="2" toLane="2" via=":C_9_1" tl="C" linkIndex="10" dir="s" state="o"/>
+    <connection from="south_in" to="west_out" fromLane="3" toLane="2" via=":C_11_0" tl="C" linkIndex="11" dir="l" state="o"/>
+    <connection from="west_in" to="south_out" fromLane="1" toLane="1" via=":C_12_0" tl="C" linkIndex="12" dir="r" state="o"/>
+    <connection from="west_in" to="east_out" fromLane="1" toLane="1" via=":C_13_0" tl="C" linkIndex="13" dir="s" state="o"/>
+    <connection from="west_in" to="east_out" fromLane="2" toLane="2" via=":C_13_1" tl="C" linkIndex="14" dir="s" state="o"/>
+    <connection from="west_in" to="north_out" fromLane="3" toLane="2" via=":C_15_0" tl="C" linkIndex="15" dir="l" state="o"/>
 
     <connection from=":C_0" to="west_out" fromLane="0" toLane="1" via=":C_16_0" dir="r" state="m"/>
     <connection from=":C_16" to="west_out" fromLane="0" toLane="1" dir="r" state="m"/>
@@ -330,18 +246,6 @@
     <connection from=":C_13" to="east_out" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":C_15" to="north_out" fromLane="0" toLane="2" via=":C_23_0" dir="l" state="m"/>
     <connection from=":C_23" to="north_out" fromLane="0" toLane="2" dir="l" state="m"/>
-    <connection from=":Ep_0" to="east_pocket" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":Ep_0" to="east_pocket" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":Ep_0" to="east_pocket" fromLane="2" toLane="3" dir="s" state="M"/>
-    <connection from=":Np_0" to="north_pocket" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":Np_0" to="north_pocket" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":Np_0" to="north_pocket" fromLane="2" toLane="3" dir="s" state="M"/>
-    <connection from=":Sp_0" to="south_pocket" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":Sp_0" to="south_pocket" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":Sp_0" to="south_pocket" fromLane="2" toLane="3" dir="s" state="M"/>
-    <connection from=":Wp_0" to="west_pocket" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":Wp_0" to="west_pocket" fromLane="1" toLane="2" dir="s" state="M"/>
-    <connection from=":Wp_0" to="west_pocket" fromLane="2" toLane="3" dir="s" state="M"/>
 
     <connection from=":C_c0" to=":C_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C_c1" to=":C_w1" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -349,30 +253,22 @@
     <connection from=":C_c3" to=":C_w3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C_w0" to=":C_c3" fromLane="0" toLane="0" tl="C" linkIndex="19" dir="s" state="M"/>
     <connection from=":C_w0" to="west_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="north_pocket" to=":C_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="north_in" to=":C_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C_w1" to=":C_c0" fromLane="0" toLane="0" tl="C" linkIndex="16" dir="s" state="M"/>
     <connection from=":C_w1" to="north_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="east_pocket" to=":C_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="east_in" to=":C_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C_w2" to=":C_c1" fromLane="0" toLane="0" tl="C" linkIndex="17" dir="s" state="M"/>
     <connection from=":C_w2" to="east_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="south_pocket" to=":C_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="south_in" to=":C_w2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":C_w3" to=":C_c2" fromLane="0" toLane="0" tl="C" linkIndex="18" dir="s" state="M"/>
     <connection from=":C_w3" to="south_out" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="west_pocket" to=":C_w3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="west_in" to=":C_w3" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":E_w0" to="east_in" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="east_out" to=":E_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Ep_w0" to="east_pocket" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="east_in" to=":Ep_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":N_w0" to="north_in" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="north_out" to=":N_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Np_w0" to="north_pocket" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="north_in" to=":Np_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":S_w0" to="south_in" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="south_out" to=":S_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Sp_w0" to="south_pocket" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="south_in" to=":Sp_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":W_w0" to="west_in" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="west_out" to=":W_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":Wp_w0" to="west_pocket" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="west_in" to=":Wp_w0" fromLane="0" toLane="0" dir="s" state="M"/>
 </net>

@@ -3,7 +3,7 @@
 Frame: the ego rear axle at the current instant, x forward, y left (PlanTF/NAVSIM convention).
 
 Per frame:
-  ego    (EGO_DIM,)              [v_lon, v_lat, a_lon, steer, yaw_rate]
+  ego    (EGO_DIM,)              [v_lon, v_lat (0), a_lon, steer (0), yaw_rate]
   agents (A, AGENT_DIM), mask (A,) [x, y, cos, sin, vx, vy, length, width, accel, kind]   (A = 32 nearest)
   polys  (P, PTS, 2) local points, attrs (P, 4) [kind, on_route, tl_state, speed_limit], mask (P,)  (P = 64)
   command int in {0 left, 1 straight, 2 right}
@@ -34,7 +34,8 @@ def se2_inv_apply(xy: np.ndarray, x: float, y: float, h: float) -> np.ndarray:
 def build_features(obs: Observation) -> dict:
     st = obs.ego_state
     x0, y0, h0 = float(st[0]), float(st[1]), float(st[2])
-    ego = np.array([st[3], st[4], st[5], st[7], st[9]], np.float32)
+    # v_lat and steer are always 0 in SUMO expert states: zeroed so closed-loop values stay in distribution
+    ego = np.array([st[3], 0.0, st[5], 0.0, st[9]], np.float32)
 
     # agents: nearest N_AGENTS
     ag = obs.agents

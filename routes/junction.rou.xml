@@ -25,8 +25,8 @@
     <vType id="pedestrian" vClass="pedestrian" length="0.25" width="0.50" minGap="0.25"
            speedFactor="normc(1.00,0.10,0.70,1.30)" color="1.00,0.80,0.00"/>
 
-    <!-- ego route (northbound from the south arm, change into the left-turn pocket, protected/permissive left turn, exit west); the evaluator inserts the ego vehicle itself -->
-    <route id="ego" edges="south_in south_pocket west_out"/>
+    <!-- ego route (northbound from the south arm, left-turn lane, protected/permissive left turn, exit west); the evaluator inserts the ego vehicle itself -->
+    <route id="ego" edges="south_in west_out"/>
 
     <!-- motor traffic, Poisson arrivals over one hour; rates in veh/h in the comments -->
     <flow id="n_s" type="mixed" begin="0" end="3600" period="exp(0.066667)" from="north_in" to="south_out" departLane="best" departSpeed="max"/> <!-- 240 -->

@@ -6,8 +6,10 @@ vectorised; the ignore list is then applied exactly: an event counts only if it 
 before the first event that put the same (proposal, object) on the ignore list. This is equivalent
 to the sequential loop because an object can meet the ego at most once per (time, offset).
 
-All box-box overlaps (NC frames and the 4 TTC projections) are one
-:func:`cosim.geometry.collision.boxes_overlap_batch` call.
+All box-box overlaps (NC frames and the 4 TTC projections) are decided together: a numpy broad
+phase (bounding circles, then an exact separating-axis rejection on the ego box's own two axes)
+leaves only the pairs that may overlap, and :func:`cosim.geometry.collision.pairwise_overlap`
+(python-fcl by default) decides those.
 """
 
 from __future__ import annotations
@@ -16,13 +18,19 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cosim.geometry.collision import boxes_overlap_batch
+from cosim.geometry.collision import pairwise_overlap
 from cosim.scoring.config import ScorerConfig
-from cosim.scoring.ego_area import EgoArea, EgoGeometry
-from cosim.scoring.scene import ScoringAgents
+from cosim.scoring.ego_area import EgoArea, EgoGeometry, rear_axle_in_intersection
+from cosim.scoring.scene import ScoringAgents, ScoringMap
 from cosim.scoring.shapes import segment_hits_box
 
-__all__ = ["CollisionEvents", "collision_events", "no_at_fault_collision", "time_to_collision"]
+__all__ = [
+    "CollisionEvents",
+    "collision_events",
+    "no_at_fault_collision",
+    "time_to_collision",
+    "time_to_collision_variants",
+]
 
 
 @dataclass(frozen=True, eq=False)
@@ -56,13 +64,61 @@ def collision_events(geo: EgoGeometry, agents: ScoringAgents, cfg: ScorerConfig)
     rt, rd, ri = np.concatenate(rows_t), np.concatenate(rows_d), np.concatenate(rows_i)
     ego = geo.boxes[:, rt].copy()  # (B, R, 5)
     yaw = ego[..., 2]
+    cos, sin = np.cos(yaw), np.sin(yaw)
     shift = geo.speed_mps[:, rt] * rd * cfg.dt_s
-    ego[..., 0] += shift * np.cos(yaw)
-    ego[..., 1] += shift * np.sin(yaw)
-    frame = rt + rd
-    hits = boxes_overlap_batch(ego, agents.boxes[frame], agents.valid[frame])
-    b, r, n = np.nonzero(hits)
+    ego[..., 0] += shift * cos
+    ego[..., 1] += shift * sin
+    b, r, n = _candidates(ego, cos, sin, rt + rd, agents)
+    hit = pairwise_overlap(ego[b, r], agents.boxes[rt[r] + rd[r], n], narrow_phase=cfg.collision_narrow_phase)
+    b, r, n = b[hit], r[hit], n[hit]
     return CollisionEvents(b=b, t=rt[r], offset_steps=rd[r], offset_idx=ri[r], n=n)
+
+
+def _candidates(
+    ego: np.ndarray, cos: np.ndarray, sin: np.ndarray, frame: np.ndarray, agents: ScoringAgents
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(b, r, n) pairs of ego rows ``ego (B, R, 5)`` and objects n in frames ``frame (R,)`` that
+    may overlap (conservative).
+
+    1. objects whose whole track stays away from the ego rows' swept bounding box are dropped;
+    2. bounding circles; 3. the exact separating-axis test on the ego's heading and left axes
+    (a pair separated there cannot overlap; the object's own axes are left to the narrow phase).
+    Invalid objects and NaN rows never pass.
+    """
+    r_e = 0.5 * np.hypot(ego[..., 3], ego[..., 4])
+    ex, ey = ego[..., 0], ego[..., 1]
+    reach = float(r_e.max()) + agents.max_radius_m
+    near = np.flatnonzero(
+        (agents.track_bbox[:, 0] <= ex.max() + reach)
+        & (agents.track_bbox[:, 2] >= ex.min() - reach)
+        & (agents.track_bbox[:, 1] <= ey.max() + reach)
+        & (agents.track_bbox[:, 3] >= ey.min() - reach)
+    )
+    empty = np.zeros(0, dtype=np.int64)
+    if near.shape[0] == 0:
+        return empty, empty, empty
+    ox = agents.boxes[:, near, 0][frame]  # (R, n_near)
+    oy = agents.boxes[:, near, 1][frame]
+    r_o = agents.radius_m[:, near][frame]
+    with np.errstate(invalid="ignore"):
+        dx = ox[None] - ex[:, :, None]
+        dy = oy[None] - ey[:, :, None]
+        rs = r_e[:, :, None] + r_o[None]
+        b, r, k = np.nonzero((dx * dx + dy * dy <= rs * rs) & agents.valid[:, near][frame][None])
+    if b.shape[0] == 0:
+        return b, r, k
+    n = near[k]
+    dx, dy = dx[b, r, k], dy[b, r, k]
+    c, s = cos[b, r], sin[b, r]
+    o = agents.boxes[frame[r], n]
+    dc = np.abs(np.cos(o[:, 2]) * c + np.sin(o[:, 2]) * s)  # |cos(yaw_o - yaw_e)|
+    ds = np.abs(np.sin(o[:, 2]) * c - np.cos(o[:, 2]) * s)  # |sin(yaw_o - yaw_e)|
+    hl, hw = 0.5 * o[:, 3], 0.5 * o[:, 4]
+    e = ego[b, r]
+    sep_lon = np.abs(dx * c + dy * s) > 0.5 * e[:, 3] + hl * dc + hw * ds
+    sep_lat = np.abs(-dx * s + dy * c) > 0.5 * e[:, 4] + hl * ds + hw * dc
+    keep = ~(sep_lon | sep_lat)
+    return b[keep], r[keep], n[keep]
 
 
 def _relative_angle(ego_xy: np.ndarray, ego_yaw: np.ndarray, obj_xy: np.ndarray) -> np.ndarray:
@@ -116,25 +172,46 @@ def time_to_collision(
     geo: EgoGeometry,
     area: EgoArea,
     agents: ScoringAgents,
+    smap: ScoringMap,
     cfg: ScorerConfig,
     last_step: int,
 ) -> np.ndarray:
     """TTC per proposal ``(B,)`` in {0, 1} over ego steps 0..last_step (v1.1: 40, v2: 31) (§4.4)."""
+    return time_to_collision_variants(ev, geo, area, agents, smap, cfg, (last_step,))[0]
+
+
+def time_to_collision_variants(
+    ev: CollisionEvents,
+    geo: EgoGeometry,
+    area: EgoArea,
+    agents: ScoringAgents,
+    smap: ScoringMap,
+    cfg: ScorerConfig,
+    last_steps: tuple[int, ...],
+) -> list[np.ndarray]:
+    """:func:`time_to_collision` for several ``last_steps`` sharing the event classification."""
     n_b = geo.boxes.shape[0]
-    out = np.ones(n_b)
-    m = ev.t <= last_step
-    b, t, n, d = ev.b[m], ev.t[m], ev.n[m], ev.offset_steps[m]
+    b, t, n, d = ev.b, ev.t, ev.n, ev.offset_steps
     if b.shape[0] == 0:
-        return out
+        return [np.ones(n_b) for _ in last_steps]
     moving = geo.speed_mps[b, t] >= cfg.ttc_stopped_speed_mps
     angle = _relative_angle(geo.rear_axle[b, t], geo.boxes[b, t, 2], agents.boxes[t + d, n, :2])
     with np.errstate(invalid="ignore"):
         ahead = angle < np.deg2rad(cfg.ahead_angle_deg)
         behind = angle > np.deg2rad(cfg.behind_angle_deg)
-    risky = area.multiple_lanes[b, t] | area.non_drivable[b, t] | area.rear_in_intersection[b, t]
+    risky = area.multiple_lanes[b, t] | area.non_drivable[b, t]
+    check = moving & ~ahead & ~risky & ~behind  # only these need the rear-axle intersection test
+    risky[check] = rear_axle_in_intersection(geo, smap, b[check], t[check])
     violation = moving & (ahead | (risky & ~behind))
-    order = t * len(cfg.ttc_offsets_steps) + ev.offset_idx[m]
+    ignored = moving & ~violation
+    order = t * len(cfg.ttc_offsets_steps) + ev.offset_idx
     key = b * agents.n_objects + n
-    counted = violation & (order < _first_ignored(key, order, moving & ~violation, n_b * agents.n_objects))
-    out[b[counted]] = 0.0
-    return out
+    size = n_b * agents.n_objects
+    outs = []
+    for last in last_steps:
+        m = t <= last
+        counted = violation & m & (order < _first_ignored(key, order, ignored & m, size))
+        out = np.ones(n_b)
+        out[b[counted]] = 0.0
+        outs.append(out)
+    return outs

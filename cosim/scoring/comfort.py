@@ -18,7 +18,7 @@ from scipy.signal import savgol_filter
 from cosim.control.state import StateIndex as S
 from cosim.scoring.config import ScorerConfig
 
-__all__ = ["comfort_checks", "comfort_v1", "extended_comfort", "history_comfort"]
+__all__ = ["CHECK_NAMES", "comfort_checks", "comfort_signals", "comfort_v1", "extended_comfort", "history_comfort"]
 
 CHECK_NAMES = ("lon_accel", "lat_accel", "jerk", "lon_jerk", "yaw_accel", "yaw_rate")
 
@@ -36,6 +36,7 @@ def _sg(x: np.ndarray, window: int, polyorder: int, deriv: int = 0, delta: float
     return x @ _sg_operator(n, min(window, n), polyorder, deriv, float(delta) if deriv else 1.0)
 
 
+@lru_cache(maxsize=64)
 def _delta_s(n: int, dt_s: float) -> float:
     """NAVSIM ``_approximate_derivatives``: mean spacing of ``arange(n) * dt``."""
     return float(np.diff(np.arange(n, dtype=np.float64) * dt_s).mean())
@@ -48,60 +49,81 @@ def _phase_unwrap(h: np.ndarray) -> np.ndarray:
     return h - 2.0 * np.pi * adj
 
 
+@lru_cache(maxsize=32)
+def _yaw_operator(n: int, window: int, polyorder_rate: int, polyorder_accel: int, delta: float) -> np.ndarray:
+    """``(n, 2n)``: [first derivative | second derivative] operators side by side."""
+    r = np.concatenate(
+        [
+            _sg_operator(n, min(window, n), polyorder_rate, 1, delta),
+            _sg_operator(n, min(window, n), polyorder_accel, 2, delta),
+        ],
+        axis=1,
+    )
+    r.setflags(write=False)
+    return r
+
+
 def _yaw_signals(states: np.ndarray, cfg: ScorerConfig, accel_polyorder: int) -> tuple[np.ndarray, np.ndarray]:
     """(yaw rate, yaw acceleration) ``(B, n)`` each, rounded; windows 5 regardless of n."""
     n = states.shape[1]
-    delta = _delta_s(n, cfg.dt_s)
-    h = _phase_unwrap(states[..., S.HEADING])
-    dec = cfg.comfort_round_decimals
-    rate = np.round(_sg(h, cfg.sg_yaw_window, cfg.sg_polyorder, 1, delta), dec)
-    accel = np.round(_sg(h, cfg.sg_yaw_window, accel_polyorder, 2, delta), dec)
-    return rate, accel
+    op = _yaw_operator(n, cfg.sg_yaw_window, cfg.sg_polyorder, accel_polyorder, _delta_s(n, cfg.dt_s))
+    y = np.round(_phase_unwrap(states[..., S.HEADING]) @ op, cfg.comfort_round_decimals)
+    return y[:, :n], y[:, n:]
 
 
-def comfort_checks(states: np.ndarray, cfg: ScorerConfig, version: str = "v2") -> np.ndarray:
-    """The six nuPlan comfort checks ``(B, 6)`` bool, in :data:`CHECK_NAMES` order.
+def _bounds(cfg: ScorerConfig) -> tuple[np.ndarray, np.ndarray]:
+    """(low, high) ``(6, 1, 1)`` strict bounds in :data:`CHECK_NAMES` order."""
+    hi = np.array(
+        [
+            cfg.comfort_max_lon_accel_mps2,
+            cfg.comfort_max_abs_lat_accel_mps2,
+            cfg.comfort_max_abs_jerk_mps3,
+            cfg.comfort_max_abs_lon_jerk_mps3,
+            cfg.comfort_max_abs_yaw_accel_radps2,
+            cfg.comfort_max_abs_yaw_rate_radps,
+        ]
+    )
+    lo = -hi
+    lo[0] = cfg.comfort_min_lon_accel_mps2
+    return lo[:, None, None], hi[:, None, None]
+
+
+def comfort_signals(states: np.ndarray, cfg: ScorerConfig, version: str = "v2") -> np.ndarray:
+    """The six rounded comfort signals ``(6, B, n)`` in :data:`CHECK_NAMES` order.
 
     ``version="v1"``: rear-axle accelerations, acc smoothing and jerk derivative windows = n.
-    ``version="v2"``: box-centre lon/lat acceleration a_x + d·(ω² + α), windows 8 and min(15, n).
-    Jerk magnitude is hypot(rear-axle ax, ay) in both. Samples are assumed 0.1 s apart.
+    ``version="v2"``: box-centre lon acceleration a_x + d·(ω² + α) (lat unchanged), windows 8 and
+    min(15, n). Jerk magnitude is hypot(rear-axle ax, ay) in both; the jerks differentiate the
+    8-sample smoothed (rounded) accelerations. Samples are assumed 0.1 s apart.
     """
     b, n = states.shape[:2]
     dec = cfg.comfort_round_decimals
     delta = _delta_s(n, cfg.dt_s)
+    po = cfg.sg_polyorder
     ax, ay = states[..., S.ACCELERATION_X], states[..., S.ACCELERATION_Y]
     mag = np.hypot(ax, ay)
-    po = cfg.sg_polyorder
     if version == "v1":
-        lon_in, acc_window, jerk_window = ax, n, n
+        acc = np.round(_sg(np.concatenate([ax, ay]), n, po), dec)
+        smooth = np.round(_sg(np.concatenate([mag, ax]), cfg.sg_accel_window, po), dec)
+        jerks = np.round(_sg(smooth, n, po, 1, delta), dec)
     elif version == "v2":
         d = cfg.ego_rear_axle_to_center_m
-        lon_in = ax + d * (states[..., S.ANGULAR_VELOCITY] ** 2 + states[..., S.ANGULAR_ACCELERATION])
-        acc_window, jerk_window = cfg.sg_accel_window, cfg.sg_v2_jerk_window
+        lon = ax + d * (states[..., S.ANGULAR_VELOCITY] ** 2 + states[..., S.ANGULAR_ACCELERATION])
+        sm = np.round(_sg(np.concatenate([lon, ay, mag]), cfg.sg_accel_window, po), dec)
+        acc = sm[: 2 * b]
+        jerks = np.round(_sg(np.concatenate([sm[2 * b :], sm[:b]]), cfg.sg_v2_jerk_window, po, 1, delta), dec)
     else:
         raise ValueError(f"unknown comfort version {version!r}")
-    lon_lat = np.round(_sg(np.concatenate([lon_in, ay]), acc_window, po), dec)
-    lon_acc, lat_acc = lon_lat[:b], lon_lat[b:]
-    # Jerk: 8-sample smoothing (rounded), then the first derivative.
-    smooth = np.round(_sg(np.concatenate([mag, lon_in]), cfg.sg_accel_window, po), dec)
-    jerks = np.round(_sg(smooth, jerk_window, po, 1, delta), dec)
-    jerk, lon_jerk = jerks[:b], jerks[b:]
     yaw_rate, yaw_acc = _yaw_signals(states, cfg, cfg.sg_yaw_accel_polyorder)
+    return np.stack([acc[:b], acc[b:], jerks[:b], jerks[b:], yaw_acc, yaw_rate])
 
-    def within(x: np.ndarray, lo: float, hi: float) -> np.ndarray:
-        return ((x > lo) & (x < hi)).all(axis=-1)
 
-    return np.stack(
-        [
-            within(lon_acc, cfg.comfort_min_lon_accel_mps2, cfg.comfort_max_lon_accel_mps2),
-            within(lat_acc, -cfg.comfort_max_abs_lat_accel_mps2, cfg.comfort_max_abs_lat_accel_mps2),
-            within(jerk, -cfg.comfort_max_abs_jerk_mps3, cfg.comfort_max_abs_jerk_mps3),
-            within(lon_jerk, -cfg.comfort_max_abs_lon_jerk_mps3, cfg.comfort_max_abs_lon_jerk_mps3),
-            within(yaw_acc, -cfg.comfort_max_abs_yaw_accel_radps2, cfg.comfort_max_abs_yaw_accel_radps2),
-            within(yaw_rate, -cfg.comfort_max_abs_yaw_rate_radps, cfg.comfort_max_abs_yaw_rate_radps),
-        ],
-        axis=1,
-    )
+def comfort_checks(states: np.ndarray, cfg: ScorerConfig, version: str = "v2") -> np.ndarray:
+    """The six nuPlan comfort checks ``(B, 6)`` bool (:data:`CHECK_NAMES` order): every sample
+    strictly inside its bounds (see :func:`comfort_signals`)."""
+    sig = comfort_signals(states, cfg, version)
+    lo, hi = _bounds(cfg)
+    return ((sig > lo) & (sig < hi)).all(axis=-1).T
 
 
 def comfort_v1(states: np.ndarray, cfg: ScorerConfig) -> np.ndarray:

@@ -18,6 +18,7 @@ __all__ = [
     "centerline_distance_m",
     "drivable_area_compliance",
     "driving_direction_compliance",
+    "driving_direction_variants",
     "lane_keeping",
     "traffic_light_compliance",
 ]
@@ -44,14 +45,20 @@ def driving_direction_compliance(
 
     ``exclude_intersections=False`` gives the v1.x / v2.0 variant (§4.6).
     """
+    return driving_direction_variants(geo, area, cfg)[0 if exclude_intersections else 1]
+
+
+def driving_direction_variants(geo: EgoGeometry, area: EgoArea, cfg: ScorerConfig) -> tuple[np.ndarray, np.ndarray]:
+    """(DDC v2.1+ excluding intersections, DDC v1 / v2.0), each ``(B,)``, sharing one pass."""
+    n_b = geo.center.shape[0]
     step = np.zeros(geo.center.shape[:2])
-    step[:, 1:] = np.linalg.norm(np.diff(geo.center, axis=1), axis=-1)
-    keep = area.oncoming
-    if exclude_intersections:
-        keep = keep & ~area.center_in_intersection
-    step = np.where(keep, step, 0.0)
-    worst = (step @ _window_matrix(step.shape[1], cfg.ddc_horizon_steps)).max(axis=1)
-    return np.where(worst < cfg.ddc_compliance_m, 1.0, np.where(worst < cfg.ddc_violation_m, 0.5, 0.0))
+    diff = np.diff(geo.center, axis=1)
+    step[:, 1:] = np.hypot(diff[..., 0], diff[..., 1])
+    step = np.where(area.oncoming, step, 0.0)
+    both = np.concatenate([np.where(area.center_in_intersection, 0.0, step), step])
+    worst = (both @ _window_matrix(step.shape[1], cfg.ddc_horizon_steps)).max(axis=1)
+    ddc = np.where(worst < cfg.ddc_compliance_m, 1.0, np.where(worst < cfg.ddc_violation_m, 0.5, 0.0))
+    return ddc[:n_b], ddc[n_b:]
 
 
 def traffic_light_compliance(geo: EgoGeometry, area: EgoArea, agents: ScoringAgents, smap: ScoringMap) -> np.ndarray:
@@ -59,8 +66,15 @@ def traffic_light_compliance(geo: EgoGeometry, area: EgoArea, agents: ScoringAge
     n_b, n_t = geo.center.shape[:2]
     out = np.ones(n_b)
     red = agents.red_light[:n_t]
-    if not red.any():
+    if red.shape[0] < n_t:  # frames past the red-light record: no red light
+        red = np.concatenate([red, np.zeros((n_t - red.shape[0], red.shape[1]), bool)])
+    red_polys = np.flatnonzero(red.any(axis=0))
+    if red_polys.shape[0] == 0:
         return out
+    lo, hi = geo.corners.reshape(-1, 2).min(axis=0), geo.corners.reshape(-1, 2).max(axis=0)
+    bb = smap.index.bbox[red_polys]
+    if not ((bb[:, 0] <= hi[0]) & (bb[:, 2] >= lo[0]) & (bb[:, 1] <= hi[1]) & (bb[:, 3] >= lo[1])).any():
+        return out  # no red polygon near the swept footprint
     # Cheap exact hit: a corner strictly inside a red polygon (pairs from the ego-area query).
     cs, cp = area.corner_state, area.corner_poly
     inside = red[cs % n_t, cp]
@@ -79,27 +93,35 @@ def traffic_light_compliance(geo: EgoGeometry, area: EgoArea, agents: ScoringAge
 
 
 def centerline_distance_m(points: np.ndarray, smap: ScoringMap) -> tuple[np.ndarray, np.ndarray]:
-    """``(..., 2)`` points -> (arc length s (...), distance to the centerline (...)).
+    """``(..., 2)`` points -> (arc length s (...), Euclidean distance to the centerline (...)).
 
-    Uses :meth:`Polyline.project` restricted to an arc-length window that provably contains every
-    point's nearest segment: with the points' bounding circle (centre c, radius r) and
-    D = dist(c, line), no segment farther than D + 2r from c can be nearest to any point.
+    Same result as :meth:`Polyline.project` (nearest segment, first on ties; shapely ``project``
+    / ``distance``), restricted to the segments that can be nearest to any of the points: with the
+    points' bounding circle (centre c, radius r) and D = dist(c, line), a segment farther than
+    D + 2r from c is farther from every point than the segment nearest to c.
     """
     line = smap.centerline
     pts = np.asarray(points, dtype=np.float64)
     flat = pts.reshape(-1, 2)
+    a, d, dd = smap.centerline_segments
     lo, hi = flat.min(axis=0), flat.max(axis=0)
     c = 0.5 * (lo + hi)
     r = 0.5 * float(np.hypot(*(hi - lo)))
-    a = line.points[:-1]
-    d = line.points[1:] - a
-    dd = np.maximum((d * d).sum(-1), 1e-12)
-    u = np.clip(((c - a) * d).sum(-1) / dd, 0.0, 1.0)
-    dist_c = np.hypot(*(a + u[:, None] * d - c).T)
+    u = np.clip(((c[0] - a[:, 0]) * d[:, 0] + (c[1] - a[:, 1]) * d[:, 1]) / dd, 0.0, 1.0)
+    dist_c = np.hypot(a[:, 0] + u * d[:, 0] - c[0], a[:, 1] + u * d[:, 1] - c[1])
     near = np.flatnonzero(dist_c <= dist_c.min() + 2.0 * r + 1e-9)
-    s_range = (float(line.s_m[near[0]]), float(line.s_m[near[-1] + 1]))
-    s, lat = line.project(flat, s_range_m=s_range)
-    return s.reshape(pts.shape[:-1]), np.abs(lat).reshape(pts.shape[:-1])
+    i0, i1 = int(near[0]), int(near[-1]) + 1
+    a, d, dd = a[i0:i1], d[i0:i1], dd[i0:i1]
+    rx = flat[:, 0:1] - a[None, :, 0]
+    ry = flat[:, 1:2] - a[None, :, 1]
+    t = np.clip((rx * d[:, 0] + ry * d[:, 1]) / dd, 0.0, 1.0)
+    ex = rx - t * d[:, 0]
+    ey = ry - t * d[:, 1]
+    dist2 = ex * ex + ey * ey
+    k = np.argmin(dist2, axis=1)
+    q = np.arange(flat.shape[0])
+    s = line.s_m[i0 + k] + t[q, k] * np.sqrt(dd[k])
+    return s.reshape(pts.shape[:-1]), np.sqrt(dist2[q, k]).reshape(pts.shape[:-1])
 
 
 def lane_keeping(geo: EgoGeometry, area: EgoArea, centerline_dev_m: np.ndarray, cfg: ScorerConfig) -> np.ndarray:

@@ -29,6 +29,7 @@ class ScorerConfig:
     nc_static_object_value: float = 0.5  # at-fault collision with any other object type
     behind_angle_deg: float = 150.0  # nuPlan is_agent_behind: relative angle > this (NC, TTC)
     ahead_angle_deg: float = 30.0  # nuPlan is_agent_ahead: relative angle < this (TTC)
+    collision_narrow_phase: str = "fcl"  # box-box decider (cosim.geometry.collision): "fcl" or "sat"
 
     # --- EP (§4.3) -------------------------------------------------------------------------------
     ep_min_progress_m: float = 5.0  # normaliser must exceed this, else EP = 1 (v1.1: 0 where M = 0)
@@ -84,6 +85,12 @@ class ScorerConfig:
 
     # --- human penalty filter (§5.8, v2.2 semantics incl. recompute) ----------------------------
     human_filter: bool = True
+
+    def __post_init__(self) -> None:
+        if self.collision_narrow_phase not in ("fcl", "sat"):
+            raise ValueError(f"collision_narrow_phase must be 'fcl' or 'sat', got {self.collision_narrow_phase!r}")
+        if self.dt_s <= 0 or self.horizon_steps < max(self.ttc_offsets_steps, default=0):
+            raise ValueError("dt_s must be > 0 and horizon_steps must cover the TTC offsets")
 
     # ----------------------------------------------------------------------------- derived values
     @property

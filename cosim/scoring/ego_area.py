@@ -1,9 +1,9 @@
 """Ego footprint over time and the per-timestep "ego area" flags (navsim-metrics §3).
 
-Two :meth:`PolygonIndex.query` calls answer every map question of the scorer: for each simulated
-state the 4 box corners (DAC, multiple lanes, TLC containment) against all polygons, and the box
-centre (on-route lanes, intersections for DDC / LK) and rear axle (intersections for TTC)
-against the lane and intersection polygons.
+Two :meth:`PolygonIndex.query` calls answer the per-state map questions: the 4 box corners (DAC,
+multiple lanes, TLC containment) against all polygons and the box centre (on-route lanes,
+intersections for DDC / LK) against the on-route lane and intersection polygons. The rear-axle
+intersection test of TTC is only needed at collision events (:func:`rear_axle_in_intersection`).
 """
 
 from __future__ import annotations
@@ -13,11 +13,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.control.state import StateIndex as S
-from cosim.geometry.boxes import box_corners
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.scene import ScoringMap
 
-__all__ = ["EgoArea", "EgoGeometry", "compute_ego_area", "ego_geometry"]
+__all__ = ["EgoArea", "EgoGeometry", "compute_ego_area", "ego_geometry", "rear_axle_in_intersection"]
+
+_SIGN_L = np.array([1.0, -1.0, -1.0, 1.0])  # FL, RL, RR, FR along the heading
+_SIGN_W = np.array([1.0, 1.0, -1.0, -1.0])  # ... and to the left
 
 @dataclass(frozen=True, eq=False)
 class EgoGeometry:
@@ -46,15 +48,18 @@ def ego_geometry(states: np.ndarray, cfg: ScorerConfig) -> EgoGeometry:
         raise ValueError(f"states must be (B, T, 11), got {states.shape}")
     yaw = states[..., S.HEADING]
     rear = states[..., [S.X, S.Y]]
-    c, s = np.cos(yaw), np.sin(yaw)
-    d = cfg.ego_rear_axle_to_center_m
-    center = rear + d * np.stack([c, s], axis=-1)
+    u = np.stack([np.cos(yaw), np.sin(yaw)], axis=-1)  # heading (B, T, 2)
+    v = np.stack([-u[..., 1], u[..., 0]], axis=-1)  # left
+    center = rear + cfg.ego_rear_axle_to_center_m * u
     boxes = np.empty(states.shape[:2] + (5,))
     boxes[..., :2] = center
     boxes[..., 2] = yaw
     boxes[..., 3] = cfg.ego_length_m
     boxes[..., 4] = cfg.ego_width_m
-    corners = box_corners(center[..., 0], center[..., 1], yaw, cfg.ego_length_m, cfg.ego_width_m)
+    # FL, RL, RR, FR (cosim.geometry.boxes order): centre + (±L/2) u + (±W/2) v.
+    hl = 0.5 * cfg.ego_length_m * u[..., None, :]
+    hw = 0.5 * cfg.ego_width_m * v[..., None, :]
+    corners = center[..., None, :] + _SIGN_L[:, None] * hl + _SIGN_W[:, None] * hw
     speed = np.hypot(states[..., S.VELOCITY_X], states[..., S.VELOCITY_Y])
     return EgoGeometry(states, boxes, corners, center, rear, speed)
 
@@ -68,7 +73,6 @@ class EgoArea:
         multiple_lanes: > 1 lane polygon holds a corner and none holds all 4.
         oncoming: centre in no on-route LANE / LANE_CONNECTOR polygon (incl. off any lane).
         center_in_intersection: centre strictly inside an INTERSECTION (DDC v2.1+, LK).
-        rear_in_intersection: rear axle strictly inside an INTERSECTION (TTC).
         corner_state, corner_poly: ``(K,)`` sparse pairs (flat state index b*T+t, polygon) for
             polygons that strictly contain at least one corner of that state (reused by TLC).
     """
@@ -77,14 +81,13 @@ class EgoArea:
     multiple_lanes: np.ndarray
     oncoming: np.ndarray
     center_in_intersection: np.ndarray
-    rear_in_intersection: np.ndarray
     corner_state: np.ndarray
     corner_poly: np.ndarray
 
 
 def compute_ego_area(geo: EgoGeometry, smap: ScoringMap) -> EgoArea:
     """Flags of every (proposal, time) from two point queries: the corners against all polygons,
-    the centres and rear axles against the lane and intersection polygons only."""
+    the centres against the on-route lane and intersection polygons only."""
     b, t = geo.center.shape[:2]
     n_state = b * t
     c_pt, c_poly = smap.index.query(geo.corners.reshape(-1, 2))
@@ -108,17 +111,13 @@ def compute_ego_area(geo: EgoGeometry, smap: ScoringMap) -> EgoArea:
         full[u_state[counts == 4]] = True
         multiple = (n_lanes > 1) & ~full
 
-    # Centre (ONCOMING, intersections for DDC / LK) and rear axle (intersections for TTC).
-    pts = np.concatenate([geo.center.reshape(-1, 2), geo.rear_axle.reshape(-1, 2)])
-    o_pt, o_poly = smap.index.query(pts, smap.lane_mask | smap.intersection_mask)
-    is_center = o_pt < n_state
+    # Centre: ONCOMING (no on-route lane) and intersections (DDC v2.1+, LK).
+    o_pt, o_poly = smap.index.query(geo.center.reshape(-1, 2), smap.center_query_mask)
     inter = smap.intersection_mask[o_poly]
     on_route = np.zeros(n_state, dtype=bool)
-    on_route[o_pt[is_center & smap.on_route[o_poly]]] = True
+    on_route[o_pt[~inter]] = True
     c_inter = np.zeros(n_state, dtype=bool)
-    c_inter[o_pt[is_center & inter]] = True
-    r_inter = np.zeros(n_state, dtype=bool)
-    r_inter[o_pt[~is_center & inter] - n_state] = True
+    c_inter[o_pt[inter]] = True
 
     shape = (b, t)
     return EgoArea(
@@ -126,7 +125,14 @@ def compute_ego_area(geo: EgoGeometry, smap: ScoringMap) -> EgoArea:
         multiple_lanes=multiple.reshape(shape),
         oncoming=~on_route.reshape(shape),
         center_in_intersection=c_inter.reshape(shape),
-        rear_in_intersection=r_inter.reshape(shape),
         corner_state=c_state,
         corner_poly=c_poly,
     )
+
+
+def rear_axle_in_intersection(geo: EgoGeometry, smap: ScoringMap, b: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """``(K,)`` bool: rear axle of proposal ``b[k]`` at step ``t[k]`` strictly inside an INTERSECTION."""
+    out = np.zeros(b.shape[0], dtype=bool)
+    if b.shape[0]:
+        out[smap.index.query(geo.rear_axle[b, t], smap.intersection_mask)[0]] = True
+    return out

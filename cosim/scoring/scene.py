@@ -57,7 +57,10 @@ class ScoringMap:
         on_route: ``(P,)`` bool; True only for LANE / LANE_CONNECTOR polygons whose id is on the route.
         index: grid index over all P polygons (strict containment, like shapely ``contains``).
         centerline: route centerline (does not follow lane changes, §2.6).
-        drivable_mask, lane_mask, intersection_mask: ``(P,)`` bool layer masks (derived).
+        drivable_mask, lane_mask, intersection_mask: ``(P,)`` bool layer masks (derived);
+            center_query_mask = on_route | intersection_mask.
+        centerline_segments: (start ``(K, 2)``, direction ``(K, 2)``, squared length ``(K,)``) of
+            the K centerline segments (derived; lengths floored at 1e-12).
     """
 
     polygons: tuple[np.ndarray, ...]
@@ -69,6 +72,8 @@ class ScoringMap:
     drivable_mask: np.ndarray
     lane_mask: np.ndarray
     intersection_mask: np.ndarray
+    center_query_mask: np.ndarray
+    centerline_segments: tuple[np.ndarray, np.ndarray, np.ndarray]
 
     @classmethod
     def build(
@@ -102,16 +107,21 @@ class ScoringMap:
         cl = np.asarray(centerline_xy, dtype=np.float64).reshape(-1, 2)
         if cl.shape[0] < 2:
             raise ValueError("centerline needs at least 2 points")
+        line = Polyline.from_points(cl)
+        seg_d = np.diff(line.points, axis=0)
+        segments = (_ro(line.points[:-1]), _ro(seg_d), _ro(np.maximum((seg_d * seg_d).sum(-1), 1e-12)))
         return cls(
             polygons=polys,
             poly_type=_ro(ptype),
             poly_id=pid,
             on_route=_ro(on_route),
             index=PolygonIndex.build(polys, cell_m=cell_m),
-            centerline=Polyline.from_points(cl),
+            centerline=line,
             drivable_mask=_ro(np.isin(ptype, [int(x) for x in DRIVABLE_LAYERS])),
             lane_mask=_ro(lane),
             intersection_mask=_ro(ptype == int(MapLayer.INTERSECTION)),
+            center_query_mask=_ro(on_route | (ptype == int(MapLayer.INTERSECTION))),
+            centerline_segments=segments,
         )
 
     @property
@@ -163,6 +173,10 @@ class ScoringAgents:
         ids: N object ids.
         red_light: ``(T_r, P)`` bool, map polygon p is a red on-route connector in frame t
             (T_r >= 41; frames past T_r count as no red light).
+        radius_m: ``(T, N)`` bounding-circle radius ½·hypot(length, width) (NaN where invalid).
+        max_radius_m: largest valid radius (0 without objects).
+        track_bbox: ``(N, 4)`` (xmin, ymin, xmax, ymax) of the valid box centres over all frames
+            (+inf / -inf for an object never present) for the collision broad phase.
     Frames beyond 41 are used only by the v1.1 TTC (t + offset up to 49, §4.4).
     """
 
@@ -173,6 +187,9 @@ class ScoringAgents:
     first_speed_mps: np.ndarray
     ids: tuple[str, ...]
     red_light: np.ndarray
+    radius_m: np.ndarray
+    max_radius_m: float
+    track_bbox: np.ndarray
 
     @classmethod
     def build(
@@ -202,7 +219,19 @@ class ScoringAgents:
         present = valid.any(axis=0)
         first = np.argmax(valid, axis=0)
         first_speed = np.where(present, speed[first, np.arange(n)], np.nan)
-        return cls(_ro(boxes), _ro(valid), _ro(speed), _ro(agent), _ro(first_speed), ids, _ro(red))
+        ok = valid & np.isfinite(boxes).all(axis=2)
+        radius = np.where(ok, 0.5 * np.hypot(boxes[..., 3], boxes[..., 4]), np.nan)
+        max_r = float(np.nanmax(radius)) if ok.any() else 0.0
+        x = np.where(ok, boxes[..., 0], np.nan)
+        y = np.where(ok, boxes[..., 1], np.nan)
+        bbox = np.full((n, 4), np.inf)
+        bbox[:, 2:] = -np.inf
+        seen = ok.any(axis=0)
+        if seen.any():
+            xs, ys = x[:, seen], y[:, seen]
+            bbox[seen] = np.stack([np.nanmin(xs, 0), np.nanmin(ys, 0), np.nanmax(xs, 0), np.nanmax(ys, 0)], 1)
+        arrays = (boxes, valid, speed, agent, first_speed)
+        return cls(*(_ro(a) for a in arrays), ids, _ro(red), _ro(radius), max_r, _ro(bbox))
 
     @classmethod
     def empty(cls, n_frames: int, n_polygons: int) -> "ScoringAgents":

@@ -29,6 +29,20 @@ __all__ = ["AGENT_TYPES", "FORMAT", "STATIC_TYPES", "SceneInputs", "load_scene_f
 FORMAT = "cosim-score-scene/1"
 AGENT_TYPES = ("vehicle", "pedestrian", "bicycle")
 STATIC_TYPES = ("traffic_cone", "barrier", "czone_sign", "generic_object")
+TOP_LEVEL_FIELDS = (
+    "format",
+    "description",
+    "config",
+    "map",
+    "ego",
+    "agents",
+    "red_lights",
+    "plan",
+    "reference_plan",
+    "human_plan",
+    "previous",
+    "history",
+)
 
 
 @dataclass(frozen=True, eq=False)
@@ -81,6 +95,11 @@ class _Ctx:
             out[i] = [self.num(x, f"{path}[{i}][{j}]") for j, x in enumerate(r)]
         return out
 
+    def keys(self, d: dict, allowed: tuple[str, ...], path: str) -> None:
+        for k in d:
+            if k not in allowed:
+                raise self.fail(path, f"unknown field {k!r} (expected one of {list(allowed)})")
+
     def get(self, d: dict, key: str, path: str) -> Any:
         if key not in d:
             raise self.fail(path, f"missing required field {key!r}")
@@ -89,6 +108,7 @@ class _Ctx:
 
 def _ego_state(c: _Ctx, v: Any, path: str) -> np.ndarray:
     d = c.obj(v, path)
+    c.keys(d, ("x", "y", "heading", "speed", "accel", "accel_lat"), path)
     st = np.zeros(N_STATE)
     st[S.X] = c.num(c.get(d, "x", path), f"{path}.x")
     st[S.Y] = c.num(c.get(d, "y", path), f"{path}.y")
@@ -101,6 +121,7 @@ def _ego_state(c: _Ctx, v: Any, path: str) -> np.ndarray:
 
 def _plan(c: _Ctx, v: Any, path: str, ego: np.ndarray) -> Plan:
     d = c.obj(v, path)
+    c.keys(d, ("dt", "poses", "frame"), path)
     dt = c.num(c.get(d, "dt", path), f"{path}.dt", positive=True)
     poses = c.rows(c.get(d, "poses", path), f"{path}.poses", 3, 1)
     frame = d.get("frame", "world")
@@ -116,10 +137,12 @@ def _plan(c: _Ctx, v: Any, path: str, ego: np.ndarray) -> Plan:
 
 def _map(c: _Ctx, v: Any) -> ScoringMap:
     d = c.obj(v, "map")
+    c.keys(d, ("polygons", "route_lane_ids", "centerline"), "map")
     polys, types, ids = [], [], []
     for i, p in enumerate(c.lst(c.get(d, "polygons", "map"), "map.polygons")):
         path = f"map.polygons[{i}]"
         p = c.obj(p, path)
+        c.keys(p, ("id", "type", "points"), path)
         t = c.get(p, "type", path)
         if not isinstance(t, str) or t.upper() not in MapLayer.__members__:
             raise c.fail(f"{path}.type", f"expected one of {list(MapLayer.__members__)}, got {t!r}")
@@ -145,6 +168,7 @@ def _agents(c: _Ctx, v: Any, n_frames_min: int) -> tuple[np.ndarray, np.ndarray,
     for i, a in enumerate(items):
         path = f"agents[{i}]"
         a = c.obj(a, path)
+        c.keys(a, ("id", "type", "length", "width", "frames"), path)
         aid = a.get("id", str(i))
         typ = c.get(a, "type", path)
         if typ not in AGENT_TYPES + STATIC_TYPES:
@@ -175,7 +199,8 @@ def _agents(c: _Ctx, v: Any, n_frames_min: int) -> tuple[np.ndarray, np.ndarray,
         is_agent.append(typ in AGENT_TYPES)
         ids.append(str(aid))
     if n_frames is None:
-        return np.zeros((n_frames_min, 0, 5)), np.zeros((n_frames_min, 0), bool), np.zeros((n_frames_min, 0)), np.zeros(0, bool), []
+        t = n_frames_min
+        return np.zeros((t, 0, 5)), np.zeros((t, 0), bool), np.zeros((t, 0)), np.zeros(0, bool), []
     return np.stack(boxes, 1), np.stack(valid, 1), np.stack(speed, 1), np.array(is_agent), ids
 
 
@@ -187,7 +212,11 @@ def _cfg(c: _Ctx, v: Any) -> ScorerConfig:
         if k not in names:
             raise c.fail(f"config.{k}", "unknown scorer setting")
         default = getattr(ScorerConfig(), k)
-        if isinstance(default, bool):
+        if isinstance(default, str):
+            if not isinstance(val, str):
+                raise c.fail(f"config.{k}", f"expected a string, got {val!r}")
+            kw[k] = val
+        elif isinstance(default, bool):
             if not isinstance(val, bool):
                 raise c.fail(f"config.{k}", f"expected true/false, got {val!r}")
             kw[k] = val
@@ -197,13 +226,17 @@ def _cfg(c: _Ctx, v: Any) -> ScorerConfig:
             kw[k] = val
         else:
             kw[k] = c.num(val, f"config.{k}")
-    return ScorerConfig(**kw)
+    try:
+        return ScorerConfig(**kw)
+    except ValueError as e:
+        raise c.fail("config", str(e)) from None
 
 
 def parse_scene(data: Any, source: str = "<scene>") -> SceneInputs:
     """Validate a decoded JSON scene and build the scorer inputs (raises :class:`InputError`)."""
     c = _Ctx(source)
     d = c.obj(data, "scene")
+    c.keys(d, TOP_LEVEL_FIELDS, "scene")
     fmt = d.get("format", FORMAT)
     if fmt != FORMAT:
         raise c.fail("format", f"expected {FORMAT!r}, got {fmt!r}")
@@ -218,7 +251,8 @@ def parse_scene(data: Any, source: str = "<scene>") -> SceneInputs:
     try:
         red = smap.red_light_mask(red_frames)
     except KeyError as e:
-        raise c.fail("red_lights", f"lane id {e.args[0]!r} is not a LANE or LANE_CONNECTOR polygon of the map") from None
+        msg = f"lane id {e.args[0]!r} is not a LANE or LANE_CONNECTOR polygon of the map"
+        raise c.fail("red_lights", msg) from None
     agents = ScoringAgents.build(boxes, valid, speed, is_agent, red, ids)
     scene = ScoringScene(smap, agents)
 
@@ -229,6 +263,7 @@ def parse_scene(data: Any, source: str = "<scene>") -> SceneInputs:
     previous = None
     if d.get("previous") is not None:
         p = c.obj(d["previous"], "previous")
+        c.keys(p, ("offset_s", "ego", "plan"), "previous")
         offset = c.num(p.get("offset_s", 0.5), "previous.offset_s", positive=True)
         if not offset < cfg.ec_max_frame_offset_s:
             raise c.fail("previous.offset_s", f"must be < {cfg.ec_max_frame_offset_s} s, got {offset}")

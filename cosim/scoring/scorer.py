@@ -15,12 +15,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.control.simulate import plan_to_reference, simulate
-from cosim.scoring.collisions import collision_events, no_at_fault_collision, time_to_collision
+from cosim.scoring.collisions import collision_events, no_at_fault_collision, time_to_collision_variants
 from cosim.scoring.comfort import comfort_v1, extended_comfort, history_comfort
 from cosim.scoring.compliance import (
     centerline_distance_m,
     drivable_area_compliance,
-    driving_direction_compliance,
+    driving_direction_variants,
     lane_keeping,
     traffic_light_compliance,
 )
@@ -84,9 +84,11 @@ def score_proposals(
     out: dict[str, np.ndarray] = {}
     out["nc"] = no_at_fault_collision(events, geo, area, scene.agents, cfg)
     out["dac"] = drivable_area_compliance(area)
-    out["ddc"] = driving_direction_compliance(geo, area, cfg, exclude_intersections=True)
+    out["ddc"], out["ddc_v1"] = driving_direction_variants(geo, area, cfg)
     out["tlc"] = traffic_light_compliance(geo, area, scene.agents, scene.map)
-    out["ttc"] = time_to_collision(events, geo, area, scene.agents, cfg, cfg.ttc_v2_last_step)
+    out["ttc"], out["ttc_v1"] = time_to_collision_variants(
+        events, geo, area, scene.agents, scene.map, cfg, (cfg.ttc_v2_last_step, cfg.horizon_steps)
+    )
     out["lk"] = lane_keeping(geo, area, dev_m, cfg)
     out["hc"] = history_comfort(states, history, cfg)
     out["progress_m"] = raw_progress_m(s_m)
@@ -96,9 +98,7 @@ def score_proposals(
     weighted = w[0] * out["ep"] + w[1] * out["ttc"] + w[2] * out["lk"] + w[3] * out["hc"]
     out["pdm_score_v2"] = out["multiplicative"] * weighted / sum(w)
 
-    out["ttc_v1"] = time_to_collision(events, geo, area, scene.agents, cfg, cfg.horizon_steps)
     out["c"] = comfort_v1(states, cfg)
-    out["ddc_v1"] = driving_direction_compliance(geo, area, cfg, exclude_intersections=False)
     out["multiplicative_v1"] = out["nc"] * out["dac"]
     out["ep_v1"] = ego_progress_v1(out["progress_m"], out["multiplicative_v1"], cfg)
     w1 = (cfg.v1_weight_ep, cfg.v1_weight_ttc, cfg.v1_weight_c, cfg.v1_weight_ddc)

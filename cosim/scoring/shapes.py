@@ -58,9 +58,8 @@ def _orient(ax, ay, bx, by, cx, cy):
 
 def _on_segment(ax, ay, bx, by, cx, cy):
     """c within the bounding box of segment a-b (call only where c is collinear)."""
-    return (
-        (np.minimum(ax, bx) <= cx) & (cx <= np.maximum(ax, bx)) & (np.minimum(ay, by) <= cy) & (cy <= np.maximum(ay, by))
-    )
+    in_x = (np.minimum(ax, bx) <= cx) & (cx <= np.maximum(ax, bx))
+    return in_x & (np.minimum(ay, by) <= cy) & (cy <= np.maximum(ay, by))
 
 
 def segments_intersect(p1: np.ndarray, p2: np.ndarray, q1: np.ndarray, q2: np.ndarray) -> np.ndarray:
@@ -91,9 +90,9 @@ def _ragged(index: PolygonIndex, poly: np.ndarray) -> tuple[np.ndarray, np.ndarr
 
 
 def points_in_polygon_pairs(pts: np.ndarray, poly: np.ndarray, index: PolygonIndex) -> np.ndarray:
-    """Point ``pts[k] (K, 2)`` strictly inside polygon ``poly[k]`` of ``index`` (even-odd rule).
+    """Point ``pts[k] (K, 2)`` inside polygon ``poly[k]`` of ``index`` (even-odd crossing rule).
 
-    Points on (within 1e-12 m of) an edge are not reported; callers pair this with an edge test.
+    Points exactly on an edge may go either way; callers pair this with an inclusive edge test.
     """
     out = np.zeros(poly.shape[0], dtype=bool)
     if poly.shape[0] == 0:

@@ -1,15 +1,9 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- junction: lane 0 of every edge is a 2.5 m sidewalk. Approaches: <arm>_in (2 lanes, offset 3.2 m to the
-     right so that a median opens into the left-turn pocket) then <arm>_pocket (3 lanes: 1 = straight+right, 2 = straight, 3 = left-turn only).
+<!-- junction: lane 0 of every edge is a 2.5 m sidewalk. Approaches: <arm>_in (3 car lanes over the whole arm: 1 = straight+right, 2 = straight, 3 = left-turn only; a long turn lane instead of a pocket, because netconvert shifts a pocket lane sideways within a few metres, a yaw rate beyond NAVSIM comfort bounds).
      Exits: <arm>_out (2 lanes). Urban speed 13.89 m/s (50 km/h). -->
 <edges xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/edges_file.xsd">
     <!-- north arm -->
-    <edge id="north_in" shape="-3.20,280.00 -3.20,70.00" from="N" to="Np" priority="3" numLanes="3" speed="13.89">
-        <lane index="0" allow="pedestrian" width="2.50"/>
-        <lane index="1" disallow="pedestrian"/>
-        <lane index="2" disallow="pedestrian"/>
-    </edge>
-    <edge id="north_pocket" from="Np" to="C" priority="3" numLanes="4" speed="13.89">
+    <edge id="north_in" from="N" to="C" priority="3" numLanes="4" speed="13.89">
         <lane index="0" allow="pedestrian" width="2.50"/>
         <lane index="1" disallow="pedestrian"/>
         <lane index="2" disallow="pedestrian"/>
@@ -21,12 +15,7 @@
         <lane index="2" disallow="pedestrian"/>
     </edge>
     <!-- east arm -->
-    <edge id="east_in" shape="280.00,3.20 70.00,3.20" from="E" to="Ep" priority="3" numLanes="3" speed="13.89">
-        <lane index="0" allow="pedestrian" width="2.50"/>
-        <lane index="1" disallow="pedestrian"/>
-        <lane index="2" disallow="pedestrian"/>
-    </edge>
-    <edge id="east_pocket" from="Ep" to="C" priority="3" numLanes="4" speed="13.89">
+    <edge id="east_in" from="E" to="C" priority="3" numLanes="4" speed="13.89">
         <lane index="0" allow="pedestrian" width="2.50"/>
         <lane index="1" disallow="pedestrian"/>
         <lane index="2" disallow="pedestrian"/>
@@ -38,12 +27,7 @@
         <lane index="2" disallow="pedestrian"/>
     </edge>
     <!-- south arm -->
-    <edge id="south_in" shape="3.20,-280.00 3.20,-70.00" from="S" to="Sp" priority="3" numLanes="3" speed="13.89">
-        <lane index="0" allow="pedestrian" width="2.50"/>
-        <lane index="1" disallow="pedestrian"/>
-        <lane index="2" disallow="pedestrian"/>
-    </edge>
-    <edge id="south_pocket" from="Sp" to="C" priority="3" numLanes="4" speed="13.89">
+    <edge id="south_in" from="S" to="C" priority="3" numLanes="4" speed="13.89">
         <lane index="0" allow="pedestrian" width="2.50"/>
         <lane index="1" disallow="pedestrian"/>
         <lane index="2" disallow="pedestrian"/>
@@ -55,12 +39,7 @@
         <lane index="2" disallow="pedestrian"/>
     </edge>
     <!-- west arm -->
-    <edge id="west_in" shape="-280.00,-3.20 -70.00,-3.20" from="W" to="Wp" priority="3" numLanes="3" speed="13.89">
-        <lane index="0" allow="pedestrian" width="2.50"/>
-        <lane index="1" disallow="pedestrian"/>
-        <lane index="2" disallow="pedestrian"/>
-    </edge>
-    <edge id="west_pocket" from="Wp" to="C" priority="3" numLanes="4" speed="13.89">
+    <edge id="west_in" from="W" to="C" priority="3" numLanes="4" speed="13.89">
         <lane index="0" allow="pedestrian" width="2.50"/>
         <lane index="1" disallow="pedestrian"/>
         <lane index="2" disallow="pedestrian"/>

@@ -1,0 +1,42 @@
+"""One scenario run end to end (map, traffic, route, world, rollout): what `sim` and `batch` share."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+from cosim.map import MapData, load_map
+from cosim.map.route import build_route, continuation
+from cosim.planners import make_planner
+from cosim.rollout import RolloutConfig, RolloutLog, run_rollout
+from cosim.traffic import Scenario, prepare_scenario
+from cosim.world import World, WorldConfig
+
+
+@dataclass(frozen=True)
+class ScenarioSpec:
+    net: str
+    routes: str | None = None
+    seconds: float = 60.0
+    seed: int = 0
+    warmup_s: float = 30.0
+
+
+def run_scenario(spec: ScenarioSpec, planner_spec: str, out_dir: str, m: MapData | None = None,
+                 observers=(), frame_hooks=()) -> tuple[MapData, Scenario, RolloutLog]:
+    """Run `planner_spec` on the scenario; generated traffic files go to out_dir."""
+    planner = make_planner(planner_spec)
+    m = m or load_map(spec.net)
+    os.makedirs(out_dir, exist_ok=True)
+    scenario = prepare_scenario(m, spec.routes, out_dir, spec.seed, spec.seconds)
+    route = build_route(m, list(scenario.ego_route))
+    world = World(WorldConfig(spec.net, scenario.route_files, scenario.additional_files, seed=spec.seed,
+                              warmup_s=spec.warmup_s, controlled_ego=planner.controls_ego), m.tls_ids,
+                  continuation=lambda e: continuation(m, e))
+    world.start()
+    try:
+        log = run_rollout(world, m, route, planner, spec.seed, RolloutConfig(seconds=spec.seconds),
+                          observers, frame_hooks)
+    finally:
+        world.close()
+    return m, scenario, log

@@ -1,0 +1,199 @@
+"""MomADv2Planner: the Planner protocol around the trained model, with its online SSM-Q memory.
+
+`MomADv2Planner()` loads the shipped checkpoint planner/checkpoints/momadv2.pt;
+`MomADv2Planner.from_spec('ssmq=off,fmref=off,memory=naive,temporal=gru,K=2,solver=heun')` selects ablations
+('' = the full model). Options:
+  ssmq=on|off          SSM-Q memory enhancement (off: single-frame planning through the same refinement head)
+  fmref=on|off         FM-Ref flow residual refinement of the selected trajectory
+  memory=none|naive|command|continuity|alignment|full   memory strategy (paper Table: memory strategy)
+  temporal=ssm|vssm|mlp|gru|lstm|transformer            temporal model (trained variants in the checkpoint)
+  K=1..8               memory length;  solver=euler|heun;  S=steps (default 2)
+  rescore=on|off       SparseDrive's collision-aware rescore of the command's candidates (CV agent forecasts)
+  ckpt=PATH            another planner file
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+
+import numpy as np
+import torch
+
+from cosim.errors import InputError
+from cosim.types import Observation, Plan
+from planner.features import DT, build_features, collate
+from planner.fmref import cumsum
+from planner.model import ModelConfig, MomADv2Model
+from planner.selective_ssm import TEMPORAL_MODELS
+from planner.ssmq import MEMORY_STRATEGIES, SSMQ, MemoryEntry, PlanningMemory
+
+DEFAULT_CKPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "checkpoints", "momadv2.pt")
+_ONOFF = {"on": True, "off": False, "1": True, "0": False, "true": True, "false": False}
+EGO_HALF_LEN, EGO_HALF_WID, EGO_CENTER_X = 2.6, 1.0, 1.4  # box around the rear axle (Pacifica-like)
+
+
+def load_model(path: str) -> tuple[MomADv2Model, dict, dict]:
+    if not os.path.isfile(path):
+        raise InputError(f"MomADv2 checkpoint not found: {path} (train one with `make train`)")
+    try:
+        obj = torch.load(path, map_location="cpu", weights_only=True)
+        cfg = ModelConfig.from_dict(json.loads(obj["config"]))
+        sd = obj["state_dict"]
+        anchors = sd["anchors"].view(3, cfg.M_c, cfg.T, 2)
+        model = MomADv2Model(cfg, anchors)
+        model.load_state_dict(sd)
+        meta = json.loads(obj.get("meta", "{}"))
+        variants = obj.get("variants", {})
+    except InputError:
+        raise
+    except Exception as e:
+        raise InputError(f"MomADv2 checkpoint {path} is corrupt or incompatible ({type(e).__name__})") from None
+    model.eval()
+    return model, variants, meta
+
+
+def parse_opts(opts: str) -> dict:
+    out = {}
+    for part in filter(None, (p.strip() for p in (opts or "").split(","))):
+        k, eq, v = part.partition("=")
+        k, v = k.strip(), v.strip()
+        if not eq or not v:
+            raise InputError(f"bad momadv2 option '{part}' (expected key=value)")
+        if k in ("ssmq", "fmref", "rescore"):
+            if v.lower() not in _ONOFF:
+                raise InputError(f"momadv2 option {k} must be on or off, not '{v}'")
+            out[k] = _ONOFF[v.lower()]
+        elif k == "memory":
+            if v not in MEMORY_STRATEGIES:
+                raise InputError(f"momadv2 memory must be one of {', '.join(MEMORY_STRATEGIES)}, not '{v}'")
+            out[k] = v
+        elif k == "temporal":
+            if v not in TEMPORAL_MODELS:
+                raise InputError(f"momadv2 temporal must be one of {', '.join(TEMPORAL_MODELS)}, not '{v}'")
+            out[k] = v
+        elif k in ("K", "S"):
+            if not v.isdigit() or not (1 <= int(v) <= 8):
+                raise InputError(f"momadv2 option {k} must be an integer in 1..8, not '{v}'")
+            out[k] = int(v)
+        elif k == "solver":
+            if v not in ("euler", "heun"):
+                raise InputError(f"momadv2 solver must be euler or heun, not '{v}'")
+            out[k] = v
+        elif k == "ckpt":
+            out[k] = v
+        else:
+            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, ckpt)")
+    return out
+
+
+def headings(xy: np.ndarray, min_step: float = 0.3) -> np.ndarray:
+    """Yaw of each waypoint from the path direction (kept from the previous one when barely moving)."""
+    prev = np.vstack([[0.0, 0.0], xy[:-1]])
+    d = xy - prev
+    yaw = np.zeros(len(xy))
+    last = 0.0
+    for i in range(len(xy)):
+        if np.hypot(*d[i]) >= min_step:
+            last = float(np.arctan2(d[i, 1], d[i, 0]))
+        yaw[i] = last
+    return yaw
+
+
+def collision_free(cands: np.ndarray, feats: dict, n_steps: int = 8) -> np.ndarray:
+    """(M,T,2) local candidates -> (M,) bool: no overlap with constant-velocity agents in the first n_steps."""
+    a, mask = feats["agents"], feats["agent_mask"]
+    if not mask.any():
+        return np.ones(len(cands), bool)
+    a = a[mask]
+    t = DT * np.arange(1, n_steps + 1)
+    ax = a[:, 0][None] + a[:, 4][None] * t[:, None]  # (n, A)
+    ay = a[:, 1][None] + a[:, 5][None] * t[:, None]
+    ar = np.hypot(a[:, 6], a[:, 7])[None] * 0.5 * 0.9
+    c = cands[:, :n_steps]
+    yaw = np.stack([headings(ci) for ci in c])  # (M,n)
+    cx = c[..., 0] + EGO_CENTER_X * np.cos(yaw)
+    cy = c[..., 1] + EGO_CENTER_X * np.sin(yaw)
+    d = np.hypot(cx[..., None] - ax[None], cy[..., None] - ay[None])  # (M,n,A)
+    # only agents ahead of the ego now (a follower's CV forecast would veto braking)
+    ahead = (a[:, 0] > 0)[None, None]
+    hit = (d < ar[None] + np.hypot(EGO_HALF_LEN, EGO_HALF_WID) * 0.75) & ahead
+    return ~hit.any(axis=(1, 2))
+
+
+class MomADv2Planner:
+    name = "momadv2"
+    controls_ego = True
+
+    def __init__(self, ckpt: str | None = None, ssmq: bool = True, fmref: bool = True, memory: str | None = None,
+                 temporal: str | None = None, K: int | None = None, solver: str | None = None, S: int | None = None,
+                 rescore: bool = True):
+        torch.set_num_threads(1)
+        self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
+        cfg = self.model.cfg
+        if temporal and temporal != cfg.ssmq.temporal:
+            if temporal not in variants:
+                raise InputError(f"the checkpoint has no trained temporal={temporal} variant")
+            vc = ModelConfig.from_dict(cfg.to_dict()).ssmq
+            vc.temporal = temporal
+            self.model.ssmq = SSMQ(cfg.d, vc, K_max=cfg.ssmq.K)
+            self.model.ssmq.load_state_dict(variants[temporal])
+            self.model.ssmq.eval()
+        if memory:
+            self.model.ssmq.cfg.strategy = memory
+        self.use_ssmq = ssmq and self.model.ssmq.cfg.strategy != "none"
+        self.use_fmref, self.rescore = fmref, rescore
+        self.K = K or cfg.ssmq.K
+        self.solver, self.S = solver or cfg.fmref.solver, S or cfg.fmref.S
+        strategy = self.model.ssmq.cfg.strategy
+        self.memory = PlanningMemory(self.K, cfg.ssmq.dt_frame, check_continuity=strategy in ("continuity", "alignment", "full"))
+        self.last_info: dict = {}
+        self.timings_ms: list[float] = []
+
+    @classmethod
+    def from_spec(cls, opts: str = "") -> "MomADv2Planner":
+        return cls(**parse_opts(opts))
+
+    def reset(self, m, route, seed: int) -> None:
+        self.memory.reset()
+        torch.manual_seed(seed)
+
+    @torch.inference_mode()
+    def plan_local(self, feats: dict, frame_id: int, prev_id: int, time_s: float) -> tuple[np.ndarray, np.ndarray]:
+        """Ego-frame (T,2) plan and the command's (M_c,T,2) candidates from one frame's features."""
+        model, cfg = self.model, self.model.cfg
+        b = collate([feats])
+        cmd = b["command"]
+        Q, cls, Yb, st = model.base(b)
+        Qc, Ybc = model.cmd_slice(Q, cmd), model.cmd_slice(Yb, cmd)
+        hist = None
+        if self.use_ssmq:  # read before write
+            hist = self.memory.read(frame_id, prev_id, time_s, feats["pose"], Q.shape[1], cfg.d, cfg.T)
+        Qt, cls_s, Ys, st_s, info = model.stage2(Qc, Ybc, cmd, hist, use_ssmq=self.use_ssmq, K=self.K)
+        cands = cumsum(Ys)[0].numpy()
+        score = cls_s[0].numpy().copy()
+        if self.rescore:
+            ok = collision_free(cands, feats)
+            if ok.any():
+                score[~ok] = -1e9
+        j = int(np.argmax(score))
+        if self.use_fmref:
+            _, yc = model.fmref.refine(Qt[:, j], Ys[:, j], S=self.S, solver=self.solver)
+            plan = yc[0].numpy()
+        else:
+            plan = cands[j]
+        if self.use_ssmq:  # write the pre-enhancement query and baseline trajectories only
+            self.memory.write(MemoryEntry(frame_id, prev_id, time_s, int(cmd[0]), Q[0].clone(), cumsum(Yb[0]).clone(),
+                                          np.asarray(feats["pose"], float)))
+        self.last_info = {"n_valid": float(info.get("n_valid", torch.zeros(1))[0]) if info else 0.0, "choice": j}
+        return plan, cands
+
+    def plan(self, obs: Observation) -> Plan:
+        t0 = time.perf_counter()
+        feats = build_features(obs)
+        xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s)
+        poses = np.column_stack([xy, headings(xy)])
+        cp = np.concatenate([cands, np.stack([headings(c) for c in cands])[..., None]], -1)
+        self.timings_ms.append((time.perf_counter() - t0) * 1e3)
+        return Plan(obs.to_world(poses), DT, candidates=obs.to_world(cp), info=dict(self.last_info))

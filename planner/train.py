@@ -1,0 +1,410 @@
+"""Two-stage training: `python -m planner.train --data data/ --out planner/checkpoints/`.
+
+Stage I trains the baseline anchor planner (encoders, planning decoder, cls/reg/status heads) with
+PlanTF-style ego-state perturbation (re-framed scene, target blended back onto the expert path:
+recovery) and state dropout. Stage II (the paper's protocol) freezes the baseline, caches its raw
+queries and candidates for every frame, and trains SSM-Q, its gates, the refinement head, the
+trajectory residual head and FM-Ref on temporal windows of K+1 planning frames (0.5 s apart).
+Checkpoints every few minutes (`last.pt`, resumable with the same command), the best by validation
+L2 as `best.pt`, and the small weights-only planner file `momadv2.pt`; curves in `curves.png`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import time
+
+import numpy as np
+import torch
+
+from planner.anchors import fit_anchors
+from planner.data import load_split
+from planner.features import reframe, reframe_poses
+from planner.fmref import cumsum, diff
+from planner.model import ModelConfig, MomADv2Model, planning_loss
+from planner.selective_ssm import TEMPORAL_MODELS
+from planner.ssmq import relative_pose
+
+STRIDE = 5  # 0.1 s frames -> 0.5 s planning interval
+KEYS = ("ego", "agents", "agent_mask", "polys", "poly_attrs", "poly_mask", "command")
+PERTURB = torch.tensor([1.0, 0.75, 0.35, 1.0, 0.5, 0.2, 0.1])  # x y yaw v a steer yaw_rate (PlanTF)
+
+
+class Dataset:
+    def __init__(self, scen: list[dict]):
+        self.a = {k: torch.from_numpy(np.concatenate([s[k] for s in scen])) for k in KEYS}
+        self.future = torch.from_numpy(np.concatenate([s["future"] for s in scen])).float()
+        self.pose = torch.from_numpy(np.concatenate([s["pose"] for s in scen])).float()
+        lens = [len(s["future"]) for s in scen]
+        self.start = torch.from_numpy(np.repeat(np.cumsum([0] + lens[:-1]), lens))  # rollout start per frame
+        fid = np.concatenate([s["frame_id"] for s in scen])
+        self.fid = torch.from_numpy(fid)
+        self.n = len(self.future)
+
+    def batch(self, idx):
+        b = {k: v[idx] for k, v in self.a.items()}
+        b["ego"] = b["ego"].float()
+        b["agents"] = b["agents"].float()
+        b["polys"] = b["polys"].float()
+        b["poly_attrs"] = b["poly_attrs"].float()
+        return b, self.future[idx]
+
+
+def smoothstep(x):
+    x = x.clamp(0, 1)
+    return x * x * (3 - 2 * x)
+
+
+def augment(b, fut, gen, p=0.5, drop=0.5):
+    """Ego-state perturbation (recovery targets) and ego state dropout."""
+    B = fut.shape[0]
+    on = (torch.rand(B, generator=gen) < p).float()
+    u = (torch.rand(B, 7, generator=gen) * 2 - 1) * PERTURB * on[:, None]
+    b = reframe(b, u[:, 0], u[:, 1], u[:, 2])
+    fut = reframe_poses(fut, u[:, 0], u[:, 1], u[:, 2])
+    # recovery target: blend the first 2 s from the perturbed ego back onto the expert path
+    c, s = torch.cos(u[:, 2]), torch.sin(u[:, 2])
+    ox = c * (-u[:, 0]) + s * (-u[:, 1])
+    oy = -s * (-u[:, 0]) + c * (-u[:, 1])  # old origin in the new frame
+    t = torch.arange(1, fut.shape[1] + 1) * 0.5
+    wgt = (1 - smoothstep(t / 2.0))[None]
+    fut = fut.clone()
+    fut[..., 0] = fut[..., 0] - wgt * ox[:, None]
+    fut[..., 1] = fut[..., 1] - wgt * oy[:, None]
+    ego = b["ego"].clone()
+    ego[:, 1] = 0.0  # v_lat and steer carry no information (always 0 for the SUMO expert)
+    ego[:, 3] = 0.0
+    ego[:, 0] = (ego[:, 0] + u[:, 3]).clamp(min=0)
+    ego[:, 2] += u[:, 4]
+    ego[:, 4] += u[:, 6]
+    b["ego"] = ego
+    keep = (torch.rand(B, ego.shape[1], generator=gen) >= drop).float()
+    return b, fut, keep, ego
+
+
+def disp(fut):
+    return diff(fut[..., :2])
+
+
+@torch.no_grad()
+def evaluate_stage1(model, ds, idx, bs=512):
+    model.eval()
+    errs = []
+    for i in range(0, len(idx), bs):
+        b, fut = ds.batch(idx[i:i + bs])
+        Q, cls, Y, st = model.base(b)
+        cmd = b["command"]
+        cls_c, Y_c = model.cmd_slice(cls, cmd), model.cmd_slice(Y, cmd)
+        j = cls_c.argmax(1)
+        yc = cumsum(Y_c[torch.arange(len(j)), j])
+        errs.append(torch.linalg.norm(yc - fut[..., :2], dim=-1))
+    e = torch.cat(errs)
+    model.train()
+    return {"L2@1s": e[:, 1].mean().item(), "L2@2s": e[:, 3].mean().item(), "L2@3s": e[:, 5].mean().item(),
+            "L2@6s": e[:, 11].mean().item(), "L2avg": e.mean().item()}
+
+
+def save_planner(model, path, variants=None, meta=None):
+    """The shipped file: config, anchors, weights (weights_only-loadable, float32)."""
+    sd = {k: v.detach().clone() for k, v in model.state_dict().items()}
+    obj = {"format": "momadv2-v1", "config": json.dumps(model.cfg.to_dict()), "state_dict": sd,
+           "variants": variants or {}, "meta": json.dumps(meta or {})}
+    tmp = path + ".tmp"
+    torch.save(obj, tmp)
+    os.replace(tmp, path)
+
+
+def plot_curves(hist, path):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+    for stage, a in (("I", ax[0]), ("II", ax[1])):
+        h = [r for r in hist if r["stage"] == stage]
+        if not h:
+            continue
+        x = [r["step"] for r in h]
+        for k in ("L2@1s", "L2@2s", "L2@3s", "L2avg"):
+            a.plot(x, [r[k] for r in h], label=f"val {k}")
+        a.plot(x, [r["train_loss"] for r in h], "k--", label="train loss")
+        a.set_title(f"stage {stage}")
+        a.set_xlabel("step")
+        a.legend()
+        a.grid(alpha=.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+# ------------------------------------------------------------------------------------------------
+def cache_base(model, ds, bs=512):
+    """Frozen baseline outputs per frame: Q_raw (n,N,d), Y_base (n,N,T,2) displacements."""
+    model.eval()
+    Qs, Ys = [], []
+    from tqdm import tqdm
+
+    with torch.no_grad():
+        for i in tqdm(range(0, ds.n, bs), desc="cache baseline", leave=False):
+            b, _ = ds.batch(torch.arange(i, min(i + bs, ds.n)))
+            Q, cls, Y, st = model.base(b)
+            Qs.append(Q)
+            Ys.append(Y)
+    return torch.cat(Qs), torch.cat(Ys)
+
+
+def window(ds, cache, idx, K, gen, trunc_p=0.3):
+    """History tensors for frames idx from the cache: slot k-1 = frame idx - k*STRIDE."""
+    Q, Y = cache
+    B = len(idx)
+    k = torch.arange(1, K + 1)
+    hidx = idx[:, None] - STRIDE * k[None]
+    present = hidx >= ds.start[idx][:, None]
+    # simulated resets / sequence starts: keep only the first n_keep slots
+    n_keep = torch.randint(0, K + 1, (B,), generator=gen)
+    trunc = torch.rand(B, generator=gen) < trunc_p
+    present &= ~trunc[:, None] | (k[None] <= n_keep[:, None])
+    hc = hidx.clamp(min=0)
+    hist = dict(hist_Q=Q[hc] * present[..., None, None], hist_Y=cumsum(Y[hc]) * present[..., None, None, None],
+                hist_cmd=torch.where(present, ds.a["command"][hc], torch.full_like(hc, -1)),
+                hist_present=present, hist_chain=present.clone(),
+                rel=relative_pose(ds.pose[hc], ds.pose[idx][:, None].expand(B, K, 3)))
+    return hist
+
+
+def stage2_forward(model, ds, cache, idx, gen, K, train=True):
+    Q, Y = cache
+    b_cmd = ds.a["command"][idx]
+    fut = ds.future[idx]
+    ego = ds.a["ego"][idx].float()
+    hist = window(ds, cache, idx, K, gen, trunc_p=0.3 if train else 0.0)
+    Qc, Yc = model.cmd_slice(Q[idx], b_cmd), model.cmd_slice(Y[idx], b_cmd)
+    Qt, cls, Ys, st, info = model.stage2(Qc, Yc, b_cmd, hist, use_ssmq=True, K=K)
+    y_gt = disp(fut)
+    l_ssm, win, parts = planning_loss(cls, Ys, st, y_gt, ego)
+    r = torch.arange(len(idx))
+    pick = win if train else cls.argmax(1)
+    fm = model.fmref.losses(Qt[r, pick], Ys[r, pick], y_gt)
+    c = model.cfg.fmref
+    loss = l_ssm + c.lambda_flow * fm["flow"] + c.lambda_fm * fm["fm"]
+    return loss, dict(parts, fm=fm["fm"].item(), flow=fm["flow"].item()), (cumsum(Ys[r, pick]), cumsum(fm["y_flow"]), fut)
+
+
+@torch.no_grad()
+def evaluate_stage2(model, ds, cache, idx, K, bs=512):
+    model.eval()
+    gen = torch.Generator().manual_seed(0)
+    e_ssm, e_flow = [], []
+    for i in range(0, len(idx), bs):
+        torch.manual_seed(0)
+        _, _, (ys, yf, fut) = stage2_forward(model, ds, cache, idx[i:i + bs], gen, K, train=False)
+        e_ssm.append(torch.linalg.norm(ys - fut[..., :2], dim=-1))
+        e_flow.append(torch.linalg.norm(yf - fut[..., :2], dim=-1))
+    model.train()
+    e, es = torch.cat(e_flow), torch.cat(e_ssm)
+    return {"L2@1s": e[:, 1].mean().item(), "L2@2s": e[:, 3].mean().item(), "L2@3s": e[:, 5].mean().item(),
+            "L2@6s": e[:, 11].mean().item(), "L2avg": e.mean().item(), "L2avg_ssm": es.mean().item()}
+
+
+def set_trainable(model, stage, temporal_only=False):
+    for n, p in model.named_parameters():
+        if stage == "I":
+            p.requires_grad = not n.startswith(("ssmq.", "ref_heads.", "traj_res.", "fmref."))
+        elif temporal_only:
+            p.requires_grad = n.startswith("ssmq.")
+        else:
+            p.requires_grad = n.startswith(("ssmq.", "ref_heads.", "traj_res.", "fmref."))
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--data", default="data")
+    ap.add_argument("--out", default="planner/checkpoints")
+    ap.add_argument("--steps1", type=int, default=12000)
+    ap.add_argument("--steps2", type=int, default=3000)
+    ap.add_argument("--variant-steps", type=int, default=600, help="stage II steps per temporal-model ablation")
+    ap.add_argument("--bs", type=int, default=128)
+    ap.add_argument("--lr", type=float, default=1e-3)
+    ap.add_argument("--lr2", type=float, default=5e-4)
+    ap.add_argument("--d", type=int, default=64)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--eval-every", type=int, default=500)
+    ap.add_argument("--ckpt-minutes", type=float, default=3.0)
+    ap.add_argument("--max-minutes", type=float, default=0, help="stop stage I after this long (0: no limit)")
+    a = ap.parse_args(argv)
+    from tqdm import tqdm
+
+    torch.set_num_threads(a.threads)
+    torch.manual_seed(a.seed)
+    np.random.seed(a.seed)
+    os.makedirs(a.out, exist_ok=True)
+    last = os.path.join(a.out, "last.pt")
+    t_start = time.time()
+
+    tr, va = load_split(a.data, "train"), load_split(a.data, "val")
+    if not tr or not va:
+        print(f"planner.train: no data in {a.data}/train or {a.data}/val (run `make data` first)", file=sys.stderr)
+        return 2
+    ds, dv = Dataset(tr), Dataset(va)
+    del tr, va
+    print(f"train frames {ds.n}, val frames {dv.n}", flush=True)
+    vidx = torch.arange(0, dv.n, 3)  # validation subset
+    cfg = ModelConfig(d=a.d)
+    state = None
+    if os.path.isfile(last):
+        state = torch.load(last, weights_only=True)
+        cfg = ModelConfig.from_dict(json.loads(state["config"]))
+        anchors = state["model"]["anchors"].view(3, cfg.M_c, cfg.T, 2)
+        print(f"resuming from {last}: stage {state['stage']} step {state['step']}", flush=True)
+    else:
+        anchors = torch.from_numpy(fit_anchors(ds.future.numpy(), ds.a["command"].numpy(), cfg.M_c, seed=a.seed))
+    model = MomADv2Model(cfg, anchors)
+    hist, stage, step = [], "I", 0
+    variants = {}
+    if state:
+        model.load_state_dict(state["model"])
+        hist, stage, step = json.loads(state["hist"]), state["stage"], int(state["step"])
+        variants = state.get("variants", {})
+    gen = torch.Generator().manual_seed(a.seed + step)
+
+    def make_opt(stage, lr, temporal_only=False):
+        set_trainable(model, stage, temporal_only)
+        params = [p for p in model.parameters() if p.requires_grad]
+        return torch.optim.AdamW(params, lr=lr, weight_decay=1e-4)
+
+    def lr_at(s, total, base, warm=300):
+        if s < warm:
+            return base * (s + 1) / warm
+        return base * (0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * min(1.0, (s - warm) / max(1, total - warm)))))
+
+    def checkpoint(opt, stage, step):
+        obj = {"config": json.dumps(cfg.to_dict()), "model": model.state_dict(), "opt": opt.state_dict(),
+               "stage": stage, "step": step, "hist": json.dumps(hist), "variants": variants}
+        torch.save(obj, last + ".tmp")
+        os.replace(last + ".tmp", last)
+
+    best = min([r["L2avg"] for r in hist if r["stage"] == stage] or [float("inf")])
+    # ---------------------------------------------------------------- stage I
+    if stage == "I":
+        opt = make_opt("I", a.lr)
+        if state and state["stage"] == "I":
+            opt.load_state_dict(state["opt"])
+        t_ck = time.time()
+        run_loss = []
+        bar = tqdm(range(step, a.steps1), initial=step, total=a.steps1, desc="stage I")
+        for step in bar:
+            for g in opt.param_groups:
+                g["lr"] = lr_at(step, a.steps1, a.lr)
+            idx = torch.randint(0, ds.n, (a.bs,), generator=gen)
+            b, fut = ds.batch(idx)
+            b, fut, keep, ego_true = augment(b, fut, gen)
+            Q, cls, Y, st = model.base(b, keep)
+            cmd = b["command"]
+            loss, _, parts = planning_loss(model.cmd_slice(cls, cmd), model.cmd_slice(Y, cmd), st, disp(fut), ego_true)
+            opt.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 10.0)
+            opt.step()
+            run_loss.append(loss.item())
+            bar.set_postfix(loss=f"{np.mean(run_loss[-50:]):.3f}", reg=f"{parts['reg']:.2f}")
+            done = step + 1
+            if done % a.eval_every == 0 or done == a.steps1:
+                m = evaluate_stage1(model, dv, vidx)
+                hist.append(dict(stage="I", step=done, train_loss=float(np.mean(run_loss[-a.eval_every:])), **m))
+                bar.write(f"[stage I {done}] " + " ".join(f"{k}={v:.3f}" for k, v in m.items()))
+                if m["L2avg"] < best:
+                    best = m["L2avg"]
+                    save_planner(model, os.path.join(a.out, "best_stage1.pt"), meta=dict(stage="I", step=done, **m))
+                plot_curves(hist, os.path.join(a.out, "curves.png"))
+            if time.time() - t_ck > a.ckpt_minutes * 60 or done == a.steps1:
+                checkpoint(opt, "I", done)
+                t_ck = time.time()
+            if a.max_minutes and time.time() - t_start > a.max_minutes * 60:
+                bar.write("stage I: time budget reached")
+                checkpoint(opt, "I", done)
+                break
+        stage, step = "II", 0
+        best_path = os.path.join(a.out, "best_stage1.pt")
+        if os.path.isfile(best_path):  # stage II starts from the best baseline
+            sd = torch.load(best_path, weights_only=True)["state_dict"]
+            model.load_state_dict(sd)
+        model.ref_heads.load_state_dict(model.heads.state_dict())  # f_ref initialised from the baseline heads
+        best = float("inf")
+        checkpoint(make_opt("II", a.lr2), "II", 0)
+    # ---------------------------------------------------------------- stage II
+    K = cfg.ssmq.K
+    cache_tr, cache_va = cache_base(model, ds), cache_base(model, dv)
+    if step < a.steps2:
+        opt = make_opt("II", a.lr2)
+        if state and state["stage"] == "II" and step > 0:
+            opt.load_state_dict(state["opt"])
+        t_ck = time.time()
+        run_loss = []
+        bar = tqdm(range(step, a.steps2), initial=step, total=a.steps2, desc="stage II")
+        for step in bar:
+            for g in opt.param_groups:
+                g["lr"] = lr_at(step, a.steps2, a.lr2, warm=100)
+            idx = torch.randint(0, ds.n, (a.bs,), generator=gen)
+            loss, parts, _ = stage2_forward(model, ds, cache_tr, idx, gen, K)
+            opt.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_([p for p in model.parameters() if p.requires_grad], 10.0)
+            opt.step()
+            run_loss.append(loss.item())
+            bar.set_postfix(loss=f"{np.mean(run_loss[-50:]):.3f}", fm=f"{parts['fm']:.3f}")
+            done = step + 1
+            if done % a.eval_every == 0 or done == a.steps2:
+                m = evaluate_stage2(model, dv, cache_va, vidx, K)
+                hist.append(dict(stage="II", step=done, train_loss=float(np.mean(run_loss[-a.eval_every:])), **m))
+                bar.write(f"[stage II {done}] " + " ".join(f"{k}={v:.3f}" for k, v in m.items()))
+                plot_curves(hist, os.path.join(a.out, "curves.png"))
+                if m["L2avg"] < best:
+                    best = m["L2avg"]
+                    save_planner(model, os.path.join(a.out, "momadv2.pt"), variants, meta=dict(stage="II", step=done, **m))
+            if time.time() - t_ck > a.ckpt_minutes * 60 or done == a.steps2:
+                checkpoint(opt, "II", done)
+                t_ck = time.time()
+        step = a.steps2
+    # ---------------------------------------------------------------- temporal-model ablations
+    best_sd = torch.load(os.path.join(a.out, "momadv2.pt"), weights_only=True)["state_dict"]
+    model.load_state_dict(best_sd)
+    main_ssmq = {k: v.clone() for k, v in model.ssmq.state_dict().items()}
+    from planner.ssmq import SSMQ
+
+    for kind in TEMPORAL_MODELS:
+        if kind == cfg.ssmq.temporal or kind in variants or a.variant_steps <= 0:
+            continue
+        vcfg = ModelConfig.from_dict(cfg.to_dict()).ssmq
+        vcfg.temporal = kind
+        model.ssmq = SSMQ(cfg.d, vcfg, K_max=cfg.ssmq.K)
+        opt = make_opt("II", a.lr2, temporal_only=True)
+        for s in tqdm(range(a.variant_steps), desc=f"temporal={kind}"):
+            for g in opt.param_groups:
+                g["lr"] = lr_at(s, a.variant_steps, a.lr2, warm=50)
+            idx = torch.randint(0, ds.n, (a.bs,), generator=gen)
+            loss, _, _ = stage2_forward(model, ds, cache_tr, idx, gen, K)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+        m = evaluate_stage2(model, dv, cache_va, vidx, K)
+        print(f"[temporal={kind}] " + " ".join(f"{k}={v:.3f}" for k, v in m.items()), flush=True)
+        variants[kind] = {k: v.detach().clone() for k, v in model.ssmq.state_dict().items()}
+        model.ssmq = SSMQ(cfg.d, cfg.ssmq, K_max=cfg.ssmq.K)
+        model.ssmq.load_state_dict(main_ssmq)
+        checkpoint(opt, "II", step)
+    meta = torch.load(os.path.join(a.out, "momadv2.pt"), weights_only=True)["meta"]
+    save_planner(model, os.path.join(a.out, "momadv2.pt"), variants, meta=json.loads(meta))
+    with open(os.path.join(a.out, "history.json"), "w") as f:
+        json.dump(hist, f, indent=1)
+    print(f"done in {(time.time() - t_start) / 60:.1f} min; planner file {os.path.join(a.out, 'momadv2.pt')}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
