@@ -30,6 +30,8 @@ def _sim_parser(sub) -> None:
     p.add_argument("--warmup", type=float, default=30.0, help="seconds of background traffic before the ego enters (default: %(default)s)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--no-score", action="store_true", help="skip NAVSIM scoring (scores.json)")
+    p.add_argument("--robust", action="store_true",
+                   help="also run the navhard-style two-stage protocol: perturbed restarts near the end, re-scored")
     p.add_argument("--no-human", action="store_true",
                    help="skip the expert run of the same scenario (the human for the penalty filter, EP/L2 references)")
 
@@ -44,7 +46,7 @@ def cmd_sim(a: argparse.Namespace) -> int:
 
     if a.seconds <= 0:
         raise InputError("--seconds must be positive")
-    make_planner(a.planner)  # fail fast on an unknown planner, before any SUMO work
+    planner_controls = make_planner(a.planner).controls_ego  # fail fast on an unknown planner
     m = load_map(a.net)
     net_name = os.path.basename(a.net).removesuffix(".net.xml")
     out = a.out or os.path.join("runs", f"{net_name}-{a.planner.replace(':', '_').replace('/', '_')}-s{a.seed}-{time.strftime('%Y%m%d-%H%M%S')}")
@@ -67,6 +69,13 @@ def cmd_sim(a: argparse.Namespace) -> int:
         if a.planner != "expert" and not a.no_human:
             _, _, expert = run_scenario(spec, "expert", out, m)  # the human reference of the same scenario
         scores = evaluate(log, m, expert)
+        if a.robust and planner_controls:
+            from cosim.evaluation.robustness import two_stage
+            scores["robustness"] = two_stage(spec, a.planner, log, m, out)
+            r = scores["robustness"]
+            if r.get("epdms_two_stage") is not None:
+                print(f"two-stage (navhard-style): stage 1 {r['stage1_epdms']:.3f} x stage 2 {r['stage2_epdms']:.3f}"
+                      f" = {r['epdms_two_stage']:.3f}  ({len(r['restarts'])} perturbed restarts at {r['t1_s']} s)")
         write_json(os.path.join(out, "scores.json"), scores)
         print(format_table(scores))
     print(f"  run folder: {out}")

@@ -94,9 +94,15 @@ def _check_plan(plan: Plan, planner: str, frame: int, min_horizon_s: float) -> n
 def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: int,
                 cfg: RolloutConfig = RolloutConfig(),
                 observers: tuple[Callable[[RolloutLog, int], None], ...] = (),
-                frame_hooks: tuple[Callable[[Observation, Plan | None], None], ...] = ()) -> RolloutLog:
+                frame_hooks: tuple[Callable[[Observation, Plan | None], None], ...] = (),
+                ego_script: np.ndarray | None = None,
+                perturb: Callable[[np.ndarray], np.ndarray] | None = None) -> RolloutLog:
     """Drive one rollout to its end (time, route completed, ego lost, or bad planner output).
 
+    ego_script (K, 11): replay these recorded ego states for the first K-1 steps instead of
+    tracking the plans (with the same seed SUMO then evolves exactly as in the recorded run; the
+    planner still sees every frame, so a memory planner is warm); at step K-1 `perturb` moves the
+    ego (the robustness protocol's stage-2 restart) and the planner takes over.
     observers(log, step) run after every step (progress bars, recorders); frame_hooks(obs, plan) run
     at every planning frame (data collection), with plan None for the expert.
     """
@@ -131,8 +137,15 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
     off_road_steps = 0
     frame_id = -1
     log.end_reason = "time limit reached"
+    n_script = 0 if ego_script is None else len(ego_script) - 1
     for step in range(n_steps):
-        if step % cfg.plan_every_steps == 0:
+        if n_script and step == n_script and perturb is not None:
+            state = perturb(state)
+        # while a script replays, only the last 2 s of frames are planned: enough to warm a memory
+        warm = not n_script or step >= n_script - 4 * cfg.plan_every_steps
+        if step % cfg.plan_every_steps == 0 and not warm:
+            frame_id += 1
+        elif step % cfg.plan_every_steps == 0:
             prev_id, frame_id = frame_id, frame_id + 1
             obs = builder.build(frame_id, prev_id, snap.time_s, state, np.array(history[-cfg.history_steps:]),
                                 snap.agents, snap.tls_states, progress)
@@ -153,7 +166,9 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
                                           poses, dt_plan, cands))
             for hook in frame_hooks:
                 hook(obs, plan)
-        if controlled:
+        if controlled and step < n_script:
+            state = np.array(ego_script[step + 1], dtype=float)
+        elif controlled:
             acc, sr = lqr_control(state[None], ref, prof, min(k_in_plan, ref.shape[1] - 2))
             state = propagate(state[None], acc, sr, cfg.step_s)[0]
             k_in_plan += 1

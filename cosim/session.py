@@ -23,7 +23,7 @@ class ScenarioSpec:
 
 
 def run_scenario(spec: ScenarioSpec, planner_spec: str, out_dir: str, m: MapData | None = None,
-                 observers=(), frame_hooks=()) -> tuple[MapData, Scenario, RolloutLog]:
+                 observers=(), frame_hooks=(), ego_script=None, perturb=None) -> tuple[MapData, Scenario, RolloutLog]:
     """Run `planner_spec` on the scenario; generated traffic files go to out_dir."""
     planner = make_planner(planner_spec)
     m = m or load_map(spec.net)
@@ -36,7 +36,7 @@ def run_scenario(spec: ScenarioSpec, planner_spec: str, out_dir: str, m: MapData
     world.start()
     try:
         log = run_rollout(world, m, route, planner, spec.seed, RolloutConfig(seconds=spec.seconds),
-                          observers, frame_hooks)
+                          observers, frame_hooks, ego_script, perturb)
     finally:
         world.close()
     return m, scenario, log

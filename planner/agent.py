@@ -142,8 +142,10 @@ class MomADv2Planner:
             self.model.ssmq.eval()
         if memory:
             self.model.ssmq.cfg.strategy = memory
-        self.use_ssmq = ssmq and self.model.ssmq.cfg.strategy != "none"
-        self.use_fmref, self.rescore = fmref, rescore
+        # a stage-I file (baseline planner only) plans with the baseline heads
+        self.baseline_only = self.meta.get("stage") == "I"
+        self.use_ssmq = ssmq and self.model.ssmq.cfg.strategy != "none" and not self.baseline_only
+        self.use_fmref, self.rescore = fmref and not self.baseline_only, rescore
         self.K = K or cfg.ssmq.K
         self.solver, self.S = solver or cfg.fmref.solver, S or cfg.fmref.S
         strategy = self.model.ssmq.cfg.strategy
@@ -170,7 +172,10 @@ class MomADv2Planner:
         hist = None
         if self.use_ssmq:  # read before write
             hist = self.memory.read(frame_id, prev_id, time_s, feats["pose"], Q.shape[1], cfg.d, cfg.T)
-        Qt, cls_s, Ys, st_s, info = model.stage2(Qc, Ybc, cmd, hist, use_ssmq=self.use_ssmq, K=self.K)
+        if self.baseline_only:
+            Qt, cls_s, Ys, info = Qc, model.cmd_slice(cls, cmd), Ybc, {}
+        else:
+            Qt, cls_s, Ys, st_s, info = model.stage2(Qc, Ybc, cmd, hist, use_ssmq=self.use_ssmq, K=self.K)
         cands = cumsum(Ys)[0].numpy()
         score = cls_s[0].numpy().copy()
         if self.rescore:

@@ -236,7 +236,8 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--eval-every", type=int, default=500)
     ap.add_argument("--ckpt-minutes", type=float, default=3.0)
-    ap.add_argument("--max-minutes", type=float, default=0, help="stop stage I after this long (0: no limit)")
+    ap.add_argument("--max-minutes", type=float, default=0,
+                    help="stage I time budget in minutes, across resumes; the LR schedule follows it (0: no limit)")
     a = ap.parse_args(argv)
     from tqdm import tqdm
 
@@ -278,13 +279,18 @@ def main(argv=None) -> int:
         params = [p for p in model.parameters() if p.requires_grad]
         return torch.optim.AdamW(params, lr=lr, weight_decay=1e-4)
 
-    def lr_at(s, total, base, warm=300):
+    def lr_at(s, total, base, warm=300, frac_time=0.0):
+        """Linear warm-up, then cosine to 2 %; progress is the larger of step and time fractions."""
         if s < warm:
             return base * (s + 1) / warm
-        return base * (0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * min(1.0, (s - warm) / max(1, total - warm)))))
+        prog = max((s - warm) / max(1, total - warm), frac_time)
+        return base * (0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * min(1.0, prog))))
+
+    elapsed1 = float(state.get("elapsed1", 0.0)) if state else 0.0
+    t_resume = time.time()
 
     def checkpoint(opt, stage, step):
-        obj = {"config": json.dumps(cfg.to_dict()), "model": model.state_dict(), "opt": opt.state_dict(),
+        obj = {"elapsed1": elapsed1 + (time.time() - t_resume if stage == "I" else 0.0),"config": json.dumps(cfg.to_dict()), "model": model.state_dict(), "opt": opt.state_dict(),
                "stage": stage, "step": step, "hist": json.dumps(hist), "variants": variants}
         torch.save(obj, last + ".tmp")
         os.replace(last + ".tmp", last)
@@ -299,8 +305,9 @@ def main(argv=None) -> int:
         run_loss = []
         bar = tqdm(range(step, a.steps1), initial=step, total=a.steps1, desc="stage I")
         for step in bar:
+            el = elapsed1 + time.time() - t_resume
             for g in opt.param_groups:
-                g["lr"] = lr_at(step, a.steps1, a.lr)
+                g["lr"] = lr_at(step, a.steps1, a.lr, frac_time=el / (a.max_minutes * 60) if a.max_minutes else 0.0)
             idx = torch.randint(0, ds.n, (a.bs,), generator=gen)
             b, fut = ds.batch(idx)
             b, fut, keep, ego_true = augment(b, fut, gen)
@@ -325,7 +332,7 @@ def main(argv=None) -> int:
             if time.time() - t_ck > a.ckpt_minutes * 60 or done == a.steps1:
                 checkpoint(opt, "I", done)
                 t_ck = time.time()
-            if a.max_minutes and time.time() - t_start > a.max_minutes * 60:
+            if a.max_minutes and elapsed1 + time.time() - t_resume > a.max_minutes * 60:
                 bar.write("stage I: time budget reached")
                 checkpoint(opt, "I", done)
                 break

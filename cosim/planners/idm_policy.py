@@ -52,7 +52,7 @@ class Obstacles:
 
 
 def forecast_obstacles(route: Route, agents: AgentStates, obs: Observation, steps: int, dt_s: float,
-                       window: tuple[float, float]) -> Obstacles:
+                       window: tuple[float, float], yellow_stop_decel_mps2: float = 3.0) -> Obstacles:
     """Constant-velocity agents and red route lights over `steps`+1 instants, projected on the route."""
     t = np.arange(steps + 1) * dt_s
     xy = agents.xy_m[None] + t[:, None, None] * (agents.speed_mps[:, None] * np.stack(
@@ -61,9 +61,19 @@ def forecast_obstacles(route: Route, agents: AgentStates, obs: Observation, step
     length = np.broadcast_to(agents.length_m, yaw.shape)
     width = np.broadcast_to(agents.width_m, yaw.shape)
     speed = np.broadcast_to(agents.speed_mps, yaw.shape)
-    # red lights: the first point of each red on-route connector, a static zero-size obstacle
+    # red lights: the first point of each red on-route connector, a static zero-size obstacle; a
+    # yellow one too when the ego can still stop before it comfortably (a deviation from PDM-Closed,
+    # which ignores yellow and so runs into the dilemma zone at every light)
     mp = obs.map
-    red = (mp.kind == PolylineKind.CONNECTOR_CENTER) & (mp.tl_state == TLState.RED) & mp.on_route
+    conn = (mp.kind == PolylineKind.CONNECTOR_CENTER) & mp.on_route
+    red = conn & (mp.tl_state == TLState.RED)
+    yellow = conn & (mp.tl_state == TLState.YELLOW)
+    if yellow.any():
+        v = max(float(obs.ego_state[3]), 0.0)
+        s_line = route.centerline.project(mp.points_m[yellow, 0], s_range_m=window)[0]
+        room = s_line - (obs.route_progress_m + PACIFICA.front_length_m)
+        can_stop = room > v * v / (2.0 * yellow_stop_decel_mps2)
+        red[np.flatnonzero(yellow)[can_stop]] = True
     if red.any():
         stop = mp.points_m[red, 0]
         xy = np.concatenate([xy, np.broadcast_to(stop, (steps + 1, *stop.shape))], axis=1)

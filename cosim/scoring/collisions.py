@@ -49,6 +49,8 @@ class CollisionEvents:
 
 
 def collision_events(geo: EgoGeometry, agents: ScoringAgents, cfg: ScorerConfig) -> CollisionEvents:
+    """All overlaps of the ego box (t = 0..T-1, frame t) and of its TTC projections (offset d > 0,
+    ego steps with frame t + d available) with the objects."""
     n_b, n_t = geo.boxes.shape[:2]
     if agents.n_frames < n_t:
         raise ValueError(f"agents have {agents.n_frames} frames, the ego {n_t}")
@@ -157,8 +159,13 @@ def no_at_fault_collision(
         behind = _relative_angle(geo.rear_axle[b, t], geo.boxes[b, t, 2], agents.boxes[t, n, :2]) > np.deg2rad(
             cfg.behind_angle_deg
         )
-    front = segment_hits_box(geo.corners[b, t, 0], geo.corners[b, t, 3], agents.boxes[t, n])
     lateral_fault = area.multiple_lanes[b, t] | area.non_drivable[b, t]
+    # ACTIVE_FRONT (front edge FL -> FR touches the object) decides only the remaining events.
+    front = np.zeros(b.shape[0], dtype=bool)
+    need = np.flatnonzero(~stopped_ego & ~stopped_track & ~behind & ~lateral_fault)
+    if need.shape[0]:
+        bn, tn, nn = b[need], t[need], n[need]
+        front[need] = segment_hits_box(geo.corners[bn, tn, 0], geo.corners[bn, tn, 3], agents.boxes[tn, nn])
     at_fault = ~stopped_ego & (stopped_track | (~behind & (front | lateral_fault)))
     key = b * agents.n_objects + n
     counted = at_fault & (t < _first_ignored(key, t, ~at_fault, n_b * agents.n_objects))

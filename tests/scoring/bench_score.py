@@ -86,13 +86,17 @@ def build_bench_scene(n_agents: int = 30, seed: int = 0, stopped_car: bool = Tru
 def _time(scene: ScoringScene, states: np.ndarray, cfg: ScorerConfig, history: np.ndarray, label: str) -> None:
     score_proposals(states, scene, cfg, history)  # warm caches
     n, reps = 200, 7
-    per_rep = []
+    per_rep, cpu = [], []
     for _ in range(reps):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         for _ in range(n):
             score_proposals(states, scene, cfg, history)
         per_rep.append((time.perf_counter() - t0) / n * 1e3)
-    print(f"{label:58s} min {min(per_rep):.3f} / median {sorted(per_rep)[reps // 2]:.3f} ms per frame")
+        cpu.append((time.process_time() - c0) / n * 1e3)
+    print(
+        f"{label:58s} perf_counter min {min(per_rep):.3f} / median {sorted(per_rep)[reps // 2]:.3f} ms, "
+        f"process CPU min {min(cpu):.3f} ms"
+    )
 
 
 def main() -> None:

@@ -95,3 +95,23 @@ def test_ep_against_a_faster_reference():
 def test_bad_plan_is_rejected():
     with pytest.raises(ValueError, match="plan"):
         score_plan(scene(), EGO, Plan(np.zeros((0, 3)), 0.5), _straight(0.0, 10.0))
+
+
+def test_metric_functions_match_score_proposals():
+    from scoring_helpers import const_states, track
+
+    from cosim.scoring import metrics, score_proposals
+
+    sc = scene([track(30.0, -1.75, 0.0), track(1.461 + 5.0 * np.linspace(0, 4, 41), -1.75, 5.0)])
+    states = np.stack([const_states(0.0, -1.75, 10.0), const_states(0.0, -5.25, 5.0), const_states(0.0, -6.0, 3.0)])
+    out = score_proposals(states, sc)
+    np.testing.assert_array_equal(metrics.no_at_fault_collisions(states, sc), out["nc"])
+    np.testing.assert_array_equal(metrics.drivable_area_compliance(states, sc), out["dac"])
+    np.testing.assert_array_equal(metrics.driving_direction_compliance(states, sc), out["ddc"])
+    np.testing.assert_array_equal(metrics.traffic_light_compliance(states, sc), out["tlc"])
+    np.testing.assert_array_equal(metrics.time_to_collision_within_bound(states, sc), out["ttc"])
+    np.testing.assert_array_equal(metrics.time_to_collision_within_bound(states, sc, version="v1"), out["ttc_v1"])
+    np.testing.assert_array_equal(metrics.lane_keeping(states, sc), out["lk"])
+    np.testing.assert_allclose(metrics.ego_progress_raw_m(states, sc), out["progress_m"])
+    np.testing.assert_array_equal(metrics.comfort_v1(states), out["c"])
+    np.testing.assert_array_equal(metrics.history_comfort(states, None), out["hc"])

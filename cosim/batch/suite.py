@@ -1,0 +1,212 @@
+"""Suite files (TOML): networks x routes (or generated traffic) x seeds x planners x durations.
+
+    name = "default"
+    seconds = 60            # rollout length; a number or a list (each is a scenario)
+    warmup_s = 30           # background traffic before the ego enters
+    seeds = [2000, 2001]    # the scenario seeds
+    human = true            # run the expert once per scenario as the human reference (penalty filter, EP, L2)
+    timeout_s = 600         # wall-clock limit per run; a run past it is killed and recorded as failed
+    planners = ["pdm", "idm", {spec = "momadv2:ssmq=off", label = "w/o SSM-Q", group = "components"}]
+
+    [[scenarios]]           # one or more blocks; each may override seconds, warmup_s, seeds, planners
+    net = "../networks/junction.net.xml"          # or nets = [...]
+    routes = ["../routes/junction.rou.xml", "generated"]   # a .rou.xml, "generated" (default), or a list
+
+Relative paths are relative to the suite file. Every run is identified by a readable id
+`<net>-<routes|gen>-s<seed>-<seconds>s/<planner>`; results, resume and the tables use it.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import re
+import tomllib
+from dataclasses import dataclass, field
+
+from cosim.errors import InputError
+
+GENERATED = "generated"
+_TOP_KEYS = {"name", "description", "seconds", "warmup_s", "seeds", "human", "timeout_s", "planners", "scenarios"}
+_BLOCK_KEYS = {"net", "nets", "routes", "seconds", "warmup_s", "seeds", "planners"}
+_PLANNER_KEYS = {"spec", "label", "group"}
+
+
+@dataclass(frozen=True)
+class PlannerEntry:
+    spec: str  # what make_planner gets
+    label: str  # what the tables show
+    group: str | None = None  # ablation table the variant belongs to
+
+    @property
+    def slug(self) -> str:
+        return _slug(self.spec)
+
+
+@dataclass(frozen=True)
+class ScenarioKey:
+    """One scenario: everything the rollout depends on except the planner."""
+
+    net: str  # absolute path
+    routes: str | None  # absolute path, None = generated traffic
+    seed: int
+    seconds: float
+    warmup_s: float
+
+    @property
+    def net_name(self) -> str:
+        return os.path.basename(self.net).removesuffix(".net.xml")
+
+    @property
+    def routes_name(self) -> str:
+        return "gen" if self.routes is None else os.path.basename(self.routes).removesuffix(".xml").removesuffix(".rou")
+
+    @property
+    def id(self) -> str:
+        w = "" if self.warmup_s == 30.0 else f"-w{self.warmup_s:g}"
+        return f"{self.net_name}-{self.routes_name}-s{self.seed}-{self.seconds:g}s{w}"
+
+
+@dataclass(frozen=True)
+class Task:
+    scenario: ScenarioKey
+    planner: PlannerEntry
+
+    @property
+    def id(self) -> str:
+        return f"{self.scenario.id}/{self.planner.slug}"
+
+
+@dataclass
+class Suite:
+    path: str
+    name: str
+    description: str
+    human: bool
+    timeout_s: float
+    tasks: list[Task]
+    planners: list[PlannerEntry]  # in suite order, unique by spec
+    scenarios: list[ScenarioKey]  # in suite order, unique
+    text: str = field(repr=False, default="")
+
+    @property
+    def digest(self) -> str:
+        return hashlib.sha256(self.text.encode()).hexdigest()[:16]
+
+
+def _slug(s: str) -> str:
+    return re.sub(r"[^A-Za-z0-9_.=+-]+", "_", s.replace(":", "__").replace(",", "_").replace("/", "_"))
+
+
+def _err(path: str, msg: str) -> InputError:
+    return InputError(f"suite {path}: {msg}")
+
+
+def _list(v, what: str, path: str) -> list:
+    v = v if isinstance(v, list) else [v]
+    if not v:
+        raise _err(path, f"'{what}' is empty")
+    return v
+
+
+def _planner_entry(p, path: str) -> PlannerEntry:
+    from cosim.planners import available
+
+    if isinstance(p, str):
+        spec, label, group = p, p, None
+    elif isinstance(p, dict):
+        bad = set(p) - _PLANNER_KEYS
+        if bad or "spec" not in p:
+            raise _err(path, f"a planner table needs 'spec' (and optionally 'label', 'group'), got {sorted(p)}")
+        spec, label, group = p["spec"], p.get("label", p["spec"]), p.get("group")
+        if not all(isinstance(x, str) for x in (spec, label)) or not (group is None or isinstance(group, str)):
+            raise _err(path, f"planner spec, label and group must be strings: {p}")
+    else:
+        raise _err(path, f"a planner is a spec string or a table {{spec=…, label=…}}, not {p!r}")
+    name = spec.partition(":")[0]
+    if not ("." in name or "/" in name) and name not in available():
+        raise _err(path, f"unknown planner '{name}'; choose one of: {', '.join(available())}")
+    return PlannerEntry(spec.strip(), label.strip(), group)
+
+
+def load_suite(path: str) -> Suite:
+    if not os.path.isfile(path):
+        raise InputError(f"suite file not found: {path}")
+    with open(path, "rb") as f:
+        raw = f.read()
+    try:
+        d = tomllib.loads(raw.decode())
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as e:
+        raise InputError(f"malformed suite TOML {path}: {e}") from None
+    base = os.path.dirname(os.path.abspath(path))
+    bad = set(d) - _TOP_KEYS
+    if bad:
+        raise _err(path, f"unknown key(s) {', '.join(sorted(bad))} (allowed: {', '.join(sorted(_TOP_KEYS))})")
+    blocks = d.get("scenarios")
+    if not isinstance(blocks, list) or not blocks or not all(isinstance(b, dict) for b in blocks):
+        raise _err(path, "needs at least one [[scenarios]] block with a 'net'")
+    human = d.get("human", True)
+    timeout_s = d.get("timeout_s", 600)
+    if not isinstance(human, bool):
+        raise _err(path, "'human' must be true or false")
+    if not isinstance(timeout_s, (int, float)) or isinstance(timeout_s, bool) or timeout_s <= 0:
+        raise _err(path, "'timeout_s' must be a positive number")
+
+    def resolve(p, what: str) -> str:
+        if not isinstance(p, str) or not p:
+            raise _err(path, f"{what} must be a path string, not {p!r}")
+        full = os.path.normpath(os.path.join(base, os.path.expanduser(p)))
+        if not os.path.isfile(full):
+            raise _err(path, f"{what} file not found: {p} (looked for {full})")
+        return full
+
+    tasks: list[Task] = []
+    for i, b in enumerate(blocks):
+        where = f"[[scenarios]] #{i + 1}"
+        bad = set(b) - _BLOCK_KEYS
+        if bad:
+            raise _err(path, f"{where}: unknown key(s) {', '.join(sorted(bad))} (allowed: {', '.join(sorted(_BLOCK_KEYS))})")
+        if ("net" in b) == ("nets" in b):
+            raise _err(path, f"{where}: give exactly one of 'net' or 'nets'")
+        nets = [resolve(n, "network") for n in _list(b.get("net", b.get("nets")), "nets", path)]
+        routes = [None if r == GENERATED else resolve(r, "routes") for r in _list(b.get("routes", GENERATED), "routes", path)]
+        seconds = _list(b.get("seconds", d.get("seconds", 60)), "seconds", path)
+        warmup = b.get("warmup_s", d.get("warmup_s", 30.0))
+        seeds = _list(b.get("seeds", d.get("seeds", [0])), "seeds", path)
+        planners = [_planner_entry(p, path) for p in _list(b.get("planners", d.get("planners", ["pdm"])), "planners", path)]
+        if not all(isinstance(s, (int, float)) and not isinstance(s, bool) and s > 0 for s in seconds):
+            raise _err(path, f"{where}: 'seconds' must be positive numbers")
+        if not isinstance(warmup, (int, float)) or isinstance(warmup, bool) or warmup < 0:
+            raise _err(path, f"{where}: 'warmup_s' must be a non-negative number")
+        if not all(isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in seeds):
+            raise _err(path, f"{where}: 'seeds' must be non-negative integers")
+        for net in nets:
+            for r in routes:
+                for secs in seconds:
+                    for seed in seeds:
+                        sk = ScenarioKey(net, r, int(seed), float(secs), float(warmup))
+                        tasks.extend(Task(sk, p) for p in planners)
+
+    # unique, ordered; readable ids must not collide
+    seen: dict[str, Task] = {}
+    uniq: list[Task] = []
+    for t in tasks:
+        other = seen.get(t.id)
+        if other is None:
+            seen[t.id] = t
+            uniq.append(t)
+        elif other != t:
+            raise _err(path, f"two runs share the id '{t.id}' ({other.scenario.net} vs {t.scenario.net}, "
+                             f"{other.planner} vs {t.planner}); rename a network or planner")
+    planners, labels = {}, {}
+    for t in uniq:
+        p = t.planner
+        if p.spec in planners and planners[p.spec] != p:
+            raise _err(path, f"planner '{p.spec}' is given with two different labels/groups")
+        if p.label in labels and labels[p.label] != p.spec:
+            raise _err(path, f"label '{p.label}' names two planners ({labels[p.label]}, {p.spec})")
+        planners[p.spec], labels[p.label] = p, p.spec
+    scenarios = list(dict.fromkeys(t.scenario for t in uniq))
+    name = d.get("name") or os.path.basename(path).removesuffix(".toml")
+    return Suite(os.path.abspath(path), str(name), str(d.get("description", "")), human, float(timeout_s), uniq,
+                 list(planners.values()), scenarios, raw.decode())
