@@ -1,0 +1,106 @@
+"""One batch run, executed in a worker process (local pool or Ray): the same code for every backend.
+
+`execute(payload, reference)` runs a planner (or the expert reference) on one scenario in a scratch
+folder and returns a picklable outcome; it never raises. Inputs are either paths (local) or file
+contents shipped with the payload (Ray: a cluster worker needs nothing but the installed package).
+Results depend only on the payload: the rollout is seeded, and numeric libraries run single-threaded
+so that the numbers do not depend on how many workers share the machine.
+"""
+
+from __future__ import annotations
+
+import os
+import pickle
+import shutil
+import sys
+import tempfile
+import time
+import traceback
+
+from cosim.errors import InputError
+
+# imported here so that a forked worker finds them loaded (the local pool preloads this module)
+from cosim.evaluation.report import evaluate  # noqa: E402
+from cosim.map import load_map  # noqa: E402
+from cosim.session import ScenarioSpec, run_scenario  # noqa: E402
+
+SINGLE_THREAD_ENV = {k: "1" for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
+                                       "NUMEXPR_NUM_THREADS", "VECLIB_MAXIMUM_THREADS")}
+VOLATILE_SUMMARY = ("wall_s", "real_time_factor")
+
+
+def _single_thread() -> None:
+    for k, v in SINGLE_THREAD_ENV.items():
+        os.environ.setdefault(k, v)
+    torch = sys.modules.get("torch")
+    if torch is not None:
+        torch.set_num_threads(1)
+
+
+def _materialize(payload: dict, tmp: str) -> tuple[str, str | None]:
+    files = payload.get("files")
+    if not files:
+        return payload["net"], payload["routes"]
+    os.makedirs(os.path.join(tmp, "inputs"), exist_ok=True)
+    paths = {}
+    for key, (name, data) in files.items():
+        p = os.path.join(tmp, "inputs", name)
+        with open(p, "wb") as f:
+            f.write(data)
+        paths[key] = p
+    return paths["net"], paths.get("routes")
+
+
+def _normalize(scores: dict, net_name: str, timing: dict) -> dict:
+    """Scores that do not depend on where or how fast the run went: no scratch paths, no wall times."""
+    scores["network"] = net_name
+    summ = scores.get("summary")
+    if summ:
+        summ["network"] = net_name
+        for k in VOLATILE_SUMMARY:
+            if k in summ:
+                timing[f"rollout_{k}"] = summ.pop(k)
+    return scores
+
+
+def execute(payload: dict, reference: bytes | None = None) -> dict:
+    """payload: kind ('reference' | 'run'), planner, net, routes, seed, seconds, warmup_s, score (reference
+    jobs: also score the expert as a planner), optional files (shipped inputs). reference: the pickled expert
+    RolloutLog of this scenario (the human), or None.
+    Returns {ok, reason, scores, reference, timing, traceback}."""
+    t0 = time.perf_counter()
+    _single_thread()
+    out = {"ok": False, "reason": None, "scores": None, "reference": None, "traceback": None,
+           "timing": {"pid": os.getpid(), "host": os.uname().nodename}}
+    timing = out["timing"]
+    tmp = tempfile.mkdtemp(prefix="cosim-batch-")
+    try:
+        net, routes = _materialize(payload, tmp)
+        spec = ScenarioSpec(net, routes, float(payload["seconds"]), int(payload["seed"]), float(payload["warmup_s"]))
+        m = load_map(net)
+        is_ref = payload["kind"] == "reference"
+        planner = "expert" if is_ref else payload["planner"]
+        expert = pickle.loads(reference) if reference is not None and not is_ref else None
+        t1 = time.perf_counter()
+        _, _, log = run_scenario(spec, planner, os.path.join(tmp, "run"), m)
+        t2 = time.perf_counter()
+        timing["rollout_s"] = round(t2 - t1, 3)
+        if log.error:
+            out["reason"] = log.error
+            return out
+        if is_ref:
+            out["reference"] = pickle.dumps(log, protocol=pickle.HIGHEST_PROTOCOL)
+        if not is_ref or payload.get("score"):
+            scores = evaluate(log, m, expert)
+            timing["scoring_s"] = round(time.perf_counter() - t2, 3)
+            out["scores"] = _normalize(scores, os.path.basename(payload["net"]).removesuffix(".net.xml"), timing)
+        out["ok"] = True
+    except InputError as e:
+        out["reason"] = str(e)
+    except Exception as e:  # a crash of this run is recorded; the batch goes on
+        out["reason"] = f"{type(e).__name__}: {e}"
+        out["traceback"] = traceback.format_exc()
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+        timing["worker_s"] = round(time.perf_counter() - t0, 3)
+    return out

@@ -1,0 +1,77 @@
+"""Rollout-level scoring on hand-made nets: the expert scores near 1, constant velocity is penalised
+where it should be, scores.json has NAVSIM's headline numbers, the two-stage replay is exact."""
+
+import json
+import os
+
+import numpy as np
+import pytest
+
+from cosim.cli import main
+from cosim.evaluation.report import evaluate
+from cosim.map import load_map
+from cosim.session import ScenarioSpec, run_scenario
+
+LEFT_TURN = '<routes><route id="ego" edges="w_in c_n"/></routes>'
+
+
+@pytest.fixture(scope="module")
+def left_turn(nets, tmp_path_factory):
+    d = tmp_path_factory.mktemp("lt")
+    routes = d / "lt.rou.xml"
+    routes.write_text(LEFT_TURN)
+    spec = ScenarioSpec(nets["cross"], str(routes), seconds=30.0, seed=1, warmup_s=0.0)
+    m = load_map(nets["cross"])
+    runs = {p: run_scenario(spec, p, str(d), m)[2] for p in ("expert", "cv", "pdm")}
+    return m, spec, runs
+
+
+def test_expert_scores_near_one(left_turn):
+    m, _, runs = left_turn
+    s = evaluate(runs["expert"], m, None)
+    assert s["epdms"] > 0.9 and s["nc"] == 1.0 and s["dac"] == 1.0
+
+
+def test_constant_velocity_is_penalised_for_leaving_the_road(left_turn):
+    m, _, runs = left_turn
+    cv = evaluate(runs["cv"], m, runs["expert"])
+    ex = evaluate(runs["expert"], m, None)
+    # cv drives straight through the junction instead of turning left: off the route, off the road
+    assert cv["scenario"]["left_drivable_area"] or cv["ddc"] < 1.0
+    assert cv["epdms"] < ex["epdms"] - 0.05
+    assert cv["scenario"]["route_completion"] < 0.6
+
+
+def test_pdm_drives_the_turn_cleanly(left_turn):
+    m, _, runs = left_turn
+    s = evaluate(runs["pdm"], m, runs["expert"])
+    ex = evaluate(runs["expert"], m, None)
+    assert s["scenario"]["route_completion"] > ex["scenario"]["route_completion"] - 0.15
+    assert not s["scenario"]["at_fault_collision"] and not s["scenario"]["left_drivable_area"]
+    assert s["epdms"] > 0.8
+    assert all(np.isfinite(s["open_loop"][f"l2_{h}s"]) for h in (1, 2, 3, 4))
+
+
+def test_two_stage_replay_reproduces_stage_one_exactly(left_turn, tmp_path):
+    from cosim.evaluation.robustness import RobustnessConfig, two_stage
+
+    m, spec, runs = left_turn
+    cfg = RobustnessConfig(stage2_s=6.0, perturbations=((0.3, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0, 1.0)))
+    r = two_stage(spec, "pdm", runs["pdm"], m, str(tmp_path), cfg)
+    assert all(x["replay_exact"] for x in r["restarts"])
+    w = [x["weight"] for x in r["restarts"]]
+    assert w[1] == 1.0 and w[0] == pytest.approx(np.exp(-0.09 / 0.2))
+    s2 = sum(wi * x["epdms"] for wi, x in zip(w, r["restarts"])) / sum(w)
+    assert r["epdms_two_stage"] == pytest.approx(r["stage1_epdms"] * s2)
+
+
+def test_scores_json_has_the_headline_numbers(nets, tmp_path):
+    out = str(tmp_path / "run")
+    assert main(["sim", "--net", nets["cross"], "--planner", "idm", "--seconds", "12", "--warmup", "5",
+                 "--out", out, "--quiet"]) == 0
+    s = json.load(open(os.path.join(out, "scores.json")))
+    for k in ("epdms", "pdms", "nc", "dac", "ddc", "tlc", "ep", "ttc", "c", "lk", "hc", "ec"):
+        assert s[k] is None or 0.0 <= s[k] <= 1.0, k
+    assert s["planner"] == "idm" and s["seed"] == 0 and s["network"].endswith("cross.net.xml")
+    assert len(s["closed_loop"]["per_frame"]["epdms"]) == len(s["pseudo_sim"]["per_frame"]["epdms"]) > 0
+    assert {"scenario", "nuplan", "bench2drive", "open_loop"} <= set(s)
