@@ -1,25 +1,25 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12 05:06:43.033481 by Eclipse SUMO randomTrips.py v1.28.0
+<!-- generated on 2026-12-12 05:07:22.373927 by Eclipse SUMO randomTrips.py v1.28.0
 <configuration>
-    <net-file value="/tmp/pytest-of-root/pytest-24/nets0/cross.net.xml"/>
-    <output-trip-file value="/tmp/pytest-of-root/pytest-24/test_scores_json_has_the_headl0/run/generated.trips.xml"/>
+    <net-file value="/tmp/pytest-of-root/pytest-26/nets0/cross.net.xml"/>
+    <output-trip-file value="/tmp/pytest-of-root/pytest-26/test_nan_planner_exits_2_and_k0/run/generated.trips.xml"/>
     <prefix value="bg"/>
     <vehicle-class value="passenger"/>
     <fringe-factor value="5"/>
     <seed value="0"/>
     <min-distance value="100.0"/>
-    <end value="132.0"/>
+    <end value="130.0"/>
     <insertion-density value="60.0"/>
 </configuration>
 -->
 
-<!-- generated on 2026-12-12T05:06:43.026335+00:00 by Eclipse SUMO duarouter 1.28.0
+<!-- generated on 2026-12-12T05:07:22.367143+00:00 by Eclipse SUMO duarouter 1.28.0
 <duarouterConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/duarouterConfiguration.xsd">
 
     <input>
-        <net-file value="/tmp/pytest-of-root/pytest-24/nets0/cross.net.xml"/>
-        <route-files value="/tmp/pytest-of-root/pytest-24/test_scores_json_has_the_headl0/run/generated.trips.xml"/>
+        <net-file value="/tmp/pytest-of-root/pytest-26/nets0/cross.net.xml"/>
+        <route-files value="/tmp/pytest-of-root/pytest-26/test_nan_planner_exits_2_and_k0/run/generated.trips.xml"/>
     </input>
 
     <output>

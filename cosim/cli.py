@@ -82,6 +82,29 @@ def cmd_sim(a: argparse.Namespace) -> int:
     return 0
 
 
+def _score_plan_parser(sub) -> None:
+    p = sub.add_parser("score-plan", help="score one frame's trajectory from a JSON scene (no SUMO)",
+                       description="Score a plan against a self-contained JSON scene (map polygons, route, ego state, "
+                                   "agents over 4 s, red lights, the plan, the EP reference, optionally the human plan, "
+                                   "the previous frame's plan and the ego history) and print every NAVSIM subscore, "
+                                   "EPDMS and PDMS as JSON. The format is documented in docs/score-plan.md.")
+    p.add_argument("--scene", required=True, help="scene JSON file")
+    p.add_argument("--out", default=None, help="also write the result to this JSON file")
+
+
+def cmd_score_plan(a: argparse.Namespace) -> int:
+    import json
+
+    from cosim.runio import write_json
+    from cosim.scoring.scene_json import main_score_plan
+
+    result = main_score_plan(a.scene)
+    print(json.dumps(result, indent=2))
+    if a.out:
+        write_json(a.out, result)
+    return 0
+
+
 def _progress(seconds: float):
     from tqdm import tqdm
 
@@ -99,9 +122,10 @@ def main(argv: list[str] | None = None) -> int:
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = parser.add_subparsers(dest="command", required=True)
     _sim_parser(sub)
+    _score_plan_parser(sub)
     a = parser.parse_args(argv)
     try:
-        return {"sim": cmd_sim}[a.command](a)
+        return {"sim": cmd_sim, "score-plan": cmd_score_plan}[a.command](a)
     except InputError as e:
         print(f"cosim: error: {e}", file=sys.stderr)
         return 2

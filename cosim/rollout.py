@@ -5,6 +5,7 @@ Recording and scoring hang off the loop (observers and the finished RolloutLog),
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -69,6 +70,7 @@ class RolloutLog:
     error: str | None = None  # set when bad planner output stopped the run (exit code 2)
     route: Route | None = None  # the route as driven (its centre line starts in the ego's lane)
     wall_s: float = 0.0
+    stage_s: dict = field(default_factory=dict)  # wall time per loop stage (observation, planner, ...)
 
 
 def _expert_state(snap: Snapshot, prev: np.ndarray | None, dt: float) -> np.ndarray:
@@ -106,10 +108,9 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
     observers(log, step) run after every step (progress bars, recorders); frame_hooks(obs, plan) run
     at every planning frame (data collection), with plan None for the expert.
     """
-    import time
-
     t_wall = time.perf_counter()
     log = RolloutLog(planner.name, seed, m.path, route.edge_ids)
+    stage = dict.fromkeys(("observation", "planner", "controller", "world", "observers"), 0.0)
     builder = ObservationBuilder(m, route)
     controlled = planner.controls_ego
     snap = world.insert_ego(route.edge_ids)
@@ -147,21 +148,27 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
             frame_id += 1
         elif step % cfg.plan_every_steps == 0:
             prev_id, frame_id = frame_id, frame_id + 1
+            t0 = time.perf_counter()
             obs = builder.build(frame_id, prev_id, snap.time_s, state, np.array(history[-cfg.history_steps:]),
                                 snap.agents, snap.tls_states, progress)
+            t1 = time.perf_counter()
+            stage["observation"] += t1 - t0
             poses, cands, dt_plan, plan = None, None, 0.5, None
             if controlled:
                 try:
                     plan = planner.plan(obs)
+                    stage["planner"] += time.perf_counter() - t1
                     poses = _check_plan(plan, planner.name, frame_id, cfg.tracking_horizon_s)
                 except InputError as e:
                     log.error = str(e)
                     log.end_reason = "planner error"
                     break
                 dt_plan, cands = plan.dt_s, plan.candidates
+                t2 = time.perf_counter()
                 ref = plan_to_reference(state, poses, dt_plan, cfg.tracking_horizon_s, cfg.step_s)[None]
                 prof = fit_reference_profiles(ref, cfg.step_s)
                 k_in_plan = 0
+                stage["controller"] += time.perf_counter() - t2
             log.frames.append(FrameRecord(frame_id, prev_id, step, snap.time_s, obs.command, progress,
                                           poses, dt_plan, cands))
             for hook in frame_hooks:
@@ -169,14 +176,18 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
         if controlled and step < n_script:
             state = np.array(ego_script[step + 1], dtype=float)
         elif controlled:
+            t0 = time.perf_counter()
             acc, sr = lqr_control(state[None], ref, prof, min(k_in_plan, ref.shape[1] - 2))
             state = propagate(state[None], acc, sr, cfg.step_s)[0]
             k_in_plan += 1
+            stage["controller"] += time.perf_counter() - t0
+        t0 = time.perf_counter()
         try:
             snap = world.step(state if controlled else None)
         except EgoLost as e:
             log.end_reason = str(e)
             break
+        stage["world"] += time.perf_counter() - t0
         if controlled:
             log.sumo_pose_error_m.append(float(np.linalg.norm(snap.ego.rear_xy_m - state[:2])))
         else:
@@ -184,8 +195,10 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
         progress = max(progress, float(route.centerline.project(state[:2], (progress - 5.0, progress + 60.0))[0]))
         history.append(state)
         record(snap, state, progress)
+        t0 = time.perf_counter()
         for ob in observers:
             ob(log, step)
+        stage["observers"] += time.perf_counter() - t0
         off_road_steps = off_road_steps + 1 if not snap.ego.lane_id else 0
         if off_road_steps * cfg.step_s >= cfg.off_road_limit_s:
             log.end_reason = "ego left the road network"
@@ -194,6 +207,10 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
             log.end_reason = "route completed"
             break
     log.wall_s = time.perf_counter() - t_wall
+    stage["sumo_step"] = world.sumo_step_s
+    stage["steps"] = len(log.ego) - 1
+    stage["frames"] = len(log.frames)
+    log.stage_s = dict(stage)
     return log
 
 

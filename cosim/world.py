@@ -12,6 +12,7 @@ from __future__ import annotations
 import contextlib
 import os
 import sys
+import time
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -105,6 +106,7 @@ class World:
     _collisions: int = 0
     _running: bool = False
     _route_len: int = 0
+    sumo_step_s: float = 0.0  # time spent inside SUMO's own simulationStep (for the benchmark)
 
     # ---- lifecycle -------------------------------------------------------------------------
     def start(self) -> None:
@@ -201,7 +203,9 @@ class World:
                 traci.vehicle.moveToXY(EGO_ID, "", -1, float(fx), float(fy), float(yaw_to_sumo_angle(yaw)), keepRoute=2)
             except traci.TraCIException as e:
                 raise EgoLost(f"ego left the road network ({e})") from None
+        t0 = time.perf_counter()
         traci.simulationStep()
+        self.sumo_step_s += time.perf_counter() - t0
         self._teleports += traci.simulation.getStartingTeleportNumber()
         self._collisions += traci.simulation.getCollidingVehiclesNumber()
         if EGO_ID in traci.simulation.getArrivedIDList():

@@ -77,3 +77,20 @@ def test_nan_planner_exits_2_and_keeps_the_rollout(nets, tmp_path):
 def test_help_explains_itself():
     r = subprocess.run([sys.executable, "-m", "cosim", "sim", "--help"], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0 and "--planner" in r.stdout and "randomTrips" in r.stdout
+
+
+def test_score_plan_cli_scores_a_json_scene_and_rejects_bad_ones(tmp_path):
+    import json
+
+    scene = os.path.join(ROOT, "tests", "scoring", "scenes", "stopped_car.json")
+    r = subprocess.run([sys.executable, "-m", "cosim", "score-plan", "--scene", scene, "--out", str(tmp_path / "o.json")],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out["subscores"]["nc"] == 0.0 and out["epdms"] == 0.0  # driving into a stopped car
+    assert json.load(open(tmp_path / "o.json")) == out
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"map": 1}')
+    r = subprocess.run([sys.executable, "-m", "cosim", "score-plan", "--scene", str(bad)], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr

@@ -16,7 +16,7 @@ from multiprocessing.connection import wait
 
 from cosim.batch.worker import SINGLE_THREAD_ENV
 
-PRELOAD = ["cosim.batch.worker", "planner.agent"]  # planner.agent (MomADv2, torch) is skipped if absent
+PRELOAD_ENV = "COSIM_BATCH_PRELOAD"  # extra modules for the forkserver to import (see cosim.batch._preload)
 
 
 def _die_with_parent() -> None:
@@ -41,12 +41,14 @@ def _child(payload: dict, reference: bytes | None, conn) -> None:
 class LocalBackend:
     name = "local"
 
-    def __init__(self, workers: int, preload: list[str] | None = None):
+    def __init__(self, workers: int, preload: tuple[str, ...] = ()):
         for k, v in SINGLE_THREAD_ENV.items():  # inherited by the forkserver and every run
             os.environ.setdefault(k, v)
+        if preload:
+            os.environ[PRELOAD_ENV] = ",".join(preload)
         self.workers = max(1, int(workers))
         self.ctx = mp.get_context("forkserver")
-        self.ctx.set_forkserver_preload(PRELOAD if preload is None else preload)
+        self.ctx.set_forkserver_preload(["cosim.batch._preload"])
         self.running: dict = {}  # key -> (process, conn, deadline, timeout_s)
 
     @property
@@ -56,12 +58,15 @@ class LocalBackend:
     def describe(self) -> str:
         return f"local, {self.workers} worker process{'es' if self.workers > 1 else ''}"
 
-    def submit(self, key, payload: dict, reference: bytes | None, timeout_s: float) -> None:
+    def submit(self, key, payload: dict, reference: bytes | None, timeout_s: float, reference_key=None) -> None:
         r, w = self.ctx.Pipe(duplex=False)
         p = self.ctx.Process(target=_child, args=(payload, reference, w), daemon=True)
         p.start()
         w.close()
         self.running[key] = (p, r, time.monotonic() + timeout_s, timeout_s)
+
+    def release_reference(self, reference_key) -> None:
+        pass
 
     def poll(self, timeout_s: float) -> list[tuple[object, dict]]:
         """Finished runs: (key, outcome); outcome as worker.execute returns it."""
