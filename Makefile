@@ -13,12 +13,13 @@ SECONDS ?= 60
 SEED    ?= 0
 OUT     ?=
 
-.PHONY: help venv sim test networks clean
+.PHONY: help venv sim test networks bench clean
 
 help:
 	@echo "make sim NET=networks/junction.net.xml [ROUTES=...] [PLANNER=pdm|idm|cv|expert] [SECONDS=60] [SEED=0] [OUT=dir]"
 	@echo "make test       run the test suite"
 	@echo "make networks   rebuild networks/*.net.xml from their plain-XML sources with netconvert"
+	@echo "make bench      where the time goes: per-stage costs, real-time factors, scoring, memory, scaling"
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -38,6 +39,9 @@ test: $(STAMP)
 
 networks: $(STAMP)
 	$(BIN)/python networks/build.py
+
+bench: $(STAMP)
+	$(BIN)/python -m cosim.bench --out runs/bench/bench.json
 
 clean:
 	rm -rf runs .pytest_cache

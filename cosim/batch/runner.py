@@ -1,0 +1,313 @@
+"""The batch driver: turns a suite into jobs, runs them on a backend, records each finished run at once.
+
+Jobs: with `human = true`, each scenario first gets one expert run (the human reference of the
+penalty filter, EP and open-loop L2), cached in cache/reference/<scenario>.pkl and shared by every
+planner of that scenario; it doubles as the `expert` planner's own run. The reference is a pure
+function of the scenario (seeded), so sharing it changes no number, whatever the worker count.
+Without `human`, every run is independent. The driver alone writes the output folder:
+results.jsonl (one line per run), runs/<scenario>/<planner>/scores.json (per-frame detail), the cache.
+"""
+
+from __future__ import annotations
+
+import os
+import pickle
+import signal
+import sys
+import time
+from collections import deque
+from dataclasses import dataclass, field
+
+from cosim.batch.results import RESULTS, ResultsWriter, latest, read_records, rewrite
+from cosim.batch.suite import ScenarioKey, Suite, Task
+from cosim.errors import InputError
+from cosim.runio import write_json
+
+EXPERT = "expert"
+_DROP = ("per_frame",)
+
+
+@dataclass
+class Job:
+    key: str
+    kind: str  # 'reference' | 'run'
+    scenario: ScenarioKey
+    task: Task | None  # the run this job records (None: a reference only)
+    dependents: list[Task] = field(default_factory=list)  # runs waiting for this reference
+    needs_reference: bool = False
+
+    def payload(self) -> dict:
+        s = self.scenario
+        return {"kind": self.kind, "planner": self.task.planner.spec if self.task else EXPERT, "net": s.net,
+                "routes": s.routes, "seed": s.seed, "seconds": s.seconds, "warmup_s": s.warmup_s,
+                "score": self.task is not None}
+
+    @property
+    def label(self) -> str:
+        return self.task.id if self.task else f"{self.scenario.id}/(expert reference)"
+
+
+def compact(scores: dict | None) -> dict | None:
+    """The scores of a run without the per-frame arrays (those stay in runs/…/scores.json)."""
+    if scores is None:
+        return None
+    out = {}
+    for k, v in scores.items():
+        if k == "closed_loop":
+            continue
+        if isinstance(v, dict):
+            v = {kk: vv for kk, vv in v.items() if kk not in _DROP}
+        out[k] = v
+    return out
+
+
+def make_record(task: Task, res: dict, human: bool) -> dict:
+    s = task.scenario
+    return {"id": task.id, "scenario": s.id, "net": s.net_name, "routes": s.routes_name, "seed": s.seed,
+            "seconds": s.seconds, "warmup_s": s.warmup_s, "planner": task.planner.spec, "label": task.planner.label,
+            "group": task.planner.group, "status": "ok" if res.get("ok") else "failed", "reason": res.get("reason"),
+            "human_reference": human and task.planner.spec != EXPERT, "metrics": compact(res.get("scores")),
+            "timing": res.get("timing") or {}}
+
+
+def _run_dir(out: str, task: Task) -> str:
+    return os.path.join(out, "runs", task.scenario.id, task.planner.slug)
+
+
+def _ref_path(out: str, s: ScenarioKey) -> str:
+    return os.path.join(out, "cache", "reference", f"{s.id}.pkl")
+
+
+def _load_reference(path: str) -> bytes | None:
+    try:
+        with open(path, "rb") as f:
+            data = f.read()
+        pickle.loads(data)
+        return data
+    except Exception:
+        return None
+
+
+def plan_jobs(suite: Suite, out: str, done: set[str]) -> tuple[list[Job], dict[str, bytes]]:
+    """Jobs for the runs not yet done; cached references are reused."""
+    jobs: list[Job] = []
+    cached: dict[str, bytes] = {}
+    by_scenario: dict[ScenarioKey, list[Task]] = {}
+    for t in suite.tasks:
+        if t.id not in done:
+            by_scenario.setdefault(t.scenario, []).append(t)
+    for s in suite.scenarios:
+        todo = by_scenario.get(s)
+        if not todo:
+            continue
+        expert = next((t for t in todo if t.planner.spec == EXPERT), None)
+        others = [t for t in todo if t.planner.spec != EXPERT]
+        if not (suite.human and others):
+            jobs.extend(Job(t.id, "run", s, t) for t in todo)
+            continue
+        ref = _load_reference(_ref_path(out, s))
+        if ref is not None:
+            cached[s.id] = ref
+        if ref is None or expert is not None:
+            jobs.append(Job(f"ref:{s.id}", "reference", s, expert, dependents=[] if ref is not None else others))
+        jobs.extend(Job(t.id, "run", s, t, needs_reference=True) for t in others if ref is not None)
+    return jobs, cached
+
+
+class Progress:
+    """A tqdm bar with ETA on a terminal; plain lines otherwise."""
+
+    def __init__(self, total: int, stream=None, tty: bool | None = None):
+        self.stream = stream or sys.stderr
+        self.total, self.done, self.failed = total, 0, 0
+        self.t0 = time.monotonic()
+        tty = self.stream.isatty() if tty is None else tty
+        self.bar = None
+        if tty and total:
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=total, unit="run", file=self.stream, dynamic_ncols=True, smoothing=0.1)
+
+    def update(self, label: str, ok: bool, reason: str | None, secs: float | None) -> None:
+        self.done += 1
+        self.failed += 0 if ok else 1
+        if self.bar is not None:
+            if not ok:
+                self.bar.write(f"failed: {label}: {reason}", file=self.stream)
+            self.bar.set_postfix(failed=self.failed, refresh=False)
+            self.bar.update(1)
+            return
+        el = time.monotonic() - self.t0
+        eta = el / self.done * (self.total - self.done)
+        w = len(str(self.total))
+        msg = f"[{self.done:>{w}}/{self.total}] {'ok    ' if ok else 'FAILED'} {label}"
+        if secs is not None:
+            msg += f" ({secs:.1f} s)"
+        msg += f"  elapsed {_hms(el)}, eta {_hms(eta)}"
+        if not ok:
+            msg += f"\n    reason: {reason}"
+        print(msg, file=self.stream, flush=True)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def _hms(s: float) -> str:
+    s = int(round(s))
+    return f"{s // 3600}:{s // 60 % 60:02d}:{s % 60:02d}" if s >= 3600 else f"{s // 60}:{s % 60:02d}"
+
+
+class _Terminate(Exception):
+    pass
+
+
+def run_batch(suite: Suite, out: str, backend, resume: bool = False, retry_failed: bool = False,
+              progress: bool = True, tty: bool | None = None, stream=None) -> dict:
+    """Run what the suite still lacks in `out`; returns counts. Ctrl-C / SIGTERM stop it cleanly (KeyboardInterrupt)."""
+    os.makedirs(out, exist_ok=True)
+    results = os.path.join(out, RESULTS)
+    records = read_records(results)
+    if records and not resume:
+        raise InputError(f"{out} already holds results ({len(records)} runs); pass --resume to continue it "
+                         "or choose another --out")
+    if retry_failed:
+        kept = [r for r in records if r["status"] == "ok"]
+        if len(kept) != len(records):
+            rewrite(results, kept)
+        records = kept
+    done = set(latest(records))
+    jobs, cached = plan_jobs(suite, out, done)
+    n_runs = sum(1 for t in suite.tasks if t.id not in done)
+    _write_session(out, suite, backend, resume, n_runs, len(jobs))
+    writer = ResultsWriter(results)
+    prog = Progress(len(jobs) + sum(len(j.dependents) for j in jobs), stream, tty) if progress else None
+    counts = {"ok": 0, "failed": 0, "skipped": len(done & {t.id for t in suite.tasks}), "runs": n_runs}
+    t_start = time.monotonic()
+
+    def record(task: Task, res: dict, used_ref: bool, secs: float | None) -> None:
+        rec = make_record(task, res, used_ref)
+        d = _run_dir(out, task)
+        if res.get("scores") is not None or res.get("traceback"):
+            os.makedirs(d, exist_ok=True)
+        if res.get("scores") is not None:
+            write_json(os.path.join(d, "scores.json"), res["scores"])
+        if res.get("traceback"):
+            with open(os.path.join(d, "error.txt"), "w") as f:
+                f.write(res["traceback"])
+        writer.append(rec)
+        counts["ok" if rec["status"] == "ok" else "failed"] += 1
+        if prog:
+            prog.update(task.id, rec["status"] == "ok", rec["reason"], secs)
+
+    ready = deque(j for j in jobs if not j.needs_reference or j.scenario.id in cached)
+    refs: dict[str, bytes] = dict(cached)
+    pending_refs: dict[str, int] = {}  # scenario id -> runs still to be submitted with it
+    for j in ready:
+        if j.needs_reference:
+            pending_refs[j.scenario.id] = pending_refs.get(j.scenario.id, 0) + 1
+    running: dict[str, tuple[Job, float]] = {}
+
+    old = signal.getsignal(signal.SIGTERM)
+
+    def on_term(signum, frame):
+        raise KeyboardInterrupt
+
+    in_main = _in_main_thread()
+    if in_main:
+        signal.signal(signal.SIGTERM, on_term)
+    try:
+        while ready or running:
+            while ready and backend.capacity > 0:
+                # references first (they unlock other runs), then runs in suite order
+                j = next((x for x in ready if x.kind == "reference"), None) or ready[0]
+                ready.remove(j)
+                ref = refs.get(j.scenario.id) if j.needs_reference else None
+                backend.submit(j.key, j.payload(), ref, suite.timeout_s, reference_key=j.scenario.id if ref else None)
+                running[j.key] = (j, time.monotonic())
+                if j.needs_reference:
+                    pending_refs[j.scenario.id] -= 1
+                    if pending_refs[j.scenario.id] == 0:
+                        refs.pop(j.scenario.id, None)
+                        backend.release_reference(j.scenario.id)
+            for key, res in backend.poll(0.5):
+                j, t0 = running.pop(key)
+                secs = time.monotonic() - t0
+                if j.kind == "reference":
+                    if res.get("ok") and res.get("reference") is not None:
+                        p = _ref_path(out, j.scenario)
+                        os.makedirs(os.path.dirname(p), exist_ok=True)
+                        with open(p + ".tmp", "wb") as f:
+                            f.write(res["reference"])
+                        os.replace(p + ".tmp", p)
+                        if j.dependents:
+                            refs[j.scenario.id] = res["reference"]
+                            pending_refs[j.scenario.id] = len(j.dependents)
+                            ready.extend(Job(t.id, "run", j.scenario, t, needs_reference=True) for t in j.dependents)
+                        if j.task is not None:
+                            record(j.task, res, False, secs)
+                        elif prog:
+                            prog.update(j.label, True, None, secs)
+                    else:
+                        why = res.get("reason") or "no reference produced"
+                        if j.task is not None:
+                            record(j.task, res, False, secs)
+                        elif prog:
+                            prog.update(j.label, False, why, secs)
+                        for t in j.dependents:
+                            record(t, {"ok": False, "reason": f"the expert reference run of this scenario failed: {why}"},
+                                   True, None)
+                else:
+                    record(j.task, res, j.needs_reference, secs)
+    except KeyboardInterrupt:
+        backend.shutdown()
+        raise
+    finally:
+        if in_main:
+            signal.signal(signal.SIGTERM, old)
+        writer.close()
+        if prog:
+            prog.close()
+    counts["wall_s"] = round(time.monotonic() - t_start, 2)
+    _finish_session(out, counts)
+    return counts
+
+
+def _in_main_thread() -> bool:
+    import threading
+
+    return threading.current_thread() is threading.main_thread()
+
+
+def _write_session(out: str, suite: Suite, backend, resume: bool, n_runs: int, n_jobs: int) -> None:
+    import json
+
+    import cosim
+
+    path = os.path.join(out, "batch.json")
+    meta = {}
+    if resume and os.path.isfile(path):
+        try:
+            with open(path) as f:
+                meta = json.load(f)
+        except (OSError, json.JSONDecodeError):
+            meta = {}
+    meta.update({"suite": suite.path, "suite_name": suite.name, "suite_digest": suite.digest,
+                 "n_runs_in_suite": len(suite.tasks), "human": suite.human, "timeout_s": suite.timeout_s,
+                 "cosim_version": getattr(cosim, "__version__", None)})
+    meta.setdefault("sessions", []).append({
+        "started": time.strftime("%Y-%m-%dT%H:%M:%S"), "backend": backend.describe(), "workers": backend.workers,
+        "resume": resume, "runs_to_do": n_runs, "jobs": n_jobs, "argv": sys.argv})
+    write_json(path, meta)
+    with open(os.path.join(out, "suite.toml"), "w") as f:
+        f.write(suite.text)
+
+
+def _finish_session(out: str, counts: dict) -> None:
+    import json
+
+    path = os.path.join(out, "batch.json")
+    with open(path) as f:
+        meta = json.load(f)
+    meta["sessions"][-1].update({"finished": time.strftime("%Y-%m-%dT%H:%M:%S"), **counts})
+    write_json(path, meta)

@@ -1,0 +1,270 @@
+"""`make bench`: where the time goes, measured in one run on the default junction scenario.
+
+Prints a table and writes JSON: the cost of every loop stage per 0.1 s step, end-to-end real-time
+factors per planner, bare libsumo stepping of the same scenario and the evaluator's overhead over
+it, scoring per frame, MomADv2 latency, peak worker memory, scaling with traffic, batch throughput.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+TARGETS = {"stepping_overhead_ratio": 2.0, "rtf_momadv2": 50.0, "score_subscores_ms": 2.0,
+           "score_all_ms": 5.0, "recording_share": 0.10, "peak_rss_mb": 1536.0}
+
+
+def _bare_sumo(net: str, routes: list[str], additional: list[str], seed: int, warmup_s: float, seconds: float) -> dict:
+    """The same scenario stepped by bare libsumo: no ego, no readout."""
+    from cosim.world import traci  # the one libsumo import
+    import sumolib
+
+    args = [sumolib.checkBinary("sumo"), "-n", net, "--step-length", "0.1", "--seed", str(seed),
+            "--time-to-teleport", "-1", "--collision.action", "warn", "--collision.check-junctions", "false",
+            "--lanechange.duration", "3", "--no-step-log", "true", "--no-warnings", "true",
+            "--default.action-step-length", "0.1"]
+    if routes:
+        args += ["-r", ",".join(routes)]
+    if additional:
+        args += ["-a", ",".join(additional)]
+    traci.start(args)
+    for _ in range(int(warmup_s * 10)):
+        traci.simulationStep()
+    n = int(seconds * 10)
+    counts = []
+    t0 = time.perf_counter()
+    for _ in range(n):
+        traci.simulationStep()
+    dt = time.perf_counter() - t0
+    counts.append(traci.vehicle.getIDCount())
+    traci.close()
+    return {"step_ms": 1000 * dt / n, "vehicles_at_end": counts[-1]}
+
+
+def _stage_table(log) -> dict:
+    st = log.stage_s
+    steps, frames = max(st["steps"], 1), max(st["frames"], 1)
+    world_io = st["world"] - st["sumo_step"]
+    sim_s = log.times_s[-1] - log.times_s[0]
+    return {
+        "sumo_step_ms": 1000 * st["sumo_step"] / steps,
+        "world_io_ms": 1000 * world_io / steps,
+        "observation_ms_per_frame": 1000 * st["observation"] / frames,
+        "planner_ms_per_plan": 1000 * st["planner"] / frames,
+        "controller_ms": 1000 * st["controller"] / steps,
+        "observers_ms": 1000 * st["observers"] / steps,
+        "stepping_ms": 1000 * (st["world"] + st["observation"] + st["controller"] + st["observers"]) / steps,
+        "wall_s": log.wall_s, "real_time_factor": sim_s / log.wall_s, "steps": steps, "frames": frames,
+        "mean_agents": float(np.mean([len(a) for a in log.agents])),
+    }
+
+
+def _score_costs(log, m, expert) -> dict:
+    from cosim.evaluation.frames import score_frames
+    from cosim.evaluation.layers import agents_from_frames, scoring_map
+    from cosim.evaluation.report import evaluate
+    from cosim.observation import LaneLights
+    from cosim.scoring.scene import ScoringScene
+    from cosim.scoring.scorer import score_proposals
+
+    t0 = time.perf_counter()
+    s = evaluate(log, m, expert)
+    all_s = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    fr = score_frames(log, m, expert)
+    frames_s = time.perf_counter() - t0
+    # the NAVSIM subscores alone: two proposals (reference, agent) per frame, scene given
+    layers = scoring_map(m, log.route)
+    lights = LaneLights(m)
+    red = layers.red_light_mask(np.stack([lights.lane_states(t) for t in log.tls]))
+    ego = np.asarray(log.ego)
+    steps = fr["steps"]
+    scenes = [ScoringScene(layers.smap, agents_from_frames(log.agents[k:k + 41], red[k:k + 41])) for k in steps]
+    states = [np.stack([ego[k:k + 41], ego[k:k + 41]]) for k in steps]
+    t0 = time.perf_counter()
+    for sc, st, k in zip(scenes, states, steps):
+        score_proposals(st, sc, history=ego[k - 15:k - 1] if k >= 15 else None)
+    sub_s = time.perf_counter() - t0
+    n = max(len(steps), 1)
+    return {"frames": int(n), "score_subscores_ms": 1000 * sub_s / n, "score_frames_ms": 1000 * frames_s / n,
+            "score_all_ms": 1000 * all_s / n, "epdms": s.get("epdms")}
+
+
+def _peak_rss_child(net: str, routes: str, planner: str, seconds: float) -> float:
+    code = ("import resource, sys; from cosim.session import ScenarioSpec, run_scenario; "
+            "from cosim.evaluation.report import evaluate; import tempfile; d = tempfile.mkdtemp(); "
+            f"m, sc, log = run_scenario(ScenarioSpec({net!r}, {routes!r}, {seconds}, 0, 30.0), {planner!r}, d); "
+            "evaluate(log, m, None); print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    try:
+        return int(r.stdout.strip().splitlines()[-1]) / 1024.0
+    except (ValueError, IndexError):
+        return float("nan")
+
+
+def _scaling(tmp: str, sizes=(50, 200, 1000), seconds: float = 20.0) -> list[dict]:
+    """A generated grid with increasing demand: bare SUMO vs the evaluator's stepping (idm ego)."""
+    import sumolib
+
+    from cosim.session import ScenarioSpec, run_scenario
+
+    net = os.path.join(tmp, "grid.net.xml")
+    subprocess.run([sumolib.checkBinary("netgenerate"), "--grid", "--grid.number", "8", "--grid.length", "150",
+                    "-L", "2", "--tls.guess", "true", "-o", net, "--no-turnarounds", "true"], check=True,
+                   capture_output=True)
+    import sumo
+
+    out = []
+    for n in sizes:
+        trips = os.path.join(tmp, f"trips{n}.xml")
+        period = 600.0 / n  # roughly n vehicles present after the warm-up (≈10 min trips)
+        subprocess.run([sys.executable, os.path.join(sumo.SUMO_HOME, "tools", "randomTrips.py"), "-n", net, "-o", trips,
+                        "--seed", "0", "-b", "0", "-e", "900", "--period", f"{period:.4f}", "--fringe-factor", "1",
+                        "--min-distance", "600", "--validate"], check=True, capture_output=True,
+                       env=dict(os.environ, SUMO_HOME=sumo.SUMO_HOME))
+        bare = _bare_sumo(net, [trips], [], 0, 300.0, seconds)
+        spec = ScenarioSpec(net, trips, seconds, 0, 300.0)
+        from cosim.traffic import prepare_scenario  # noqa: F401  (routes given: no generation)
+        _, _, log = run_scenario(spec, "idm", tmp)
+        st = _stage_table(log)
+        out.append({"target_vehicles": n, "vehicles": bare["vehicles_at_end"], "bare_step_ms": bare["step_ms"],
+                    "evaluator_stepping_ms": st["stepping_ms"], "ratio": st["stepping_ms"] / bare["step_ms"],
+                    "agents_read_per_step": st["mean_agents"]})
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="cosim-bench", description=__doc__)
+    ap.add_argument("--net", default="networks/junction.net.xml")
+    ap.add_argument("--routes", default="routes/junction.rou.xml")
+    ap.add_argument("--seconds", type=float, default=60.0)
+    ap.add_argument("--planners", default="expert,idm,pdm,momadv2")
+    ap.add_argument("--out", default="runs/bench/bench.json")
+    ap.add_argument("--no-scaling", action="store_true")
+    a = ap.parse_args(argv)
+
+    import torch
+
+    torch.set_num_threads(1)
+    from cosim.errors import InputError
+    from cosim.map import load_map
+    from cosim.session import ScenarioSpec, run_scenario
+
+    res: dict = {"scenario": {"net": a.net, "routes": a.routes, "seconds": a.seconds, "seed": 0},
+                 "machine": {"cpus": os.cpu_count()}, "planners": {}}
+    tmp = tempfile.mkdtemp(prefix="cosim-bench-")
+    m = load_map(a.net)
+    spec = ScenarioSpec(a.net, a.routes, a.seconds, 0, 30.0)
+    res["bare_libsumo"] = _bare_sumo(a.net, [a.routes], [], 0, 30.0, a.seconds)
+    logs = {}
+    for p in a.planners.split(","):
+        lat = []
+        try:
+            from cosim.planners import make_planner
+            make_planner(p)
+        except InputError as e:
+            res["planners"][p] = {"error": str(e)}
+            continue
+        _, _, log = run_scenario(spec, p, tmp, m, frame_hooks=())
+        logs[p] = log
+        res["planners"][p] = _stage_table(log)
+        del lat
+    bare = res["bare_libsumo"]["step_ms"]
+    for p, r in res["planners"].items():
+        if "stepping_ms" in r:
+            r["stepping_overhead_ratio"] = r["stepping_ms"] / bare
+    if "pdm" in logs:
+        res["scoring"] = _score_costs(logs["pdm"], m, logs.get("expert"))
+    if "momadv2" in logs:
+        res["momadv2_latency"] = _latency(logs["momadv2"], m)
+    res["peak_rss_mb"] = _peak_rss_child(a.net, a.routes, "momadv2" if "momadv2" in logs else "pdm", a.seconds)
+    if not a.no_scaling:
+        res["scaling"] = _scaling(tmp)
+    res["targets"] = _check(res)
+    os.makedirs(os.path.dirname(a.out) or ".", exist_ok=True)
+    with open(a.out, "w") as f:
+        json.dump(res, f, indent=2)
+    print(format_bench(res))
+    print(f"written: {a.out}")
+    return 0
+
+
+def _latency(log, m) -> dict:
+    """MomADv2 latency per plan, one thread, replanning the rollout's recorded frames."""
+    from cosim.observation import ObservationBuilder
+    from cosim.planners import make_planner
+
+    p = make_planner("momadv2")
+    p.reset(m, log.route, 0)
+    b = ObservationBuilder(m, log.route)
+    ego = np.asarray(log.ego)
+    times = []
+    for f in log.frames:
+        k = f.step
+        obs = b.build(f.frame_id, f.prev_frame_id, log.times_s[k], ego[k], ego[max(0, k - 19):k + 1], log.agents[k],
+                      log.tls[k], log.progress_m[k])
+        t0 = time.perf_counter()
+        p.plan(obs)
+        times.append(1000 * (time.perf_counter() - t0))
+    t = np.array(times)
+    return {"p50_ms": float(np.percentile(t, 50)), "p99_ms": float(np.percentile(t, 99)), "n": len(t),
+            "mean_agents": float(np.mean([len(a) for a in log.agents]))}
+
+
+def _check(res: dict) -> dict:
+    out = {}
+    pl = res["planners"]
+    if "momadv2" in pl and "real_time_factor" in pl["momadv2"]:
+        out["rtf_momadv2"] = (pl["momadv2"]["real_time_factor"], ">=", TARGETS["rtf_momadv2"])
+    ratios = [r["stepping_overhead_ratio"] for r in pl.values() if "stepping_overhead_ratio" in r]
+    if ratios:
+        out["stepping_overhead_ratio"] = (max(ratios), "<=", TARGETS["stepping_overhead_ratio"])
+    if "scoring" in res:
+        out["score_subscores_ms"] = (res["scoring"]["score_subscores_ms"], "<=", TARGETS["score_subscores_ms"])
+        out["score_all_ms"] = (res["scoring"]["score_all_ms"], "<=", TARGETS["score_all_ms"])
+    out["peak_rss_mb"] = (res["peak_rss_mb"], "<=", TARGETS["peak_rss_mb"])
+    rec = [r["observers_ms"] / max(r["stepping_ms"] + r["planner_ms_per_plan"] / 5, 1e-9) for r in pl.values() if "observers_ms" in r]
+    if rec:
+        out["recording_share"] = (max(rec), "<=", TARGETS["recording_share"])
+    return {k: {"value": v, "target": f"{op} {t}", "met": bool(v <= t if op == "<=" else v >= t)} for k, (v, op, t) in out.items()}
+
+
+def format_bench(res: dict) -> str:
+    L = [f"bench: {res['scenario']['net']} {res['scenario']['seconds']:.0f} s; bare libsumo "
+         f"{res['bare_libsumo']['step_ms']:.3f} ms/step ({res['bare_libsumo']['vehicles_at_end']} vehicles at the end)"]
+    L.append(f"  {'planner':<10}{'sumo':>7}{'io':>7}{'obs/fr':>8}{'plan':>8}{'ctrl':>7}{'rec':>7}{'step':>7}{'x bare':>8}{'RTF':>8}")
+    for p, r in res["planners"].items():
+        if "error" in r:
+            L.append(f"  {p:<10}{r['error']}")
+            continue
+        L.append(f"  {p:<10}{r['sumo_step_ms']:7.3f}{r['world_io_ms']:7.3f}{r['observation_ms_per_frame']:8.3f}"
+                 f"{r['planner_ms_per_plan']:8.2f}{r['controller_ms']:7.3f}{r['observers_ms']:7.3f}"
+                 f"{r['stepping_ms']:7.3f}{r['stepping_overhead_ratio']:8.2f}{r['real_time_factor']:8.1f}")
+    L.append("  (ms per 0.1 s step; obs/plan per 2 Hz frame; step = world + observation + control + recording)")
+    if "scoring" in res:
+        s = res["scoring"]
+        L.append(f"  scoring per frame: subscores {s['score_subscores_ms']:.2f} ms, both views + PDM reference "
+                 f"{s['score_frames_ms']:.2f} ms, everything {s['score_all_ms']:.2f} ms ({s['frames']} frames)")
+    if "momadv2_latency" in res:
+        q = res["momadv2_latency"]
+        L.append(f"  MomADv2 latency (1 thread): p50 {q['p50_ms']:.2f} ms  p99 {q['p99_ms']:.2f} ms")
+    L.append(f"  peak worker memory {res['peak_rss_mb']:.0f} MB")
+    for r in res.get("scaling", []):
+        L.append(f"  traffic {r['vehicles']:>5} vehicles: bare {r['bare_step_ms']:.3f} ms/step, evaluator stepping "
+                 f"{r['evaluator_stepping_ms']:.3f} ms/step ({r['ratio']:.2f}x), {r['agents_read_per_step']:.0f} agents read")
+    L.append("  targets:")
+    for k, v in res["targets"].items():
+        L.append(f"    {k:<26} {v['value']:9.3f}  {v['target']:<8} {'met' if v['met'] else 'MISSED'}")
+    return "\n".join(L)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
