@@ -123,9 +123,15 @@ def main(argv: list[str] | None = None) -> int:
     sub = parser.add_subparsers(dest="command", required=True)
     _sim_parser(sub)
     _score_plan_parser(sub)
+    commands = {"sim": cmd_sim, "score-plan": cmd_score_plan}
+    # --- batch subcommand (issue #6): cosim/batch/cli.py ---
+    from cosim.batch.cli import add_parser as _batch_parser, cmd_batch
+    _batch_parser(sub)
+    commands["batch"] = cmd_batch
+    # --- end batch ---
     a = parser.parse_args(argv)
     try:
-        return {"sim": cmd_sim, "score-plan": cmd_score_plan}[a.command](a)
+        return commands[a.command](a)
     except InputError as e:
         print(f"cosim: error: {e}", file=sys.stderr)
         return 2

@@ -32,3 +32,16 @@ class NaNAfterTwoFrames(CruiseThenStop):
         if obs.frame_id >= 2:
             p.poses[3, 0] = np.nan
         return p
+
+
+class VeerOffRoad(CruiseThenStop):
+    """Turns 60° left at once and keeps going: leaves the road."""
+
+    name = "veer_off_road"
+
+    def plan(self, obs):
+        x, y, h = obs.ego_state[:3]
+        h = h + 1.0
+        t = 0.5 * np.arange(1, 9)
+        v = 10.0
+        return Plan(np.column_stack([x + v * t * np.cos(h), y + v * t * np.sin(h), np.full(8, h)]), 0.5)

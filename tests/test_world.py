@@ -99,3 +99,11 @@ def test_same_seed_same_rollout(nets, tmp_path):
     for k in ("ego", "agent_xy", "agent_uid", "agent_speed", "tls"):
         assert np.array_equal(a[k], b[k]), k
     assert not (a["agent_xy"].shape == c["agent_xy"].shape and np.array_equal(a["agent_xy"], c["agent_xy"]))
+
+
+def test_ego_leaving_the_network_ends_the_rollout_with_a_reason(nets, tmp_path):
+    from planners_for_tests import VeerOffRoad
+
+    _, _, log = _rollout(nets["straight"], None, VeerOffRoad(), 30.0, tmp_path)
+    assert log.end_reason == "ego left the road network"
+    assert log.times_s[-1] - log.times_s[0] < 20.0
