@@ -79,7 +79,8 @@ def generate_traffic(net_path: str, out_dir: str, seed: int, seconds: float, den
     env = dict(os.environ, SUMO_HOME=sumo.SUMO_HOME)
     cmd = [sys.executable, tool, "-n", net_path, "-o", out, "--seed", str(seed), "-b", "0",
            "-e", str(int(seconds + 120)), "--insertion-density", str(density_per_km_h), "--fringe-factor", "5",
-           "--min-distance", "100", "--vehicle-class", "passenger", "--validate", "--prefix", "bg"]
+           "--min-distance", "100", "--vehicle-class", "passenger", "--validate", "--prefix", "bg",
+           "--route-file", os.path.join(out_dir, "generated.rou.xml")]  # keep duarouter's output out of the cwd
     r = subprocess.run(cmd, capture_output=True, text=True, env=env)
     if r.returncode != 0 or not os.path.isfile(out):
         msg = (r.stderr or r.stdout).strip().splitlines()

@@ -1,8 +1,10 @@
 """Ray backend (`pip install .[ray]`): the same runs as the local pool, spread over a Ray cluster.
 
 `--address auto` (or ray://…, host:port) joins a running cluster; without it a local Ray is started
-on loopback only. Each run is a Ray task with one CPU in a fresh worker process (max_calls=1: libsumo
-allows one simulation per process and a crashed run leaves nothing behind). Network and routes files
+on loopback only. Each run is a Ray task with one CPU; a worker process runs one simulation at a time
+(libsumo allows one per process) and is reused for the next run (a fresh Ray worker costs seconds of
+imports; `COSIM_RAY_FRESH_WORKERS=1` gives every run its own). A run past its time limit has its
+worker killed. Network and routes files
 travel through the object store, so a cluster worker needs nothing but the installed package; results
 come back to the driver, which alone writes the output folder.
 """
@@ -10,6 +12,7 @@ come back to the driver, which alone writes the output folder.
 from __future__ import annotations
 
 import logging
+import os
 import time
 
 from cosim.batch.worker import SINGLE_THREAD_ENV
@@ -54,7 +57,8 @@ class RayBackend:
         self.workers = max(1, int(workers or cpus))
         self.address = address or "local"
         if _remote is None:
-            _remote = ray.remote(num_cpus=1, max_calls=1, max_retries=0)(_execute)
+            fresh = os.environ.get("COSIM_RAY_FRESH_WORKERS", "") not in ("", "0")
+            _remote = ray.remote(num_cpus=1, max_calls=1 if fresh else 0, max_retries=0)(_execute)
         self.remote = _remote
         self.running: dict = {}  # ObjectRef -> (key, deadline, limit)
         self._files: dict = {}  # path -> ObjectRef of its bytes
@@ -74,8 +78,6 @@ class RayBackend:
         return self._files[path]
 
     def submit(self, key, payload: dict, reference: bytes | None, timeout_s: float, reference_key=None) -> None:
-        import os
-
         files = {"net": (os.path.basename(payload["net"]), self._put_file(payload["net"]))}
         if payload.get("routes"):
             files["routes"] = (os.path.basename(payload["routes"]), self._put_file(payload["routes"]))

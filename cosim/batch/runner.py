@@ -38,7 +38,7 @@ class Job:
 
     def payload(self) -> dict:
         s = self.scenario
-        return {"kind": self.kind, "planner": self.task.planner.spec if self.task else EXPERT, "net": s.net,
+        return {"kind": self.kind, "planner": self.task.planner.make_spec if self.task else EXPERT, "net": s.net,
                 "routes": s.routes, "seed": s.seed, "seconds": s.seconds, "warmup_s": s.warmup_s,
                 "score": self.task is not None}
 
@@ -187,6 +187,8 @@ def run_batch(suite: Suite, out: str, backend, resume: bool = False, retry_faile
 
     def record(task: Task, res: dict, used_ref: bool, secs: float | None) -> None:
         rec = make_record(task, res, used_ref)
+        if secs is not None:
+            rec["timing"]["job_s"] = round(secs, 3)  # as the driver saw it: process start to result
         d = _run_dir(out, task)
         if res.get("scores") is not None or res.get("traceback"):
             os.makedirs(d, exist_ok=True)

@@ -34,12 +34,21 @@ _PLANNER_KEYS = {"spec", "label", "group"}
 
 @dataclass(frozen=True)
 class PlannerEntry:
-    spec: str  # what make_planner gets
+    spec: str  # as the suite writes it (ids and tables use it)
     label: str  # what the tables show
     group: str | None = None  # ablation table the variant belongs to
+    target: str = ""  # what make_planner gets: spec with a planner file's path made absolute
+
+    @property
+    def make_spec(self) -> str:
+        return self.target or self.spec
 
     @property
     def slug(self) -> str:
+        """The run id's planner part: the spec, with a planner file shown by its name only."""
+        file, sep, cls = self.spec.rpartition(":")
+        if sep and file.endswith(".py"):
+            return _slug(f"{os.path.basename(file)[:-3]}:{cls}")
         return _slug(self.spec)
 
 
@@ -109,7 +118,7 @@ def _list(v, what: str, path: str) -> list:
     return v
 
 
-def _planner_entry(p, path: str) -> PlannerEntry:
+def _planner_entry(p, path: str, base: str) -> PlannerEntry:
     from cosim.planners import available
 
     if isinstance(p, str):
@@ -123,10 +132,19 @@ def _planner_entry(p, path: str) -> PlannerEntry:
             raise _err(path, f"planner spec, label and group must be strings: {p}")
     else:
         raise _err(path, f"a planner is a spec string or a table {{spec=…, label=…}}, not {p!r}")
+    spec = spec.strip()
     name = spec.partition(":")[0]
-    if not ("." in name or "/" in name) and name not in available():
+    target = ""
+    if "." in name or "/" in name:  # a researcher's planner: file.py:Class (relative to the suite or cwd) or module:Class
+        file, _, cls = spec.rpartition(":")
+        if file.endswith(".py"):
+            found = next((c for c in (os.path.join(base, file), file) if os.path.isfile(c)), None)
+            if found is None:
+                raise _err(path, f"planner file not found: {file}")
+            target = f"{os.path.abspath(found)}:{cls}"
+    elif name not in available():
         raise _err(path, f"unknown planner '{name}'; choose one of: {', '.join(available())}")
-    return PlannerEntry(spec.strip(), label.strip(), group)
+    return PlannerEntry(spec, label.strip(), group, target)
 
 
 def load_suite(path: str) -> Suite:
@@ -173,7 +191,7 @@ def load_suite(path: str) -> Suite:
         seconds = _list(b.get("seconds", d.get("seconds", 60)), "seconds", path)
         warmup = b.get("warmup_s", d.get("warmup_s", 30.0))
         seeds = _list(b.get("seeds", d.get("seeds", [0])), "seeds", path)
-        planners = [_planner_entry(p, path) for p in _list(b.get("planners", d.get("planners", ["pdm"])), "planners", path)]
+        planners = [_planner_entry(p, path, base) for p in _list(b.get("planners", d.get("planners", ["pdm"])), "planners", path)]
         if not all(isinstance(s, (int, float)) and not isinstance(s, bool) and s > 0 for s in seconds):
             raise _err(path, f"{where}: 'seconds' must be positive numbers")
         if not isinstance(warmup, (int, float)) or isinstance(warmup, bool) or warmup < 0:

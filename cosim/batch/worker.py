@@ -37,6 +37,17 @@ def _single_thread() -> None:
         torch.set_num_threads(1)
 
 
+def _close_leftover_simulation() -> None:
+    """A reused worker (Ray) must not inherit a simulation that an earlier run left loaded."""
+    try:
+        from cosim.world import traci
+
+        if traci.simulation.isLoaded():
+            traci.close()
+    except Exception:
+        pass
+
+
 def _materialize(payload: dict, tmp: str) -> tuple[str, str | None]:
     files = payload.get("files")
     if not files:
@@ -70,6 +81,7 @@ def execute(payload: dict, reference: bytes | None = None) -> dict:
     Returns {ok, reason, scores, reference, timing, traceback}."""
     t0 = time.perf_counter()
     _single_thread()
+    _close_leftover_simulation()
     out = {"ok": False, "reason": None, "scores": None, "reference": None, "traceback": None,
            "timing": {"pid": os.getpid(), "host": os.uname().nodename}}
     timing = out["timing"]

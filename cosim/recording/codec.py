@@ -19,18 +19,27 @@ _U4 = struct.Struct("<I")
 _dumps = json.JSONEncoder(separators=(",", ":"), allow_nan=True).encode
 
 
+_spec_cache: dict[tuple, str] = {}
+
+
 def encode(values: dict | None = None, **arrays) -> bytes:
     """values: JSON-able dict; arrays: name -> ndarray (None entries are left out)."""
-    spec, bufs = [], []
+    key, bufs = [], []
     for name, a in arrays.items():
         if a is None:
             continue
         a = np.asarray(a)
         if a.dtype.byteorder == ">":
             a = a.astype(a.dtype.newbyteorder("<"))
-        spec.append([name, a.dtype.str, list(a.shape)])
+        key.append((name, a.dtype.str, a.shape))
         bufs.append(a.tobytes())  # C order, copies non-contiguous views
-    head = _dumps({"a": spec, "v": values or {}}).encode()
+    key = tuple(key)
+    spec = _spec_cache.get(key)
+    if spec is None:
+        if len(_spec_cache) > 4096:
+            _spec_cache.clear()
+        spec = _spec_cache[key] = _dumps([[n, d, list(s)] for n, d, s in key])
+    head = ('{"a":%s,"v":%s}' % (spec, _dumps(values or {}))).encode()
     return b"".join([_U4.pack(len(head)), head, *bufs])
 
 

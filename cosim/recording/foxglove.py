@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import base64
 import json
+import math
 
 import numpy as np
 
@@ -111,7 +112,7 @@ _COLOR = '{"r":%.3f,"g":%.3f,"b":%.3f,"a":%.3f}'
 _CUBE = ('{"pose":{"position":{"x":%.3f,"y":%.3f,"z":%.3f},"orientation":{"x":0,"y":0,"z":%.6f,"w":%.6f}},'
          '"size":{"x":%.3f,"y":%.3f,"z":%.3f},"color":' + _COLOR + '}')
 _POINT = '{"x":%.3f,"y":%.3f,"z":%.3f}'
-_cube_templates: dict[int, str] = {}
+_cube_templates: dict[bytes, str] = {}
 _point_templates: dict[int, str] = {}
 
 
@@ -120,18 +121,31 @@ def time_json(t_ns: int) -> str:
     return '{"sec":%d,"nsec":%d}' % (s, ns)
 
 
-def cubes(cx, cy, yaw, length, width, height, rgba) -> str:
-    """N oriented boxes standing on the ground; rgba (N, 4) or (4,)."""
+def cube(x: float, y: float, yaw: float, length: float, width: float, height: float, rgba) -> str:
+    """One oriented box standing on the ground."""
+    return _CUBE % (x, y, height / 2, math.sin(yaw / 2), math.cos(yaw / 2), length, width, height, *rgba)
+
+
+def cubes(cx, cy, yaw, length, width, kind) -> str:
+    """N agent boxes standing on the ground, styled by AgentType `kind` (height, colour).
+
+    The per-kind constants are baked into a cached template, so only 6 values per box are formatted.
+    """
     n = len(cx)
     if n == 0:
         return ""
-    tpl = _cube_templates.get(n)
+    k = np.asarray(kind)
+    key = k.tobytes() + k.dtype.char.encode()
+    tpl = _cube_templates.get(key)
     if tpl is None:
-        tpl = _cube_templates[n] = ",".join([_CUBE] * n)
+        if len(_cube_templates) > 512:
+            _cube_templates.clear()
+        tpl = _cube_templates[key] = ",".join(_KIND_CUBE[min(max(int(i), 0), len(_KIND_CUBE) - 1)] for i in k)
     yaw = np.asarray(yaw, float)
-    h = np.broadcast_to(np.asarray(height, float), (n,))
-    col = np.broadcast_to(np.asarray(rgba, float), (n, 4))
-    flat = np.column_stack([cx, cy, h / 2, np.sin(yaw / 2), np.cos(yaw / 2), length, width, h, col])
+    flat = np.empty((n, 6))
+    flat[:, 0], flat[:, 1] = cx, cy
+    flat[:, 2], flat[:, 3] = np.sin(yaw / 2), np.cos(yaw / 2)
+    flat[:, 4], flat[:, 5] = length, width
     return tpl % tuple(flat.ravel().tolist())
 
 
@@ -165,10 +179,11 @@ def model(data: bytes, media_type: str = "model/gltf-binary") -> str:
 
 def entity(t_ns: int, id_: str, *, cubes: str = "", lines: str = "", models: str = "", frame_id: str = WORLD,
            metadata: dict | None = None) -> str:
-    meta = ",".join('{"key":%s,"value":%s}' % (json.dumps(k), json.dumps(str(v))) for k, v in (metadata or {}).items())
-    return ('{"timestamp":%s,"frame_id":"%s","id":%s,"lifetime":{"sec":0,"nsec":0},"frame_locked":false,'
+    """A SceneEntity; id_ and frame_id are plain names (no characters that need JSON escaping)."""
+    meta = ",".join('{"key":%s,"value":%s}' % (json.dumps(k), json.dumps(str(v))) for k, v in metadata.items()) if metadata else ""
+    return ('{"timestamp":%s,"frame_id":"%s","id":"%s","lifetime":{"sec":0,"nsec":0},"frame_locked":false,'
             '"metadata":[%s],"arrows":[],"cubes":[%s],"spheres":[],"cylinders":[],"lines":[%s],"triangles":[],'
-            '"texts":[],"models":[%s]}' % (time_json(t_ns), frame_id, json.dumps(id_), meta, cubes, lines, models))
+            '"texts":[],"models":[%s]}' % (time_json(t_ns), frame_id, id_, meta, cubes, lines, models))
 
 
 def scene_update(*entities: str) -> bytes:
@@ -178,7 +193,7 @@ def scene_update(*entities: str) -> bytes:
 def frame_transform(t_ns: int, x: float, y: float, yaw: float, parent: str = WORLD, child: str = EGO) -> bytes:
     return ('{"timestamp":%s,"parent_frame_id":"%s","child_frame_id":"%s","translation":{"x":%.4f,"y":%.4f,"z":0},'
             '"rotation":{"x":0,"y":0,"z":%.7f,"w":%.7f}}'
-            % (time_json(t_ns), parent, child, x, y, np.sin(yaw / 2), np.cos(yaw / 2))).encode()
+            % (time_json(t_ns), parent, child, x, y, math.sin(yaw / 2), math.cos(yaw / 2))).encode()
 
 
 # ------------------------------------------------------------------------------------------ styling
@@ -190,3 +205,6 @@ EXPERT_RGBA = (1.0, 1.0, 1.0, 0.35)
 PLAN_RGBA = (0.15, 0.90, 0.35, 1.0)
 CANDIDATE_RGBA = (0.80, 0.80, 0.80, 0.45)
 TL_RGBA = {0: (0.6, 0.6, 0.6, 1.0), 1: (0.1, 0.85, 0.2, 1.0), 2: (1.0, 0.8, 0.0, 1.0), 3: (0.95, 0.1, 0.1, 1.0)}  # TLState
+_KIND_CUBE = [('{"pose":{"position":{"x":%%.2f,"y":%%.2f,"z":%.2f},"orientation":{"x":0,"y":0,"z":%%.5f,"w":%%.5f}},'
+               '"size":{"x":%%.2f,"y":%%.2f,"z":%.2f},"color":{"r":%.3f,"g":%.3f,"b":%.3f,"a":%.3f}}')
+              % (h / 2, h, *c) for h, c in zip(AGENT_HEIGHT_M, AGENT_RGBA)]

@@ -111,3 +111,41 @@ def test_shipped_checkpoint_loads_and_plans_on_junction(tmp_path):
     assert len(plans) == 6 and all(p.shape == (12, 3) and np.isfinite(p).all() for p in plans)
     # memory filled across frames (read before write: frame k sees min(k, K) entries)
     assert len(planner.memory.entries) == planner.K
+
+
+@pytest.fixture(scope="module")
+def tiny_ckpt(tmp_path_factory):
+    from planner.train import save_planner
+
+    torch.manual_seed(0)
+    anchors = torch.cumsum(torch.ones(3, 6, T_FUT, 2) * torch.tensor([4.0, 0.0]), 2)
+    model = MomADv2Model(ModelConfig(d=16, heads=2, enc_layers=1, dec_layers=1), anchors)
+    path = str(tmp_path_factory.mktemp("ck") / "tiny.pt")
+    save_planner(model, path, meta=dict(stage="II"))
+    return path
+
+
+@pytest.mark.parametrize("opts", ["", "ssmq=off", "fmref=off", "memory=naive", "memory=command", "memory=continuity",
+                                  "memory=alignment", "memory=none", "K=2", "solver=heun", "rescore=off"])
+def test_planner_options_plan_consecutive_frames(tiny_ckpt, opts):
+    from planner.bench import synthetic_obs
+
+    p = MomADv2Planner.from_spec(f"ckpt={tiny_ckpt}" + ("," + opts if opts else ""))
+    p.reset(None, None, 0)
+    rng = np.random.default_rng(0)
+    valid = []
+    for i in range(6):
+        plan = p.plan(synthetic_obs(i, rng))
+        assert plan.poses.shape == (12, 3) and np.isfinite(plan.poses).all()
+        assert plan.candidates.shape == (6, 12, 3)
+        valid.append(p.last_info["n_valid"])
+    if opts in ("ssmq=off", "memory=none"):
+        assert valid == [0.0] * 6
+    else:
+        K = 2 if opts == "K=2" else 4
+        assert valid == [min(i, K) for i in range(6)]  # read before write: frame i sees min(i, K) entries
+
+
+def test_untrained_temporal_variant_is_an_error(tiny_ckpt):
+    with pytest.raises(InputError):
+        MomADv2Planner.from_spec(f"ckpt={tiny_ckpt},temporal=gru")

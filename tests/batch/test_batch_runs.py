@@ -1,0 +1,79 @@
+"""Batches: the worker count changes no number, a failing run does not stop the others, a killed
+batch resumes with nothing lost and nothing duplicated."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+from batch_helpers import batch, misbehaving, records, stable, write_suite
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def test_one_and_two_workers_identical(tiny, tmp_path):
+    suite, ref_out, ref = tiny
+    assert len(ref) == 6 and all(r["status"] == "ok" for r in ref.values()), ref
+    assert all(r["human_reference"] == (r["planner"] != "expert") for r in ref.values())
+    assert len(os.listdir(os.path.join(ref_out, "cache", "reference"))) == 2  # one expert run per scenario
+    assert batch(suite, tmp_path / "w1", "--workers", "1") == 0
+    assert stable(records(tmp_path / "w1")) == ref
+    with open(os.path.join(ref_out, "summary.csv")) as a, open(tmp_path / "w1" / "summary.csv") as b:
+        assert a.read() == b.read()
+    md = (tmp_path / "w1" / "summary.md").read_text()
+    for head in ("EPDMS", "PDMS", "NC", "DAC", "DDC", "TLC", "EP", "TTC", "LK", "HC", "EC", "CLS"):
+        assert f" {head} |" in md
+    assert os.path.isfile(tmp_path / "w1" / "plots" / "scores.png")
+
+
+def test_failing_runs_do_not_stop_the_others(nets, tmp_path, capsys):
+    bad_routes = tmp_path / "bad.rou.xml"
+    bad_routes.write_text('<routes><route id="ego" edges="w_in ghost"/></routes>')
+    suite = write_suite(tmp_path, nets, ["idm", misbehaving("Boom"), misbehaving("Hang"), misbehaving("Segfault"),
+                                         misbehaving("NaNPlan"), "momadv2"],
+                        seeds=[1], human=False, timeout_s=4,
+                        extra_blocks=f'[[scenarios]]\nnet = "{nets["cross"]}"\nroutes = "{bad_routes}"\nplanners = ["idm"]\n')
+    assert batch(suite, tmp_path / "o", "--workers", "2") == 0
+    recs = stable(records(tmp_path / "o"))
+    assert len(recs) == 7
+    why = {r["label"] if r["routes"] == "cross" else "bad routes": (r["status"], r["reason"] or "") for r in recs.values()}
+    assert why["idm"] == ("ok", "")
+    assert why["boom"][0] == "failed" and "RuntimeError: planner exploded" in why["boom"][1]
+    assert why["hang"][0] == "failed" and "timed out after 4 s" in why["hang"][1]
+    assert why["segfault"][0] == "failed" and "SIGSEGV" in why["segfault"][1]
+    assert why["nanplan"][0] == "failed" and "NaN" in why["nanplan"][1]
+    assert why["momadv2"][0] == "failed" and why["momadv2"][1]
+    assert why["bad routes"][0] == "failed" and "ghost" in why["bad routes"][1]
+    assert "RuntimeError" in (tmp_path / "o" / "runs" / "cross-cross-s1-6s-w2" / "batch_planners__Boom" / "error.txt").read_text()
+    md = (tmp_path / "o" / "summary.md").read_text()
+    assert "## Failures" in md and "timed out" in md
+    assert batch(suite, tmp_path / "o", "--workers", "2", "--resume", "--strict") == 1  # nothing left to run
+
+
+def test_killed_batch_resumes_nothing_lost_nothing_duplicated(tiny, tmp_path):
+    suite, _, ref = tiny
+    out = tmp_path / "o"
+    res = out / "results.jsonl"
+    p = subprocess.Popen([sys.executable, "-m", "cosim", "batch", "--suite", suite, "--out", str(out), "--workers", "1"],
+                         cwd=ROOT, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 60 and p.poll() is None:
+            if res.exists() and res.read_text().count("\n") >= 2:
+                break
+            time.sleep(0.05)
+        os.killpg(p.pid, signal.SIGKILL)  # the batch and its workers, as a power cut would
+    finally:
+        p.wait()
+    before = res.read_text().splitlines()
+    assert 2 <= len(before) < 6, "the batch should have been killed mid-way"
+    with open(res, "a") as f:
+        f.write('{"id": "cross-cross-s2-6s-w2/idm", "status": "ok", "metr')  # killed while writing a line
+    assert batch(suite, out, "--workers", "2") == 2  # no silent overwrite: --resume is needed
+    assert batch(suite, out, "--workers", "2", "--resume") == 0
+    after = res.read_text().splitlines()
+    assert after[:len(before)] == before  # nothing finished was rewritten or lost
+    ids = [r["id"] for r in records(out)]
+    assert len(ids) == len(set(ids)) == 6
+    assert stable(records(out)) == ref
