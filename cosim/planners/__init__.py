@@ -56,5 +56,6 @@ def make_planner(spec: str) -> Planner:
         from cosim.planners.pdm import PDMClosedPlanner
         return PDMClosedPlanner()
     if name == "momadv2":
-        raise InputError("planner 'momadv2' has no trained checkpoint yet (see issue #4); use pdm, idm, cv or expert")
+        from planner.agent import MomADv2Planner  # the learned planner lives in the top-level `planner` package
+        return MomADv2Planner.from_spec(opts)
     raise InputError(f"unknown planner '{name}'; choose one of: {', '.join(available())}")
