@@ -53,21 +53,29 @@ def cmd_sim(a: argparse.Namespace) -> int:
     spec = ScenarioSpec(a.net, a.routes, a.seconds, a.seed, a.warmup)
     print(f"cosim sim: {net_name}, planner {a.planner}, seed {a.seed}, {a.seconds:.0f} s", flush=True)
     observers = () if a.quiet or not sys.stderr.isatty() else (_progress(a.seconds),)
+    # --- recording (issue #5): cosim/recording writes <out>/rollout.mcap while the rollout runs ---
+    from cosim.recording import Recorder
+    rec = Recorder(os.path.join(out, "rollout.mcap"), m, spec, a.planner)
+    observers += (rec,)
+    # --- end recording ---
     _, scenario, log = run_scenario(spec, a.planner, out, m, observers)
     write_json(os.path.join(out, "config.json"), {
         "net": os.path.abspath(a.net), "routes": a.routes and os.path.abspath(a.routes), "planner": a.planner,
         "seconds": a.seconds, "seed": a.seed, "warmup_s": a.warmup, "ego_route": list(scenario.ego_route),
         "generated_traffic": scenario.generated, "argv": sys.argv})
+    rec.end_rollout(log, os.path.join(out, "config.json"))  # recording (issue #5)
     save_rollout(log, os.path.join(out, "rollout.npz"))
     summary = summarize(log, log.route)
     write_json(os.path.join(out, "summary.json"), summary)
     print(format_summary(summary))
     if log.error:
+        rec.close()  # recording (issue #5)
         raise InputError(log.error + f" (the rollout so far is saved in {out})")
     if not a.no_score:
         expert = None
         if a.planner != "expert" and not a.no_human:
             _, _, expert = run_scenario(spec, "expert", out, m)  # the human reference of the same scenario
+            rec.add_expert(expert)  # recording (issue #5)
         scores = evaluate(log, m, expert)
         if a.robust and planner_controls:
             from cosim.evaluation.robustness import two_stage
@@ -77,7 +85,9 @@ def cmd_sim(a: argparse.Namespace) -> int:
                 print(f"two-stage (navhard-style): stage 1 {r['stage1_epdms']:.3f} x stage 2 {r['stage2_epdms']:.3f}"
                       f" = {r['epdms_two_stage']:.3f}  ({len(r['restarts'])} perturbed restarts at {r['t1_s']} s)")
         write_json(os.path.join(out, "scores.json"), scores)
+        rec.add_scores(scores)  # recording (issue #5)
         print(format_table(scores))
+    rec.close()  # recording (issue #5)
     print(f"  run folder: {out}")
     return 0
 
@@ -129,6 +139,11 @@ def main(argv: list[str] | None = None) -> int:
     _batch_parser(sub)
     commands["batch"] = cmd_batch
     # --- end batch ---
+    # --- replay subcommand (issue #5): cosim/recording/cli.py ---
+    from cosim.recording.cli import add_replay_parser, cmd_replay
+    add_replay_parser(sub)
+    commands["replay"] = cmd_replay
+    # --- end replay ---
     a = parser.parse_args(argv)
     try:
         return commands[a.command](a)

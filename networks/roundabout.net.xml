@@ -7,136 +7,136 @@
     <location netOffset="0.00,0.00" convBoundary="-275.00,-275.00,275.00,275.00" origBoundary="-275.00,-275.00,275.00,275.00" projParameter="!"/>
 
     <edge id=":E_n_0" function="internal">
-        <lane id=":E_n_0_0" index="0" disallow="pedestrian" speed="7.82" length="8.42" width="4.00" shape="28.55,6.49 26.24,6.77 24.31,7.52 22.76,8.74 21.59,10.42"/>
+        <lane id=":E_n_0_0" index="0" disallow="pedestrian" speed="7.97" length="8.75" width="5.00" shape="29.06,6.48 26.53,6.76 24.46,7.49 22.83,8.66 21.66,10.29"/>
     </edge>
     <edge id=":E_n_1" function="internal">
-        <lane id=":E_n_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.19" width="4.00" shape="23.91,1.66 23.74,4.37 23.44,6.23 22.79,7.99 21.59,10.42"/>
+        <lane id=":E_n_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.13" width="5.00" shape="23.92,1.57 23.76,4.27 23.47,6.11 22.85,7.87 21.66,10.29"/>
     </edge>
     <edge id=":E_x_0" function="internal">
-        <lane id=":E_x_0_0" index="0" disallow="pedestrian" speed="7.89" length="8.42" shape="21.59,-10.42 22.76,-8.74 24.31,-7.52 26.24,-6.77 28.55,-6.49"/>
+        <lane id=":E_x_0_0" index="0" disallow="pedestrian" speed="8.12" length="8.75" shape="21.66,-10.29 22.83,-8.66 24.46,-7.49 26.53,-6.76 29.06,-6.48"/>
     </edge>
     <edge id=":E_x_1" function="internal">
-        <lane id=":E_x_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.19" width="4.00" shape="21.59,-10.42 22.79,-7.99 23.44,-6.23 23.74,-4.37 23.91,-1.66"/>
+        <lane id=":E_x_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.13" width="5.00" shape="21.66,-10.29 22.85,-7.87 23.47,-6.11 23.76,-4.27 23.92,-1.57"/>
     </edge>
     <edge id=":N_n_0" function="internal">
-        <lane id=":N_n_0_0" index="0" disallow="pedestrian" speed="7.82" length="8.42" width="4.00" shape="-6.49,28.55 -6.77,26.24 -7.52,24.31 -8.74,22.76 -10.42,21.59"/>
+        <lane id=":N_n_0_0" index="0" disallow="pedestrian" speed="7.97" length="8.75" width="5.00" shape="-6.48,29.06 -6.76,26.53 -7.49,24.46 -8.66,22.83 -10.29,21.66"/>
     </edge>
     <edge id=":N_n_1" function="internal">
-        <lane id=":N_n_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.19" width="4.00" shape="-1.66,23.91 -4.37,23.74 -6.23,23.44 -7.99,22.79 -10.42,21.59"/>
+        <lane id=":N_n_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.13" width="5.00" shape="-1.57,23.92 -4.27,23.76 -6.11,23.47 -7.87,22.85 -10.29,21.66"/>
     </edge>
     <edge id=":N_x_0" function="internal">
-        <lane id=":N_x_0_0" index="0" disallow="pedestrian" speed="7.89" length="8.42" shape="10.42,21.59 8.74,22.76 7.52,24.31 6.77,26.24 6.49,28.55"/>
+        <lane id=":N_x_0_0" index="0" disallow="pedestrian" speed="8.12" length="8.75" shape="10.29,21.66 8.66,22.83 7.49,24.46 6.76,26.53 6.48,29.06"/>
     </edge>
     <edge id=":N_x_1" function="internal">
-        <lane id=":N_x_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.19" width="4.00" shape="10.42,21.59 7.99,22.79 6.23,23.44 4.37,23.74 1.66,23.91"/>
+        <lane id=":N_x_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.13" width="5.00" shape="10.29,21.66 7.87,22.85 6.11,23.47 4.27,23.76 1.57,23.92"/>
     </edge>
     <edge id=":S_n_0" function="internal">
-        <lane id=":S_n_0_0" index="0" disallow="pedestrian" speed="7.82" length="8.42" width="4.00" shape="6.49,-28.55 6.77,-26.24 7.52,-24.31 8.74,-22.76 10.42,-21.59"/>
+        <lane id=":S_n_0_0" index="0" disallow="pedestrian" speed="7.97" length="8.75" width="5.00" shape="6.48,-29.06 6.76,-26.53 7.49,-24.46 8.66,-22.83 10.29,-21.66"/>
     </edge>
     <edge id=":S_n_1" function="internal">
-        <lane id=":S_n_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.19" width="4.00" shape="1.66,-23.91 4.37,-23.74 6.23,-23.44 7.99,-22.79 10.42,-21.59"/>
+        <lane id=":S_n_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.13" width="5.00" shape="1.57,-23.92 4.27,-23.76 6.11,-23.47 7.87,-22.85 10.29,-21.66"/>
     </edge>
     <edge id=":S_x_0" function="internal">
-        <lane id=":S_x_0_0" index="0" disallow="pedestrian" speed="7.89" length="8.42" shape="-10.42,-21.59 -8.74,-22.76 -7.52,-24.31 -6.77,-26.24 -6.49,-28.55"/>
+        <lane id=":S_x_0_0" index="0" disallow="pedestrian" speed="8.12" length="8.75" shape="-10.29,-21.66 -8.66,-22.83 -7.49,-24.46 -6.76,-26.53 -6.48,-29.06"/>
     </edge>
     <edge id=":S_x_1" function="internal">
-        <lane id=":S_x_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.19" width="4.00" shape="-10.42,-21.59 -7.99,-22.79 -6.23,-23.44 -4.37,-23.74 -1.66,-23.91"/>
+        <lane id=":S_x_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.13" width="5.00" shape="-10.29,-21.66 -7.87,-22.85 -6.11,-23.47 -4.27,-23.76 -1.57,-23.92"/>
     </edge>
     <edge id=":W_n_0" function="internal">
-        <lane id=":W_n_0_0" index="0" disallow="pedestrian" speed="7.82" length="8.42" width="4.00" shape="-28.55,-6.49 -26.24,-6.77 -24.31,-7.52 -22.76,-8.74 -21.59,-10.42"/>
+        <lane id=":W_n_0_0" index="0" disallow="pedestrian" speed="7.97" length="8.75" width="5.00" shape="-29.06,-6.48 -26.53,-6.76 -24.46,-7.49 -22.83,-8.66 -21.66,-10.29"/>
     </edge>
     <edge id=":W_n_1" function="internal">
-        <lane id=":W_n_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.19" width="4.00" shape="-23.91,-1.66 -23.74,-4.37 -23.44,-6.23 -22.79,-7.99 -21.59,-10.42"/>
+        <lane id=":W_n_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.13" width="5.00" shape="-23.92,-1.57 -23.76,-4.27 -23.47,-6.11 -22.85,-7.87 -21.66,-10.29"/>
     </edge>
     <edge id=":W_x_0" function="internal">
-        <lane id=":W_x_0_0" index="0" disallow="pedestrian" speed="7.89" length="8.42" shape="-21.59,10.42 -22.76,8.74 -24.31,7.52 -26.24,6.77 -28.55,6.49"/>
+        <lane id=":W_x_0_0" index="0" disallow="pedestrian" speed="8.12" length="8.75" shape="-21.66,10.29 -22.83,8.66 -24.46,7.49 -26.53,6.76 -29.06,6.48"/>
     </edge>
     <edge id=":W_x_1" function="internal">
-        <lane id=":W_x_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.19" width="4.00" shape="-21.59,10.42 -22.79,7.99 -23.44,6.23 -23.74,4.37 -23.91,1.66"/>
+        <lane id=":W_x_1_0" index="0" disallow="pedestrian" speed="8.33" length="9.13" width="5.00" shape="-21.66,10.29 -22.85,7.87 -23.47,6.11 -23.76,4.27 -23.92,1.57"/>
     </edge>
 
     <edge id="east_in" from="E" to="E_n" priority="1">
-        <lane id="east_in_0" index="0" disallow="pedestrian" speed="13.89" length="246.53" shape="275.03,1.60 28.55,6.49"/>
+        <lane id="east_in_0" index="0" disallow="pedestrian" speed="13.89" length="246.02" shape="275.03,1.60 29.06,6.48"/>
     </edge>
     <edge id="east_out" from="E_x" to="E" priority="1">
-        <lane id="east_out_0" index="0" disallow="pedestrian" speed="13.89" length="246.53" shape="28.55,-6.49 275.03,-1.60"/>
+        <lane id="east_out_0" index="0" disallow="pedestrian" speed="13.89" length="246.02" shape="29.06,-6.48 275.03,-1.60"/>
     </edge>
     <edge id="north_in" from="N" to="N_n" priority="1">
-        <lane id="north_in_0" index="0" disallow="pedestrian" speed="13.89" length="246.53" shape="-1.60,275.03 -6.49,28.55"/>
+        <lane id="north_in_0" index="0" disallow="pedestrian" speed="13.89" length="246.02" shape="-1.60,275.03 -6.48,29.06"/>
     </edge>
     <edge id="north_out" from="N_x" to="N" priority="1">
-        <lane id="north_out_0" index="0" disallow="pedestrian" speed="13.89" length="246.53" shape="6.49,28.55 1.60,275.03"/>
+        <lane id="north_out_0" index="0" disallow="pedestrian" speed="13.89" length="246.02" shape="6.48,29.06 1.60,275.03"/>
     </edge>
     <edge id="ring_E" from="E_x" to="E_n" priority="2" spreadType="center" shape="23.48,-4.99 23.87,-2.51 24.00,0.00 23.87,2.51 23.48,4.99">
-        <lane id="ring_E_0" index="0" disallow="pedestrian" speed="8.33" length="3.32" width="4.00" shape="23.91,-1.66 24.00,0.00 23.91,1.66"/>
+        <lane id="ring_E_0" index="0" disallow="pedestrian" speed="8.33" length="3.14" width="5.00" shape="23.92,-1.57 24.00,0.00 23.92,1.57"/>
     </edge>
     <edge id="ring_EN" from="E_n" to="N_x" priority="2" spreadType="center" shape="23.48,4.99 22.83,7.42 21.93,9.76 20.78,12.00 19.42,14.11 17.84,16.06 16.06,17.84 14.11,19.42 12.00,20.78 9.76,21.93 7.42,22.83 4.99,23.48">
-        <lane id="ring_EN_0" index="0" disallow="pedestrian" speed="8.33" length="16.11" width="4.00" shape="21.59,10.42 20.78,12.00 19.42,14.11 17.84,16.06 16.06,17.84 14.11,19.42 12.00,20.78 10.42,21.59"/>
+        <lane id="ring_EN_0" index="0" disallow="pedestrian" speed="8.33" length="16.40" width="5.00" shape="21.66,10.29 20.78,12.00 19.42,14.11 17.84,16.06 16.06,17.84 14.11,19.42 12.00,20.78 10.29,21.66"/>
     </edge>
     <edge id="ring_N" from="N_x" to="N_n" priority="2" spreadType="center" shape="4.99,23.48 2.51,23.87 0.00,24.00 -2.51,23.87 -4.99,23.48">
-        <lane id="ring_N_0" index="0" disallow="pedestrian" speed="8.33" length="3.32" width="4.00" shape="1.66,23.91 0.00,24.00 -1.66,23.91"/>
+        <lane id="ring_N_0" index="0" disallow="pedestrian" speed="8.33" length="3.14" width="5.00" shape="1.57,23.92 0.00,24.00 -1.57,23.92"/>
     </edge>
     <edge id="ring_NW" from="N_n" to="W_x" priority="2" spreadType="center" shape="-4.99,23.48 -7.42,22.83 -9.76,21.93 -12.00,20.78 -14.11,19.42 -16.06,17.84 -17.84,16.06 -19.42,14.11 -20.78,12.00 -21.93,9.76 -22.83,7.42 -23.48,4.99">
-        <lane id="ring_NW_0" index="0" disallow="pedestrian" speed="8.33" length="16.11" width="4.00" shape="-10.42,21.59 -12.00,20.78 -14.11,19.42 -16.06,17.84 -17.84,16.06 -19.42,14.11 -20.78,12.00 -21.59,10.42"/>
+        <lane id="ring_NW_0" index="0" disallow="pedestrian" speed="8.33" length="16.40" width="5.00" shape="-10.29,21.66 -12.00,20.78 -14.11,19.42 -16.06,17.84 -17.84,16.06 -19.42,14.11 -20.78,12.00 -21.66,10.29"/>
     </edge>
     <edge id="ring_S" from="S_x" to="S_n" priority="2" spreadType="center" shape="-4.99,-23.48 -2.51,-23.87 0.00,-24.00 2.51,-23.87 4.99,-23.48">
-        <lane id="ring_S_0" index="0" disallow="pedestrian" speed="8.33" length="3.32" width="4.00" shape="-1.66,-23.91 0.00,-24.00 1.66,-23.91"/>
+        <lane id="ring_S_0" index="0" disallow="pedestrian" speed="8.33" length="3.14" width="5.00" shape="-1.57,-23.92 0.00,-24.00 1.57,-23.92"/>
     </edge>
     <edge id="ring_SE" from="S_n" to="E_x" priority="2" spreadType="center" shape="4.99,-23.48 7.42,-22.83 9.76,-21.93 12.00,-20.78 14.11,-19.42 16.06,-17.84 17.84,-16.06 19.42,-14.11 20.78,-12.00 21.93,-9.76 22.83,-7.42 23.48,-4.99">
-        <lane id="ring_SE_0" index="0" disallow="pedestrian" speed="8.33" length="16.11" width="4.00" shape="10.42,-21.59 12.00,-20.78 14.11,-19.42 16.06,-17.84 17.84,-16.06 19.42,-14.11 20.78,-12.00 21.59,-10.42"/>
+        <lane id="ring_SE_0" index="0" disallow="pedestrian" speed="8.33" length="16.40" width="5.00" shape="10.29,-21.66 12.00,-20.78 14.11,-19.42 16.06,-17.84 17.84,-16.06 19.42,-14.11 20.78,-12.00 21.66,-10.29"/>
     </edge>
     <edge id="ring_W" from="W_x" to="W_n" priority="2" spreadType="center" shape="-23.48,4.99 -23.87,2.51 -24.00,0.00 -23.87,-2.51 -23.48,-4.99">
-        <lane id="ring_W_0" index="0" disallow="pedestrian" speed="8.33" length="3.32" width="4.00" shape="-23.91,1.66 -24.00,0.00 -23.91,-1.66"/>
+        <lane id="ring_W_0" index="0" disallow="pedestrian" speed="8.33" length="3.14" width="5.00" shape="-23.92,1.57 -24.00,0.00 -23.92,-1.57"/>
     </edge>
     <edge id="ring_WS" from="W_n" to="S_x" priority="2" spreadType="center" shape="-23.48,-4.99 -22.83,-7.42 -21.93,-9.76 -20.78,-12.00 -19.42,-14.11 -17.84,-16.06 -16.06,-17.84 -14.11,-19.42 -12.00,-20.78 -9.76,-21.93 -7.42,-22.83 -4.99,-23.48">
-        <lane id="ring_WS_0" index="0" disallow="pedestrian" speed="8.33" length="16.11" width="4.00" shape="-21.59,-10.42 -20.78,-12.00 -19.42,-14.11 -17.84,-16.06 -16.06,-17.84 -14.11,-19.42 -12.00,-20.78 -10.42,-21.59"/>
+        <lane id="ring_WS_0" index="0" disallow="pedestrian" speed="8.33" length="16.40" width="5.00" shape="-21.66,-10.29 -20.78,-12.00 -19.42,-14.11 -17.84,-16.06 -16.06,-17.84 -14.11,-19.42 -12.00,-20.78 -10.29,-21.66"/>
     </edge>
     <edge id="south_in" from="S" to="S_n" priority="1">
-        <lane id="south_in_0" index="0" disallow="pedestrian" speed="13.89" length="246.53" shape="1.60,-275.03 6.49,-28.55"/>
+        <lane id="south_in_0" index="0" disallow="pedestrian" speed="13.89" length="246.02" shape="1.60,-275.03 6.48,-29.06"/>
     </edge>
     <edge id="south_out" from="S_x" to="S" priority="1">
-        <lane id="south_out_0" index="0" disallow="pedestrian" speed="13.89" length="246.53" shape="-6.49,-28.55 -1.60,-275.03"/>
+        <lane id="south_out_0" index="0" disallow="pedestrian" speed="13.89" length="246.02" shape="-6.48,-29.06 -1.60,-275.03"/>
     </edge>
     <edge id="west_in" from="W" to="W_n" priority="1">
-        <lane id="west_in_0" index="0" disallow="pedestrian" speed="13.89" length="246.53" shape="-275.03,-1.60 -28.55,-6.49"/>
+        <lane id="west_in_0" index="0" disallow="pedestrian" speed="13.89" length="246.02" shape="-275.03,-1.60 -29.06,-6.48"/>
     </edge>
     <edge id="west_out" from="W_x" to="W" priority="1">
-        <lane id="west_out_0" index="0" disallow="pedestrian" speed="13.89" length="246.53" shape="-28.55,6.49 -275.03,1.60"/>
+        <lane id="west_out_0" index="0" disallow="pedestrian" speed="13.89" length="246.02" shape="-29.06,6.48 -275.03,1.60"/>
     </edge>
 
     <junction id="E" type="dead_end" x="275.00" y="0.00" incLanes="east_out_0" intLanes="" shape="275.00,0.00 275.06,3.20 275.06,-3.20"/>
-    <junction id="E_n" type="priority" x="23.48" y="4.99" incLanes="east_in_0 ring_E_0" intLanes=":E_n_0_0 :E_n_1_0" shape="28.58,8.09 28.52,4.89 27.00,4.59 26.48,4.19 26.12,3.62 25.93,2.88 25.90,1.97 21.93,1.35 21.68,4.65 21.44,5.80 21.06,6.91 20.47,8.19 19.62,9.89 23.56,10.96 24.76,9.39 25.54,8.84 26.43,8.44 27.45,8.19">
+    <junction id="E_n" type="priority" x="23.48" y="4.99" incLanes="east_in_0 ring_E_0" intLanes=":E_n_0_0 :E_n_1_0" shape="29.09,8.08 29.03,4.88 27.50,4.58 26.98,4.18 26.62,3.61 26.43,2.87 26.40,1.96 21.44,1.18 21.20,4.44 20.98,5.58 20.61,6.67 20.03,7.95 19.19,9.62 24.13,10.96 25.32,9.39 26.09,8.83 26.97,8.43 27.97,8.18">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="E_x" type="priority" x="23.48" y="-4.99" incLanes="ring_SE_0" intLanes=":E_x_0_0 :E_x_1_0" shape="21.93,-1.35 25.90,-1.97 26.12,-3.62 26.48,-4.19 27.00,-4.59 27.68,-4.82 28.52,-4.89 28.58,-8.09 26.43,-8.44 25.54,-8.84 24.76,-9.39 24.10,-10.10 23.56,-10.96 19.62,-9.89 21.06,-6.91 21.44,-5.80 21.68,-4.65 21.82,-3.24">
+    <junction id="E_x" type="priority" x="23.48" y="-4.99" incLanes="ring_SE_0" intLanes=":E_x_0_0 :E_x_1_0" shape="21.44,-1.18 26.40,-1.96 26.62,-3.61 26.98,-4.18 27.50,-4.58 28.18,-4.81 29.03,-4.88 29.09,-8.08 26.97,-8.43 26.09,-8.83 25.32,-9.39 24.66,-10.10 24.13,-10.96 19.19,-9.62 20.61,-6.67 20.98,-5.58 21.20,-4.44 21.33,-3.05">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
     <junction id="N" type="dead_end" x="0.00" y="275.00" incLanes="north_out_0" intLanes="" shape="0.00,275.00 -3.20,275.06 3.20,275.06"/>
-    <junction id="N_n" type="priority" x="-4.99" y="23.48" incLanes="north_in_0 ring_N_0" intLanes=":N_n_0_0 :N_n_1_0" shape="-8.09,28.58 -4.89,28.52 -4.59,27.00 -4.19,26.48 -3.62,26.12 -2.88,25.93 -1.97,25.90 -1.35,21.93 -4.65,21.68 -5.80,21.44 -6.91,21.06 -8.19,20.47 -9.89,19.62 -10.96,23.56 -9.39,24.76 -8.84,25.54 -8.44,26.43 -8.19,27.45">
+    <junction id="N_n" type="priority" x="-4.99" y="23.48" incLanes="north_in_0 ring_N_0" intLanes=":N_n_0_0 :N_n_1_0" shape="-8.08,29.09 -4.88,29.03 -4.58,27.50 -4.18,26.98 -3.61,26.62 -2.87,26.43 -1.96,26.40 -1.18,21.44 -4.44,21.20 -5.58,20.98 -6.67,20.61 -7.95,20.03 -9.62,19.19 -10.96,24.13 -9.39,25.32 -8.83,26.09 -8.43,26.97 -8.18,27.97">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="N_x" type="priority" x="4.99" y="23.48" incLanes="ring_EN_0" intLanes=":N_x_0_0 :N_x_1_0" shape="10.96,23.56 9.89,19.62 6.91,21.06 5.80,21.44 4.65,21.68 3.24,21.82 1.35,21.93 1.97,25.90 3.62,26.12 4.19,26.48 4.59,27.00 4.82,27.68 4.89,28.52 8.09,28.58 8.44,26.43 8.84,25.54 9.39,24.76 10.10,24.10">
+    <junction id="N_x" type="priority" x="4.99" y="23.48" incLanes="ring_EN_0" intLanes=":N_x_0_0 :N_x_1_0" shape="10.96,24.13 9.62,19.19 6.67,20.61 5.58,20.98 4.44,21.20 3.05,21.33 1.18,21.44 1.96,26.40 3.61,26.62 4.18,26.98 4.58,27.50 4.81,28.18 4.88,29.03 8.08,29.09 8.43,26.97 8.83,26.09 9.39,25.32 10.10,24.66">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
     <junction id="S" type="dead_end" x="0.00" y="-275.00" incLanes="south_out_0" intLanes="" shape="0.00,-275.00 3.20,-275.06 -3.20,-275.06"/>
-    <junction id="S_n" type="priority" x="4.99" y="-23.48" incLanes="south_in_0 ring_S_0" intLanes=":S_n_0_0 :S_n_1_0" shape="9.89,-19.62 10.96,-23.56 9.39,-24.76 8.84,-25.54 8.44,-26.43 8.19,-27.45 8.09,-28.58 4.89,-28.52 4.59,-27.00 4.19,-26.48 3.62,-26.12 2.88,-25.93 1.97,-25.90 1.35,-21.93 4.65,-21.68 5.80,-21.44 6.91,-21.06 8.19,-20.47">
+    <junction id="S_n" type="priority" x="4.99" y="-23.48" incLanes="south_in_0 ring_S_0" intLanes=":S_n_0_0 :S_n_1_0" shape="9.62,-19.19 10.96,-24.13 9.39,-25.32 8.83,-26.09 8.43,-26.97 8.18,-27.97 8.08,-29.09 4.88,-29.03 4.58,-27.50 4.18,-26.98 3.61,-26.62 2.87,-26.43 1.96,-26.40 1.18,-21.44 4.44,-21.20 5.58,-20.98 6.67,-20.61 7.95,-20.03">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="S_x" type="priority" x="-4.99" y="-23.48" incLanes="ring_WS_0" intLanes=":S_x_0_0 :S_x_1_0" shape="-1.35,-21.93 -1.97,-25.90 -3.62,-26.12 -4.19,-26.48 -4.59,-27.00 -4.82,-27.68 -4.89,-28.52 -8.09,-28.58 -8.44,-26.43 -8.84,-25.54 -9.39,-24.76 -10.10,-24.10 -10.96,-23.56 -9.89,-19.62 -6.91,-21.06 -5.80,-21.44 -4.65,-21.68 -3.24,-21.82">
+    <junction id="S_x" type="priority" x="-4.99" y="-23.48" incLanes="ring_WS_0" intLanes=":S_x_0_0 :S_x_1_0" shape="-1.18,-21.44 -1.96,-26.40 -3.61,-26.62 -4.18,-26.98 -4.58,-27.50 -4.81,-28.18 -4.88,-29.03 -8.08,-29.09 -8.43,-26.97 -8.83,-26.09 -9.39,-25.32 -10.10,-24.66 -10.96,-24.13 -9.62,-19.19 -6.67,-20.61 -5.58,-20.98 -4.44,-21.20 -3.05,-21.33">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
     <junction id="W" type="dead_end" x="-275.00" y="0.00" incLanes="west_out_0" intLanes="" shape="-275.00,0.00 -275.06,-3.20 -275.06,3.20"/>
-    <junction id="W_n" type="priority" x="-23.48" y="-4.99" incLanes="west_in_0 ring_W_0" intLanes=":W_n_0_0 :W_n_1_0" shape="-19.62,-9.89 -23.56,-10.96 -24.76,-9.39 -25.54,-8.84 -26.43,-8.44 -27.45,-8.19 -28.58,-8.09 -28.52,-4.89 -27.00,-4.59 -26.48,-4.19 -26.12,-3.62 -25.93,-2.88 -25.90,-1.97 -21.93,-1.35 -21.68,-4.65 -21.44,-5.80 -21.06,-6.91 -20.47,-8.19">
+    <junction id="W_n" type="priority" x="-23.48" y="-4.99" incLanes="west_in_0 ring_W_0" intLanes=":W_n_0_0 :W_n_1_0" shape="-19.19,-9.62 -24.13,-10.96 -25.32,-9.39 -26.09,-8.83 -26.97,-8.43 -27.97,-8.18 -29.09,-8.08 -29.03,-4.88 -27.50,-4.58 -26.98,-4.18 -26.62,-3.61 -26.43,-2.87 -26.40,-1.96 -21.44,-1.18 -21.20,-4.44 -20.98,-5.58 -20.61,-6.67 -20.03,-7.95">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="W_x" type="priority" x="-23.48" y="4.99" incLanes="ring_NW_0" intLanes=":W_x_0_0 :W_x_1_0" shape="-23.56,10.96 -19.62,9.89 -21.06,6.91 -21.44,5.80 -21.68,4.65 -21.82,3.24 -21.93,1.35 -25.90,1.97 -26.12,3.62 -26.48,4.19 -27.00,4.59 -27.68,4.82 -28.52,4.89 -28.58,8.09 -26.43,8.44 -25.54,8.84 -24.76,9.39 -24.10,10.10">
+    <junction id="W_x" type="priority" x="-23.48" y="4.99" incLanes="ring_NW_0" intLanes=":W_x_0_0 :W_x_1_0" shape="-24.13,10.96 -19.19,9.62 -20.61,6.67 -20.98,5.58 -21.20,4.44 -21.33,3.05 -21.44,1.18 -26.40,1.96 -26.62,3.61 -26.98,4.18 -27.50,4.58 -28.18,4.81 -29.03,4.88 -29.09,8.08 -26.97,8.43 -26.09,8.83 -25.32,9.39 -24.66,10.10">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>

@@ -160,13 +160,14 @@ class Report:
         for group, variants, base in self.ablation_groups():
             L += [f"## Ablation: {group} (mean ± std over seeds; Δ against {base.label if base else 'the first row'})", ""]
             ref = base or variants[0]
+            order = [v for v in variants if v != base] + ([base] if base else [])
             ref_e, ref_p = _stat(self.ok_of(ref), BY_KEY["epdms"]).mean, _stat(self.ok_of(ref), BY_KEY["pdms"]).mean
             abl_cols = [BY_KEY[k] for k in ("epdms", "pdms", "cls", "ds", "l2_avg", "col_avg")]
             rows_ = []
-            for p in ([base] if base else []) + [v for v in variants if v != base]:
+            for p in order:
                 recs = self.ok_of(p)
                 e, pd = _stat(recs, BY_KEY["epdms"]).mean, _stat(recs, BY_KEY["pdms"]).mean
-                rows_.append([_esc(p.label), f"`{_esc(p.spec)}`", str(len(recs)), str(self.n_failed(p))]
+                rows_.append([_esc(p.label) + (" (reference)" if p == ref else ""), f"`{_esc(p.spec)}`", str(len(recs)), str(self.n_failed(p))]
                              + [_pm(_stat(recs, m), m) for m in abl_cols]
                              + [_delta(e, ref_e), _delta(pd, ref_p)])
             L += _table(["variant", "spec", "runs", "failed"] + [m.title for m in abl_cols] + ["Δ EPDMS", "Δ PDMS"], rows_) + [""]
@@ -282,7 +283,7 @@ class Report:
             plt.close(fig)
 
         for g, variants, base in self.ablation_groups():
-            ps = ([base] if base and base not in variants else []) + variants
+            ps = [v for v in variants if v != base] + ([base] if base else [])
             fig, ax = plt.subplots(figsize=(max(6, 1.2 * len(ps) + 2), 4))
             bars(ax, ps, ["epdms", "pdms"], f"ablation: {g} (± std over seeds)")
             fig.tight_layout()

@@ -26,6 +26,25 @@ PLAN_DT_S = 0.5
 PLAN_STEPS = 60  # 6 s of plan at 0.1 s, the first 4 s scored
 
 
+def _selection_score(scores: dict, cfg: ScorerConfig) -> np.ndarray:
+    """PDM's v2 `pdm_score`, except that a multiplier every proposal fails is left out of the ranking.
+
+    Such a multiplier carries no information about which proposal is better (e.g. all 15 clip a
+    tight roundabout kerb by a few centimetres); PDM-Closed would then take proposal 0 blindly and
+    this planner would brake for ever. Deviation from tuplan_garage, documented in docs/scoring.md.
+    """
+    mult = np.ones_like(scores["pdm_score_v2"])
+    for k in ("nc", "dac", "ddc", "tlc"):
+        m = scores[k]
+        if m.max() > 0.0:
+            mult = mult * m
+    weighted = scores["pdm_score_v2"] / np.maximum(scores["multiplicative"], 1e-12)
+    w = (cfg.v2_weight_ep, cfg.v2_weight_ttc, cfg.v2_weight_lk, cfg.v2_weight_hc)
+    plain = (w[0] * scores["ep"] + w[1] * scores["ttc"] + w[2] * scores["lk"] + w[3] * scores["hc"]) / sum(w)
+    weighted = np.where(scores["multiplicative"] > 0, weighted, plain)
+    return mult * weighted
+
+
 class PDMClosedPlanner:
     name = "pdm"
     controls_ego = True
@@ -50,9 +69,10 @@ class PDMClosedPlanner:
         red = self.layers.red_light_mask(lane_states)[0]
         scene = ScoringScene(self.layers.smap, constant_velocity_agents(obs.agents, red, n))
         scores = score_proposals(states, scene, self.scorer)
-        best = int(np.argmax(scores["pdm_score_v2"]))
+        rank = _selection_score(scores, self.scorer)
+        best = int(np.argmax(rank))
         self.last_scores = {k: v[best] for k, v in scores.items()}
-        if scores["pdm_score_v2"][best] <= 0.0:
+        if rank[best] <= 0.0:
             poses = self._brake(obs)
         else:
             poses = props[best, 5::5]
