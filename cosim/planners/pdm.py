@@ -27,14 +27,15 @@ PLAN_STEPS = 60  # 6 s of plan at 0.1 s, the first 4 s scored
 
 
 def _selection_score(scores: dict, cfg: ScorerConfig) -> np.ndarray:
-    """PDM's v2 `pdm_score`, except that a multiplier every proposal fails is left out of the ranking.
+    """PDM's v2 `pdm_score`, except that a map multiplier (DAC, DDC, TLC) every proposal fails is left
+    out of the ranking.
 
     Such a multiplier carries no information about which proposal is better (e.g. all 15 clip a
     tight roundabout kerb by a few centimetres); PDM-Closed would then take proposal 0 blindly and
     this planner would brake for ever. Deviation from tuplan_garage, documented in docs/scoring.md.
     """
-    mult = np.ones_like(scores["pdm_score_v2"])
-    for k in ("nc", "dac", "ddc", "tlc"):
+    mult = scores["nc"].copy()  # a collision every proposal predicts is never ignored: brake
+    for k in ("dac", "ddc", "tlc"):
         m = scores[k]
         if m.max() > 0.0:
             mult = mult * m

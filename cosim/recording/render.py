@@ -145,61 +145,63 @@ def render_png(rec, out: str, scores: dict | None = None, instant: int | None = 
     return out
 
 
-def render_gif(rec, out: str, scores: dict | None = None, stride: int = 5, fps: int = 10, follow_m: float | None = 60.0) -> str:
-    """An animation, one picture every `stride` steps; follow_m: a window of that half-size following the ego."""
+def render_gif(rec, out: str, scores: dict | None = None, stride: int = 5, fps: int = 10, dpi: int = 80) -> str:
+    """An animation over the PNG's view, one picture every `stride` steps (0.5 s by default).
+
+    The static part (map, axes, subscores) is drawn once; each picture only redraws the moving
+    artists on a copy of it (blitting), so a 60 s rollout renders in a few seconds.
+    """
     import matplotlib.pyplot as plt
-    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.collections import LineCollection, PolyCollection
+    from PIL import Image
 
     fig, ax, ts = _figure(rec, scores)
+    fig.set_dpi(dpi)
     log = rec.planner
     ego = np.asarray(log.ego)
     t0 = log.times_s[0]
-    trail, = ax.plot([], [], color=EGO_COLOR, lw=1.2, zorder=3)
-    plan_line, = ax.plot([], [], color=PLAN_COLOR, lw=2, zorder=5)
-    cand_lines = []
-    marker = ts.axvline(0, color="black", lw=0.8) if ts is not None else None
+    agents = PolyCollection([], edgecolors="black", linewidths=0.4, zorder=4, animated=True)
+    ego_poly = PolyCollection([], facecolors=[EGO_COLOR], edgecolors="black", linewidths=0.4, zorder=6, animated=True)
+    cands = LineCollection([], colors="#dddddd", linewidths=0.6, alpha=0.6, zorder=4.5, animated=True)
+    for art in (agents, ego_poly, cands):
+        ax.add_collection(art)
+    trail, = ax.plot([], [], color=EGO_COLOR, lw=1.2, zorder=3, animated=True)
+    plan_line, = ax.plot([], [], color=PLAN_COLOR, lw=2, zorder=5, animated=True)
     clock = ax.text(0.98, 0.98, "", transform=ax.transAxes, ha="right", va="top", color="white", fontsize=9,
-                    bbox=dict(facecolor="black", alpha=0.5, lw=0))
-    dyn = []
-    frames_by_step = sorted((f.step, f) for f in log.frames if f.plan_poses is not None)
-
-    def draw(i):
-        for artist in dyn:
-            artist.remove()
-        dyn.clear()
-        a = log.agents[i]
-        if len(a):
-            dyn.append(_boxes(ax, a.xy_m[:, 0], a.xy_m[:, 1], a.yaw_rad, a.length_m, a.width_m,
-                              [_KIND_COLORS[min(max(int(k), 0), 3)] for k in a.kind], 4))
-        x, y, yaw = _ego_box(ego[i])
-        dyn.append(_boxes(ax, [x], [y], [yaw], PACIFICA.length_m, PACIFICA.width_m, [EGO_COLOR], 6))
-        trail.set_data(ego[: i + 1, 0], ego[: i + 1, 1])
-        f = None
-        for s, fr in frames_by_step:
-            if s > i:
-                break
-            f = fr
-        for ln in cand_lines:
-            ln.remove()
-        cand_lines.clear()
-        if f is not None:
-            p = np.asarray(f.plan_poses)
-            plan_line.set_data(p[:, 0], p[:, 1])
-            if f.candidates is not None:
-                for c in np.asarray(f.candidates):
-                    cand_lines.append(ax.plot(c[:, 0], c[:, 1], color="#dddddd", lw=0.6, alpha=0.6, zorder=4.5)[0])
-        if follow_m:
-            ax.set_xlim(ego[i, 0] - follow_m, ego[i, 0] + follow_m)
-            ax.set_ylim(ego[i, 1] - follow_m, ego[i, 1] + follow_m)
-        clock.set_text(f"t = {log.times_s[i] - t0:5.1f} s   v = {ego[i, 3]:4.1f} m/s")
-        if marker is not None:
-            marker.set_xdata([log.times_s[i] - t0])
-        return []
-
+                    bbox=dict(facecolor="black", alpha=0.5, lw=0), animated=True)
+    marker = ts.axvline(0, color="black", lw=0.8, animated=True) if ts is not None else None
+    canvas = fig.canvas
+    canvas.draw()
+    background = canvas.copy_from_bbox(fig.bbox)
+    frames = sorted(((f.step, k) for k, f in enumerate(log.frames) if f.plan_poses is not None))
     idx = list(range(0, len(ego), max(1, int(stride))))
     if idx[-1] != len(ego) - 1:
         idx.append(len(ego) - 1)
-    anim = FuncAnimation(fig, draw, frames=idx, blit=False)
-    anim.save(out, writer=PillowWriter(fps=fps))
+    images = []
+    j, cur = 0, None
+    for i in idx:
+        while j < len(frames) and frames[j][0] <= i:
+            cur = log.frames[frames[j][1]]
+            j += 1
+        canvas.restore_region(background)
+        a = log.agents[i]
+        agents.set_verts(list(box_corners(a.xy_m[:, 0], a.xy_m[:, 1], a.yaw_rad, a.length_m, a.width_m)) if len(a) else [])
+        agents.set_facecolors([_KIND_COLORS[min(max(int(k), 0), 3)] for k in a.kind] if len(a) else [])
+        x, y, yaw = _ego_box(ego[i])
+        ego_poly.set_verts(list(box_corners([x], [y], [yaw], PACIFICA.length_m, PACIFICA.width_m)))
+        trail.set_data(ego[: i + 1, 0], ego[: i + 1, 1])
+        if cur is not None:
+            p = np.asarray(cur.plan_poses)
+            plan_line.set_data(p[:, 0], p[:, 1])
+            cands.set_segments([c[:, :2] for c in np.asarray(cur.candidates)] if cur.candidates is not None else [])
+        clock.set_text(f"t = {log.times_s[i] - t0:5.1f} s   v = {ego[i, 3]:4.1f} m/s")
+        for art in (trail, cands, agents, plan_line, ego_poly, clock):
+            ax.draw_artist(art)
+        if marker is not None:
+            marker.set_xdata([log.times_s[i] - t0])
+            ts.draw_artist(marker)
+        rgba = np.asarray(canvas.buffer_rgba())
+        images.append(Image.fromarray(rgba[..., :3].copy()).quantize(colors=128, method=Image.Quantize.MEDIANCUT))
     plt.close(fig)
+    images[0].save(out, save_all=True, append_images=images[1:], duration=int(round(1000 / fps)), loop=0)
     return out
