@@ -106,6 +106,7 @@ class World:
     _collisions: int = 0
     _running: bool = False
     _route_len: int = 0
+    _last_road: str = ""
     sumo_step_s: float = 0.0  # time spent inside SUMO's own simulationStep (for the benchmark)
 
     # ---- lifecycle -------------------------------------------------------------------------
@@ -187,6 +188,8 @@ class World:
             traci.vehicle.setMaxSpeed(EGO_ID, 70.0)
         vars_ = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION]
         traci.vehicle.subscribeContext(EGO_ID, tc.CMD_GET_VEHICLE_VARIABLE, self.READOUT_RADIUS_M, vars_)
+        # the ego's own readout in one call per step
+        traci.vehicle.subscribe(EGO_ID, vars_ + [tc.VAR_ROAD_ID, tc.VAR_LANE_ID])
         # persons are read with getters: a second (person) context subscription on the same ego
         # makes libsumo mix persons into the vehicle context results
         return self._snapshot()
@@ -218,8 +221,9 @@ class World:
     def _keep_route_alive(self, road: str) -> None:
         # moveToXY(keepRoute=2) replaces the ego's SUMO route by the edge it lands on when that edge is
         # off-route; at that edge's end SUMO would retire the ego. Extend the route before that happens.
-        if not road or road.startswith(":") or self.continuation is None:
+        if not road or road.startswith(":") or self.continuation is None or road == self._last_road:
             return
+        self._last_road = road
         if traci.vehicle.getRouteIndex(EGO_ID) < self._route_len - 1:
             return
         ext = self.continuation(road)
@@ -245,7 +249,8 @@ class World:
 
     def _snapshot(self) -> Snapshot:
         v = traci.vehicle
-        if EGO_ID not in v.getIDList():
+        ego = v.getSubscriptionResults(EGO_ID)
+        if not ego:
             raise EgoLost("the ego is no longer in the simulation")
         res = v.getContextSubscriptionResults(EGO_ID)
         if EGO_ID not in res:  # SUMO occasionally skips a context update (ego on some internal lanes)
@@ -253,10 +258,10 @@ class World:
         res.pop(EGO_ID, None)
         pres = self._read_all(traci.person) if traci.person.getIDCount() else {}
         agents = self._agents(res, pres)
-        eyaw = float(sumo_angle_to_yaw(v.getAngle(EGO_ID)))
-        rear = front_to_rear_axle(np.array(v.getPosition(EGO_ID)), np.array(eyaw))
-        ego_ro = EgoReadout(rear, eyaw, v.getSpeed(EGO_ID), v.getAcceleration(EGO_ID),
-                            v.getRoadID(EGO_ID), v.getLaneID(EGO_ID))
+        eyaw = float(sumo_angle_to_yaw(ego[tc.VAR_ANGLE]))
+        rear = front_to_rear_axle(np.array(ego[tc.VAR_POSITION]), np.array(eyaw))
+        ego_ro = EgoReadout(rear, eyaw, ego[tc.VAR_SPEED], ego[tc.VAR_ACCELERATION],
+                            ego[tc.VAR_ROAD_ID], ego[tc.VAR_LANE_ID])
         tls = tuple(traci.trafficlight.getRedYellowGreenState(t) for t in self.tls_ids)
         return Snapshot(traci.simulation.getTime(), ego_ro, agents, tls, self._teleports, self._collisions)
 
