@@ -25,6 +25,7 @@ from cosim.vehicle import PACIFICA, front_to_rear_axle, rear_axle_to_front, sumo
 EGO_ID = "ego"
 EXPERT_ACCEL_MPS2 = 1.8
 EXPERT_DECEL_MPS2 = 3.0
+EXPERT_LANE_CHANGE_MODE = 0b011000000101  # strategic + cooperative only (SUMO's default is 1621)
 EGO_MAX_DECEL_MPS2 = 4.05  # NAVSIM comfort bound; followers keep their gap for this braking (platform-notes §1)
 
 
@@ -121,9 +122,8 @@ class World:
                 "--default.action-step-length", str(self.cfg.step_s)]
         if self.cfg.route_files:
             args += ["-r", ",".join(self.cfg.route_files)]
-        if self.cfg.additional_files:
-            args += ["-a", ",".join(self.cfg.additional_files)]
         args += list(self.cfg.extra_args)
+        args += ["-a", ",".join([*self.cfg.additional_files, self._ego_types_file()])]
         if self._running:
             self.close()
         try:
@@ -137,6 +137,26 @@ class World:
         self._uids.clear()
         self._static.clear()
         self._teleports = self._collisions = 0
+        self._last_road = ""
+
+    @staticmethod
+    def _ego_types_file() -> str:
+        """The ego's vTypes: a Pacifica box; the expert drives it with SUMO's IDM (continuous
+        acceleration, unlike Krauss' step changes) as a comfortable human: 1.8 m/s² up (SUMO's
+        default 2.6 exceeds NAVSIM's 2.40 m/s² bound), 3 m/s² braking, no driver imperfection."""
+        import tempfile
+
+        p = PACIFICA
+        common = (f'vClass="passenger" length="{p.length_m}" width="{p.width_m}" height="{p.height_m}" '
+                  f'minGap="2.5" speedFactor="1" speedDev="0" color="255,40,40"')
+        xml = (f'<additional>\n  <vType id="cosim_ego" {common} sigma="0" accel="3.0" '
+               f'decel="{EGO_MAX_DECEL_MPS2}" apparentDecel="{EGO_MAX_DECEL_MPS2}"/>\n'
+               f'  <vType id="cosim_ego_expert" {common} carFollowModel="IDM" accel="{EXPERT_ACCEL_MPS2}" '
+               f'decel="{EXPERT_DECEL_MPS2}" apparentDecel="{EXPERT_DECEL_MPS2}" tau="1.2"/>\n</additional>\n')
+        path = os.path.join(tempfile.gettempdir(), f"cosim_ego_types_{os.getpid()}.add.xml")
+        with open(path, "w") as f:
+            f.write(xml)
+        return path
 
     def close(self) -> None:
         if self._running:
@@ -148,22 +168,7 @@ class World:
     def insert_ego(self, route_edges: tuple[str, ...], max_wait_s: float = 60.0) -> Snapshot:
         """Run the warm-up, insert the ego on its route and step until it is in the network."""
         self._advance(self.cfg.warmup_s)
-        ego_type = "cosim_ego"
-        traci.vehicletype.copy("DEFAULT_VEHTYPE", ego_type)
-        traci.vehicletype.setLength(ego_type, PACIFICA.length_m)
-        traci.vehicletype.setWidth(ego_type, PACIFICA.width_m)
-        traci.vehicletype.setHeight(ego_type, PACIFICA.height_m)
-        traci.vehicletype.setVehicleClass(ego_type, "passenger")
-        traci.vehicletype.setImperfection(ego_type, 0.0)  # the expert is a clean driver
-        traci.vehicletype.setDecel(ego_type, EGO_MAX_DECEL_MPS2)
-        traci.vehicletype.setApparentDecel(ego_type, EGO_MAX_DECEL_MPS2)
-        traci.vehicletype.setColor(ego_type, (255, 40, 40, 255))
-        traci.vehicletype.setSpeedFactor(ego_type, 1.0)  # enters at a normal speed, deterministically
-        traci.vehicletype.setParameter(ego_type, "speedDev", "0")
-        if not self.cfg.controlled_ego:
-            # the expert is a comfortable human: SUMO's default 2.6 m/s² exceeds NAVSIM's 2.40 m/s² bound
-            traci.vehicletype.setAccel(ego_type, EXPERT_ACCEL_MPS2)
-            traci.vehicletype.setDecel(ego_type, EXPERT_DECEL_MPS2)
+        ego_type = "cosim_ego" if self.cfg.controlled_ego else "cosim_ego_expert"
         route_edges = list(route_edges) + (self.continuation(route_edges[-1]) if self.continuation else [])
         self._route_len = len(route_edges)
         try:
@@ -181,6 +186,10 @@ class World:
             waited += self.cfg.step_s
             if waited > max_wait_s:
                 raise InputError(f"the ego could not enter its first edge '{route_edges[0]}' within {max_wait_s:.0f} s")
+        if not self.cfg.controlled_ego:
+            # the expert changes lanes only where its route needs it: no speed-gain or keep-right
+            # changes, which NAVSIM's lane keeping (a centre line that does not follow them) penalises
+            traci.vehicle.setLaneChangeMode(EGO_ID, EXPERT_LANE_CHANGE_MODE)
         if self.cfg.controlled_ego:
             traci.vehicle.setSpeedMode(EGO_ID, 0)
             traci.vehicle.setLaneChangeMode(EGO_ID, 0)

@@ -122,6 +122,23 @@ def collision_free(cands: np.ndarray, feats: dict, n_steps: int = 8) -> np.ndarr
     return ~hit.any(axis=(1, 2))
 
 
+def route_deviation(cands: np.ndarray, feats: dict, n_steps: int = 8) -> np.ndarray | None:
+    """(M,) mean distance (m) of each candidate's first n_steps waypoints to the nearest on-route centre-line point
+    (lane centres and connectors), densified to ~1 m; None when no on-route centre line is in view."""
+    pm, at = feats["poly_mask"], feats["poly_attrs"]
+    sel = pm & (at[:, 1] > 0.5) & ((at[:, 0] == 0) | (at[:, 0] == 3))
+    if not sel.any():
+        return None
+    pts = feats["polys"][sel]  # (P,20,2)
+    seg = np.linalg.norm(pts[:, 1:] - pts[:, :-1], axis=-1).max()
+    k = int(min(8, max(1, np.ceil(seg))))
+    f = np.linspace(0, 1, k, endpoint=False)[None, None, :, None]
+    dense = (pts[:, :-1, None] * (1 - f) + pts[:, 1:, None] * f).reshape(-1, 2)
+    c = cands[:, :n_steps].reshape(-1, 2)
+    d2 = ((c[:, None] - dense[None]) ** 2).sum(-1).min(1)
+    return np.sqrt(d2).reshape(len(cands), -1).mean(1)
+
+
 class MomADv2Planner:
     name = "momadv2"
     controls_ego = True
@@ -178,7 +195,10 @@ class MomADv2Planner:
             Qt, cls_s, Ys, st_s, info = model.stage2(Qc, Ybc, cmd, hist, use_ssmq=self.use_ssmq, K=self.K)
         cands = cumsum(Ys)[0].numpy()
         score = cls_s[0].numpy().copy()
-        if self.rescore:
+        if self.rescore:  # SparseDrive collision rescore + a route (drivable-corridor) penalty
+            dev = route_deviation(cands, feats)
+            if dev is not None:
+                score = score - 2.0 * np.maximum(dev - 1.0, 0.0)
             ok = collision_free(cands, feats)
             if ok.any():
                 score[~ok] = -1e9

@@ -33,7 +33,20 @@ def consistency(frames) -> tuple[float, float]:
     return (float(np.mean(tpc)) if tpc else float("nan"), float(np.mean(tpc_idx)) if tpc_idx else float("nan"))
 
 
-def run_one(net: str, seed: int, use_routes: bool, spec: str, seconds: float) -> dict:
+def epdms(log, m, netp, rou, seconds, seed, tmp) -> dict:
+    """Closed-loop EPDMS and its subscores from cosim's scorer (None when the scorer is unavailable)."""
+    try:
+        from cosim.evaluation.report import HEADLINE, evaluate
+        from cosim.session import ScenarioSpec, run_scenario
+
+        _, _, expert = run_scenario(ScenarioSpec(netp, rou, seconds, seed), "expert", tmp, m)
+        sc = evaluate(log, m, expert)
+        return {"epdms": sc.get("epdms"), **{k: sc.get(k) for k in HEADLINE}}
+    except Exception as e:  # the scorer is another issue's work in progress
+        return {"epdms": None, "score_error": f"{type(e).__name__}: {e}"[:200]}
+
+
+def run_one(net: str, seed: int, use_routes: bool, spec: str, seconds: float, score: bool = True) -> dict:
     from cosim.map import load_map
     from cosim.map.route import build_route, continuation
     from cosim.rollout import RolloutConfig, run_rollout
@@ -56,13 +69,14 @@ def run_one(net: str, seed: int, use_routes: bool, spec: str, seconds: float) ->
             log = run_rollout(world, m, route, planner, seed, RolloutConfig(seconds=seconds))
         finally:
             world.close()
+        sc = epdms(log, m, netp, rou, seconds, seed, tmp) if score else {}
     s = summarize(log, log.route or route)
     tpc, tpc_idx = consistency(log.frames)
     steps = max(1, len(log.ego) - 1)
     t = np.array(planner.timings_ms[1:]) if len(planner.timings_ms) > 1 else np.zeros(1)
     return dict(net=net, seed=seed, spec=spec or "full", end=s["end_reason"], completion=s["route_completion"],
                 collisions=s["collisions"], collision_frac=s["collision_steps"] / steps, tpc=tpc, tpc_idx=tpc_idx,
-                speed=s["mean_speed_mps"], plan_ms_p50=float(np.percentile(t, 50)))
+                speed=s["mean_speed_mps"], plan_ms_p50=float(np.percentile(t, 50)), **sc)
 
 
 def main(argv=None) -> int:
@@ -86,7 +100,9 @@ def main(argv=None) -> int:
             print(json.dumps(r), flush=True)
     for spec in a.specs:
         rs = [r for r in rows if r["spec"] == (spec or "full")]
-        print(f"[{spec or 'full'}] completion {np.mean([r['completion'] for r in rs]):.3f}  collisions "
+        ep = [r["epdms"] for r in rs if r.get("epdms") is not None]
+        print(f"[{spec or 'full'}] EPDMS {np.mean(ep) if ep else float('nan'):.3f}  EC "
+              f"{np.mean([r['ec'] for r in rs if r.get('ec') is not None] or [np.nan]):.3f}  completion {np.mean([r['completion'] for r in rs]):.3f}  collisions "
               f"{sum(r['collisions'] for r in rs)}  collision-frame frac {np.mean([r['collision_frac'] for r in rs]):.4f}  "
               f"TPC {np.nanmean([r['tpc'] for r in rs]):.3f}  TPC_idx {np.nanmean([r['tpc_idx'] for r in rs]):.3f}  "
               f"speed {np.mean([r['speed'] for r in rs]):.2f}")

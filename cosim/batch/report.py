@@ -89,8 +89,8 @@ def _pm(st: Stat, m: Metric) -> str:
     return _fmt(st.mean, m) + ("" if not np.isfinite(st.std) else f" ± {_fmt(st.std, m)}")
 
 
-def _table(head: list[str], rows: list[list[str]]) -> list[str]:
-    out = ["| " + " | ".join(head) + " |", "|" + "|".join("---" if i == 0 else "---:" for i in range(len(head))) + "|"]
+def _table(head: list[str], rows: list[list[str]], text_cols: int = 1) -> list[str]:
+    out = ["| " + " | ".join(head) + " |", "|" + "|".join("---" if i < text_cols else "---:" for i in range(len(head))) + "|"]
     out += ["| " + " | ".join(r) + " |" for r in rows]
     return out
 
@@ -108,12 +108,17 @@ class Report:
         self.missing = [t.id for t in suite.tasks if t.id not in recs]
         self.ok = [r for r in self.records if r["status"] == "ok"]
         self.failed = [r for r in self.records if r["status"] != "ok"]
+        # finished, but too short for one 4 s scoring window (e.g. off the road at once): no scores
+        self.unscored = [r for r in self.ok if (r.get("metrics") or {}).get("epdms") is None]
         self.planners = [p for p in suite.planners if any(t.planner == p for t in suite.tasks if t.id in ids)]
         self.nets = list(dict.fromkeys(s.net_name for s in suite.scenarios))
         self.seeds = sorted({s.seed for s in suite.scenarios})
 
     def ok_of(self, p: PlannerEntry, net: str | None = None) -> list[dict]:
         return [r for r in self.ok if r["planner"] == p.spec and (net is None or r["net"] == net)]
+
+    def n_unscored(self, p: PlannerEntry, net: str | None = None) -> int:
+        return sum(1 for r in self.unscored if r["planner"] == p.spec and (net is None or r["net"] == net))
 
     def n_failed(self, p: PlannerEntry, net: str | None = None) -> int:
         return sum(1 for r in self.failed if r["planner"] == p.spec and (net is None or r["net"] == net))
@@ -132,18 +137,19 @@ class Report:
               "", "Scores are means over a planner's finished scenarios; each scenario's score is the mean over its "
               "4 s windows every 0.5 s (closed loop: the rollout as driven; pseudo-sim: NAVSIM's one-plan view). "
               "'± x' is the standard deviation over seeds of the per-seed means. Failed runs are excluded from the "
-              "means and counted under 'failed'.", ""]
+              "means and counted under 'failed'; runs that finished too early for one 4 s window have no "
+              "scores and are counted under 'unscored'.", ""]
 
         def rows(cols, with_counts=False):
             out = []
             for p in self.planners:
                 recs = self.ok_of(p)
-                r = [_esc(p.label)] + ([str(len(recs)), str(self.n_failed(p))] if with_counts else [])
+                r = [_esc(p.label)] + ([str(len(recs)), str(self.n_failed(p)), str(self.n_unscored(p))] if with_counts else [])
                 out.append(r + [_fmt(_stat(recs, m).mean, m) for m in cols])
             return out
 
         L += ["## EPDMS (closed loop)", ""]
-        L += _table(["planner", "runs", "failed"] + [m.title for m in EPDMS_COLS], rows(EPDMS_COLS, True)) + [""]
+        L += _table(["planner", "runs", "failed", "unscored"] + [m.title for m in EPDMS_COLS], rows(EPDMS_COLS, True)) + [""]
         L += ["## PDMS (closed loop)", ""]
         L += _table(["planner"] + [m.title for m in PDMS_COLS], rows(PDMS_COLS)) + [""]
         L += ["## Closed loop: pseudo-simulation, nuPlan CLS, Bench2Drive, scenario outcomes", ""]
@@ -170,7 +176,7 @@ class Report:
                 rows_.append([_esc(p.label) + (" (reference)" if p == ref else ""), f"`{_esc(p.spec)}`", str(len(recs)), str(self.n_failed(p))]
                              + [_pm(_stat(recs, m), m) for m in abl_cols]
                              + [_delta(e, ref_e), _delta(pd, ref_p)])
-            L += _table(["variant", "spec", "runs", "failed"] + [m.title for m in abl_cols] + ["Δ EPDMS", "Δ PDMS"], rows_) + [""]
+            L += _table(["variant", "spec", "runs", "failed"] + [m.title for m in abl_cols] + ["Δ EPDMS", "Δ PDMS"], rows_, text_cols=2) + [""]
 
         if len(self.nets) > 1:
             L += ["## EPDMS per network", ""]
@@ -187,7 +193,14 @@ class Report:
                 reasons.setdefault(_short(r.get("reason")), []).append(r)
             L += _table(["reason", "runs", "planners", "example"],
                         [[_esc(k), str(len(v)), _esc(", ".join(dict.fromkeys(r["label"] for r in v))), f"`{v[0]['id']}`"]
-                         for k, v in sorted(reasons.items(), key=lambda kv: -len(kv[1]))]) + [""]
+                         for k, v in sorted(reasons.items(), key=lambda kv: -len(kv[1]))], text_cols=4) + [""]
+        if self.unscored:
+            L += ["Finished but unscored (the rollout ended before one 4 s scoring window):", ""]
+            ends: dict[tuple, list[dict]] = {}
+            for r in self.unscored:
+                ends.setdefault((r["label"], _short(r.get("end_reason"))), []).append(r)
+            L += _table(["planner", "end of the rollout", "runs", "example"],
+                        [[_esc(k[0]), _esc(k[1]), str(len(v)), f"`{v[0]['id']}`"] for k, v in ends.items()], text_cols=4) + [""]
         L += ["Plots: " + ", ".join(f"`plots/{f}`" for f in self.plot_names()), ""]
         return "\n".join(L)
 
@@ -208,7 +221,7 @@ class Report:
                 net = None if scope == "all" else scope
                 recs = self.ok_of(p, net)
                 row = {"planner": p.spec, "label": p.label, "group": p.group or "", "scope": scope,
-                       "runs": len(recs), "failed": self.n_failed(p, net),
+                       "runs": len(recs), "failed": self.n_failed(p, net), "unscored": self.n_unscored(p, net),
                        "seeds": len({r["seed"] for r in recs})}
                 for m in ALL_METRICS:
                     st = _stat(recs, m)
@@ -242,9 +255,9 @@ class Report:
                 ax.bar(np.arange(len(planners)) + (i - (len(keys) - 1) / 2) * w, [s.mean for s in st], w,
                        yerr=[0 if not np.isfinite(s.std) else s.std for s in st], capsize=3, label=BY_KEY[k].title)
             ax.set_xticks(np.arange(len(planners)), [p.label for p in planners], rotation=30, ha="right")
-            ax.set_ylim(0, 1.05)
+            ax.set_ylim(0, 1.25)
             ax.set_title(title)
-            ax.legend(fontsize=8)
+            ax.legend(fontsize=8, loc="upper right", ncol=len(keys))
             ax.grid(axis="y", alpha=0.3)
 
         fig, ax = plt.subplots(figsize=(max(6, 1.2 * len(labels) + 2), 4))
@@ -260,9 +273,9 @@ class Report:
         for i, p in enumerate(self.planners):
             ax.bar(np.arange(len(sub)) + (i - (len(labels) - 1) / 2) * w, vals[i], w, label=p.label)
         ax.set_xticks(np.arange(len(sub)), [s.upper() for s in sub])
-        ax.set_ylim(0, 1.05)
+        ax.set_ylim(0, 1.25)
         ax.set_title("EPDMS sub-scores (closed loop)")
-        ax.legend(fontsize=8, ncol=2)
+        ax.legend(fontsize=8, loc="upper right", ncol=min(6, len(labels)))
         ax.grid(axis="y", alpha=0.3)
         fig.tight_layout()
         fig.savefig(os.path.join(d, "subscores.png"), dpi=110)

@@ -97,6 +97,8 @@ def execute(payload: dict, reference: bytes | None = None) -> dict:
         _, _, log = run_scenario(spec, planner, os.path.join(tmp, "run"), m)
         t2 = time.perf_counter()
         timing["rollout_s"] = round(t2 - t1, 3)
+        out["end_reason"] = log.end_reason
+        out["simulated_s"] = round(float(log.times_s[-1] - log.times_s[0]), 2) if log.times_s else 0.0
         if log.error:
             out["reason"] = log.error
             return out

@@ -84,6 +84,20 @@ class MapData:
         return np.flatnonzero(dx * dx + dy * dy <= radius_m * radius_m)
 
 
+EDGE_SEAM_OVERLAP_M = 0.5
+
+
+def _extended(pts: np.ndarray, d: float) -> np.ndarray:
+    """The polyline lengthened by d metres at both ends along its end directions."""
+    if len(pts) < 2:
+        return pts
+    t0 = pts[0] - pts[1]
+    t1 = pts[-1] - pts[-2]
+    t0 = t0 / max(np.linalg.norm(t0), 1e-9)
+    t1 = t1 / max(np.linalg.norm(t1), 1e-9)
+    return np.vstack([pts[0] + d * t0, pts, pts[-1] + d * t1])
+
+
 def _ring(left: np.ndarray, right: np.ndarray) -> np.ndarray:
     return np.vstack([right, left[::-1]])
 
@@ -146,8 +160,12 @@ def load_map(path: str) -> MapData:
                                        key=lambda i: lanes[i].getIndex()), int) for e in edges)
     edge_polys = []
     for e, idx in zip(edges, edge_lanes):
-        right = Polyline.from_points(np.array(lanes[idx[0]].getShape(), float)[:, :2]).offset(-lanes[idx[0]].getWidth() / 2)
-        left = Polyline.from_points(np.array(lanes[idx[-1]].getShape(), float)[:, :2]).offset(lanes[idx[-1]].getWidth() / 2)
+        # roadblocks reach EDGE_SEAM_OVERLAP_M past the lane ends: SUMO's junction shapes meet the lane
+        # ends along slightly different lines, which would leave slivers of "off-road" at every seam
+        r_line = _extended(np.array(lanes[idx[0]].getShape(), float)[:, :2], EDGE_SEAM_OVERLAP_M)
+        l_line = _extended(np.array(lanes[idx[-1]].getShape(), float)[:, :2], EDGE_SEAM_OVERLAP_M)
+        right = Polyline.from_points(r_line).offset(-lanes[idx[0]].getWidth() / 2)
+        left = Polyline.from_points(l_line).offset(lanes[idx[-1]].getWidth() / 2)
         edge_polys.append(_ring(left.points, right.points))
 
     tls_ids: list[str] = []

@@ -69,9 +69,9 @@ def cmd_replay(a: argparse.Namespace) -> int:
         from cosim.recording.salvage import salvage
 
         rep = salvage(path, a.salvage_out)
-        state = "was complete" if rep.was_complete and rep.stopped_at is None else f"was cut ({rep.stopped_at})"
-        upto = f" up to t = {rep.last_time_s:.1f} s" if rep.last_time_s is not None else ""
-        print(f"salvaged {rep.messages} messages on {rep.channels} channels{upto} into {rep.out} (the input {state})")
+        state = "was complete" if rep.was_complete else "was cut: the part after its last flushed chunk is lost"
+        span = f" ({rep.span_s:.1f} s)" if rep.span_s is not None else ""
+        print(f"salvaged {rep.messages} messages{span} on {rep.channels} channels into {rep.out} (the input {state})")
         path = rep.out
     needs_map = bool(a.rescore or a.rrd or a.png or a.gif or a.view)
     rec = load_recording(path, net=a.net, with_map=needs_map)

@@ -24,7 +24,7 @@ class SalvageReport:
     metadata: int
     was_complete: bool
     stopped_at: str | None  # why reading stopped (None: the file was whole)
-    last_time_s: float | None
+    span_s: float | None  # log-time span of the recovered messages
 
 
 def default_output(path: str) -> str:
@@ -64,6 +64,6 @@ def salvage(path: str, out: str | None = None) -> SalvageReport:
             w.add_attachment(a.create_time, a.log_time, a.name, a.media_type, a.data)
         w.finish()
     os.replace(tmp, out)
-    last = max((m.log_time for m in raw.messages), default=None)
-    return SalvageReport(out, n, len(cids), len(raw.metadata), complete, raw.error,
-                         None if last is None else last / 1e9)
+    times = [m.log_time for m in raw.messages]
+    return SalvageReport(out, n, len(cids), len(raw.metadata), complete and raw.error is None, raw.error,
+                         (max(times) - min(times)) / 1e9 if times else None)

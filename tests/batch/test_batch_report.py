@@ -42,7 +42,7 @@ nets = ["{nets['cross']}", "{nets['straight']}"]
     rep = write_report(suite, str(out))
     assert len(rep.missing) == 1 and len(rep.failed) == 3  # the truncated last line is not a record
     md = (out / "summary.md").read_text()
-    assert "| momadv2 | 4 | 0 |" in md
+    assert "| momadv2 | 4 | 0 | 0 |" in md
     assert "0.850 ± 0.071" in md  # mean over 4 scenarios, std over the two per-seed means
     assert "## Ablation: memory length K" in md and "| K = 1 | `momadv2:K=1` | 4 | 0 |" in md and "-0.150" in md
     assert "timed out after 600 s" in md and "not run yet" in md
