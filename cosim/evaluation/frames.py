@@ -88,7 +88,7 @@ def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
     is_expert = frames[0].plan_poses is None
     plans = executed_plans(ego, steps, 8)[0] if is_expert else [f.plan_poses for f in frames]
 
-    pdm = PDMClosedPlanner(scorer=cfg)
+    pdm = PDMClosedPlanner(scorer=cfg, plan_steps=cfg.horizon_steps)  # the EP reference needs only 4 s
     pdm.reset(m, route, log.seed)
     builder = ObservationBuilder(m, route)
     refs = []

@@ -50,8 +50,9 @@ class PDMClosedPlanner:
     name = "pdm"
     controls_ego = True
 
-    def __init__(self, idm: IDMConfig = IDMConfig(), scorer: ScorerConfig = ScorerConfig()):
-        self.idm, self.scorer = idm, scorer
+    def __init__(self, idm: IDMConfig = IDMConfig(), scorer: ScorerConfig = ScorerConfig(),
+                 plan_steps: int = PLAN_STEPS):
+        self.idm, self.scorer, self.plan_steps = idm, scorer, plan_steps
         self.last_scores: dict | None = None
 
     def reset(self, m: MapData, route: Route, seed: int) -> None:
@@ -61,7 +62,7 @@ class PDMClosedPlanner:
     def plan(self, obs: Observation) -> Plan:
         s0 = obs.route_progress_m
         props = idm_proposals(self.route, obs, s0, np.array(LATERAL_OFFSETS_M), np.array(SPEED_FRACTIONS),
-                              steps=PLAN_STEPS, dt_s=0.1, cfg=self.idm)  # (15, 61, 3)
+                              steps=self.plan_steps, dt_s=0.1, cfg=self.idm)  # (15, steps + 1, 3)
         props[:, 0] = obs.ego_state[:3]  # tracking starts from where the ego really is
         n = self.scorer.n_samples
         states = simulate(props[:, :n], obs.ego_state, 0.1)
@@ -82,7 +83,7 @@ class PDMClosedPlanner:
 
     def _brake(self, obs: Observation) -> np.ndarray:
         v0 = max(float(obs.ego_state[3]), 0.0)
-        t = PLAN_DT_S * np.arange(1, PLAN_STEPS // 5 + 1)
+        t = PLAN_DT_S * np.arange(1, self.plan_steps // 5 + 1)
         t_stop = v0 / EMERGENCY_DECEL_MPS2
         tc = np.minimum(t, t_stop)
         ds = v0 * tc - 0.5 * EMERGENCY_DECEL_MPS2 * tc ** 2
