@@ -12,14 +12,16 @@ PLANNER ?= pdm
 SECONDS ?= 60
 SEED    ?= 0
 OUT     ?=
+MCAP    ?=
 
-.PHONY: help venv sim test networks bench clean
+.PHONY: help venv sim test networks bench replay clean
 
 help:
 	@echo "make sim NET=networks/junction.net.xml [ROUTES=...] [PLANNER=pdm|idm|cv|expert] [SECONDS=60] [SEED=0] [OUT=dir]"
 	@echo "make test       run the test suite"
 	@echo "make networks   rebuild networks/*.net.xml from their plain-XML sources with netconvert"
 	@echo "make bench      where the time goes: per-stage costs, real-time factors, scoring, memory, scaling"
+	@echo "make replay MCAP=runs/<run>/rollout.mcap   re-score a recording, write its .rrd and .png"
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -39,6 +41,10 @@ test: $(STAMP)
 
 networks: $(STAMP)
 	$(BIN)/python networks/build.py
+
+replay: $(STAMP)
+	@test -n "$(MCAP)" || { echo "usage: make replay MCAP=runs/<run>/rollout.mcap"; exit 2; }
+	$(BIN)/cosim replay $(MCAP) --rescore --rrd $(MCAP:.mcap=.rrd) --png $(MCAP:.mcap=.png)
 
 bench: $(STAMP)
 	$(BIN)/python -m cosim.bench --out runs/bench/bench.json

@@ -1,7 +1,7 @@
 """Ray backend (`pip install .[ray]`): the same runs as the local pool, spread over a Ray cluster.
 
-`--address auto` (or ray://…, host:port) joins a running cluster; without it a local Ray is started
-on loopback only. Each run is a Ray task with one CPU; a worker process runs one simulation at a time
+`--address auto` (or ray://…, host:port) joins a running cluster; without it a private local Ray is
+started that listens on 127.0.0.1 only. Each run is a Ray task with one CPU; a worker process runs one simulation at a time
 (libsumo allows one per process) and is reused for the next run (a fresh Ray worker costs seconds of
 imports; `COSIM_RAY_FRESH_WORKERS=1` gives every run its own). A run past its time limit has its
 worker killed. Network and routes files
@@ -32,11 +32,27 @@ def _execute(payload: dict, reference: bytes | None) -> dict:
     return execute(payload, reference)
 
 
+def _loopback_only() -> None:
+    """Make a local Ray use 127.0.0.1 as its node address, so that GCS, raylet, agents and workers listen on
+    loopback only (by default Ray on Linux takes the machine's outward IP and listens on all interfaces).
+    Ray's switch for this is the one it uses on macOS/Windows; it is read when Ray is imported, and from
+    ray_constants at call time, so both are set."""
+    os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
+    try:
+        import ray._private.ray_constants as rc
+
+        rc.ENABLE_RAY_CLUSTER = os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] not in ("0", "false", "False")
+    except Exception:
+        pass
+
+
 class RayBackend:
     name = "ray"
 
     def __init__(self, workers: int | None, address: str | None = None):
         global _remote
+        if not address:
+            _loopback_only()
         try:
             import ray
         except ImportError:
@@ -50,12 +66,16 @@ class RayBackend:
                 if address:
                     ray.init(address=address, **kw)
                 else:  # a private local cluster, reachable from this machine only
-                    ray.init(num_cpus=workers, include_dashboard=False, _node_ip_address="127.0.0.1", **kw)
+                    ray.init(num_cpus=workers, include_dashboard=False, **kw)
             except (ConnectionError, RuntimeError, ValueError) as e:
                 raise InputError(f"cannot start or join Ray ({address or 'local'}): {e}") from None
         cpus = int(ray.cluster_resources().get("CPU", 1))
         self.workers = max(1, int(workers or cpus))
-        self.address = address or "local"
+        try:
+            node_ip = ray.util.get_node_ip_address()
+        except Exception:
+            node_ip = "?"
+        self.address = f"{address or 'local'}, node {node_ip}"
         if _remote is None:
             fresh = os.environ.get("COSIM_RAY_FRESH_WORKERS", "") not in ("", "0")
             _remote = ray.remote(num_cpus=1, max_calls=1 if fresh else 0, max_retries=0)(_execute)

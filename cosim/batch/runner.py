@@ -127,7 +127,13 @@ class Progress:
         if tty and total:
             from tqdm import tqdm
 
-            self.bar = tqdm(total=total, unit="run", file=self.stream, dynamic_ncols=True, smoothing=0.1)
+            try:
+                sized = os.get_terminal_size(self.stream.fileno()).columns > 0
+            except (OSError, ValueError, AttributeError):
+                sized = False
+            # a terminal that reports no size (some CI ptys) gets a fixed-width bar
+            self.bar = tqdm(total=total, unit="run", file=self.stream, dynamic_ncols=sized, ncols=None if sized else 100,
+                            smoothing=0.1)
 
     def update(self, label: str, ok: bool, reason: str | None, secs: float | None) -> None:
         self.done += 1
@@ -172,6 +178,8 @@ def run_batch(suite: Suite, out: str, backend, resume: bool = False, retry_faile
     if records and not resume:
         raise InputError(f"{out} already holds results ({len(records)} runs); pass --resume to continue it "
                          "or choose another --out")
+    if resume:
+        _check_resume(out, suite)
     if retry_failed:
         kept = [r for r in records if r["status"] == "ok"]
         if len(kept) != len(records):
@@ -180,7 +188,7 @@ def run_batch(suite: Suite, out: str, backend, resume: bool = False, retry_faile
     done = set(latest(records))
     jobs, cached = plan_jobs(suite, out, done)
     n_runs = sum(1 for t in suite.tasks if t.id not in done)
-    _write_session(out, suite, backend, resume, n_runs, len(jobs))
+    _write_session(out, suite, backend, resume, n_runs, len(jobs), stream)
     writer = ResultsWriter(results)
     prog = Progress(len(jobs) + sum(len(j.dependents) for j in jobs), stream, tty) if progress else None
     counts = {"ok": 0, "failed": 0, "skipped": len(done & {t.id for t in suite.tasks}), "runs": n_runs}
@@ -282,7 +290,40 @@ def _in_main_thread() -> bool:
     return threading.current_thread() is threading.main_thread()
 
 
-def _write_session(out: str, suite: Suite, backend, resume: bool, n_runs: int, n_jobs: int) -> None:
+def _check_resume(out: str, suite: Suite) -> None:
+    import json
+
+    try:
+        with open(os.path.join(out, "batch.json")) as f:
+            meta = json.load(f)
+    except (OSError, ValueError):
+        return
+    if meta.get("human", suite.human) != suite.human:
+        raise InputError(f"{out} was run with human = {str(meta['human']).lower()}; resume it the same way "
+                         "(or choose another --out)")
+
+
+def code_digest() -> str:
+    """A digest of the evaluator's and the planners' source and MomADv2's shipped checkpoint: resumed results
+    should come from the same code and weights."""
+    import hashlib
+
+    import cosim
+
+    h = hashlib.sha256()
+    root = os.path.dirname(os.path.dirname(os.path.abspath(cosim.__file__)))
+    for pkg in ("cosim", "planner"):
+        for dirpath, dirnames, files in sorted(os.walk(os.path.join(root, pkg))):
+            dirnames.sort()
+            for fn in sorted(f for f in files if f.endswith(".py") or (f.startswith("momadv2") and f.endswith(".pt"))):
+                p = os.path.join(dirpath, fn)
+                h.update(os.path.relpath(p, root).encode())
+                with open(p, "rb") as f:
+                    h.update(f.read())
+    return h.hexdigest()[:16]
+
+
+def _write_session(out: str, suite: Suite, backend, resume: bool, n_runs: int, n_jobs: int, stream=None) -> None:
     import json
 
     import cosim
@@ -295,9 +336,14 @@ def _write_session(out: str, suite: Suite, backend, resume: bool, n_runs: int, n
                 meta = json.load(f)
         except (OSError, json.JSONDecodeError):
             meta = {}
+    digest = code_digest()
+    if meta.get("code_digest") not in (None, digest):
+        print(f"cosim batch: warning: the cosim/planner code changed since {out} was started; its finished runs and "
+              "cached expert references come from the old code (start a new --out for clean numbers)",
+              file=stream or sys.stderr)
     meta.update({"suite": suite.path, "suite_name": suite.name, "suite_digest": suite.digest,
                  "n_runs_in_suite": len(suite.tasks), "human": suite.human, "timeout_s": suite.timeout_s,
-                 "cosim_version": getattr(cosim, "__version__", None)})
+                 "cosim_version": getattr(cosim, "__version__", None), "code_digest": digest})
     meta.setdefault("sessions", []).append({
         "started": time.strftime("%Y-%m-%dT%H:%M:%S"), "backend": backend.describe(), "workers": backend.workers,
         "resume": resume, "runs_to_do": n_runs, "jobs": n_jobs, "argv": sys.argv})

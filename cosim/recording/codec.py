@@ -1,62 +1,62 @@
-"""The project's own MCAP message encoding: bit-exact arrays plus a few JSON values.
+"""The project's own channels: JSON messages carrying bit-exact arrays.
 
-A message is ``<u4 header length> <header JSON> <raw array bytes>``. The header is
-``{"a": [[name, dtype, shape], ...], "v": {...}}``; arrays follow in header order, little-endian and
-C-ordered, so float64 values survive a round trip bit for bit (scores recomputed from a recording
-equal the live ones exactly). JSON values are ints, strings, lists of strings and floats written with
-``repr`` (exact too).
+A message is ``{"v": {...}, "a": {name: [dtype, shape, base64 of the raw little-endian C-order bytes]}}``:
+float64 values survive a round trip bit for bit (scores recomputed from a recording equal the live
+ones exactly), encoding is a few µs (no float formatting), and Foxglove opens the channels as plain
+JSON (message encoding ``json``, schema encoding ``jsonschema``) instead of reporting an unknown
+encoding. ``v`` holds ints, strings, lists and floats written with ``repr`` (exact too).
 """
 
 from __future__ import annotations
 
+import base64
 import json
-import struct
 
 import numpy as np
 
-ENCODING = "cosim.arrays"  # MCAP message encoding (and schema encoding) of the project's channels
-_U4 = struct.Struct("<I")
-_dumps = json.JSONEncoder(separators=(",", ":"), allow_nan=True).encode
-
-
-_spec_cache: dict[tuple, str] = {}
+MESSAGE_ENCODING = "json"
+SCHEMA_ENCODING = "jsonschema"
+_dumps = json.JSONEncoder(separators=(",", ":")).encode
+_b64 = base64.b64encode
 
 
 def encode(values: dict | None = None, **arrays) -> bytes:
     """values: JSON-able dict; arrays: name -> ndarray (None entries are left out)."""
-    key, bufs = [], []
+    parts = []
     for name, a in arrays.items():
         if a is None:
             continue
         a = np.asarray(a)
         if a.dtype.byteorder == ">":
             a = a.astype(a.dtype.newbyteorder("<"))
-        key.append((name, a.dtype.str, a.shape))
-        bufs.append(a.tobytes())  # C order, copies non-contiguous views
-    key = tuple(key)
-    spec = _spec_cache.get(key)
-    if spec is None:
-        if len(_spec_cache) > 4096:
-            _spec_cache.clear()
-        spec = _spec_cache[key] = _dumps([[n, d, list(s)] for n, d, s in key])
-    head = ('{"a":%s,"v":%s}' % (spec, _dumps(values or {}))).encode()
-    return b"".join([_U4.pack(len(head)), head, *bufs])
+        shape = ",".join(map(str, a.shape))
+        parts.append('"%s":["%s",[%s],"%s"]' % (name, a.dtype.str, shape, _b64(a.tobytes()).decode()))  # tobytes: C order
+    return ('{"v":%s,"a":{%s}}' % (_dumps(values or {}), ",".join(parts))).encode()
+
+
+def encode_raw(values_json: str, arrays: list[tuple[str, np.ndarray]]) -> bytes:
+    """The hot-path variant: `values_json` already formatted, arrays already little-endian (native)."""
+    parts = ['"%s":["%s",[%s],"%s"]' % (name, a.dtype.str, ",".join(map(str, a.shape)), _b64(a.tobytes()).decode())
+             for name, a in arrays]
+    return ('{"v":%s,"a":{%s}}' % (values_json, ",".join(parts))).encode()
 
 
 def decode(data: bytes) -> tuple[dict, dict]:
     """-> (values, arrays). Arrays are writable copies. Raises ValueError on malformed data."""
     try:
-        (n,) = _U4.unpack_from(data, 0)
-        head = json.loads(bytes(data[4:4 + n]))
-        off = 4 + n
+        obj = json.loads(data)
         arrays = {}
-        for name, dt, shape in head["a"]:
-            dtype = np.dtype(dt)
-            count = int(np.prod(shape)) if shape else 1
-            arrays[name] = np.frombuffer(data, dtype, count, off).reshape(shape).copy()
-            off += count * dtype.itemsize
-        if off != len(data):
-            raise ValueError(f"{len(data) - off} trailing bytes")
-        return head["v"], arrays
-    except (struct.error, KeyError, TypeError, ValueError) as e:
-        raise ValueError(f"malformed {ENCODING} message: {e}") from None
+        for name, (dt, shape, b64) in obj["a"].items():
+            raw = base64.b64decode(b64, validate=True)
+            arrays[name] = np.frombuffer(raw, np.dtype(dt)).reshape(shape).copy()
+        return obj["v"], arrays
+    except (KeyError, TypeError, ValueError) as e:
+        raise ValueError(f"malformed cosim message: {type(e).__name__}: {e}") from None
+
+
+def json_schema(name: str, description: str, values: dict | None = None) -> dict:
+    """A JSON schema Foxglove can parse: `v`'s known fields typed, `a` left open (arrays)."""
+    props = {k: (t if isinstance(t, dict) else {"type": t}) for k, t in (values or {}).items()}
+    return {"title": name, "description": description, "type": "object",
+            "properties": {"v": {"type": "object", "properties": props},
+                           "a": {"type": "object", "properties": {}}}}

@@ -129,23 +129,26 @@ def cube(x: float, y: float, yaw: float, length: float, width: float, height: fl
 def cubes(cx, cy, yaw, length, width, kind) -> str:
     """N agent boxes standing on the ground, styled by AgentType `kind` (height, colour).
 
-    The per-kind constants are baked into a cached template, so only 6 values per box are formatted.
+    An agent's kind and size do not change, so they are baked with the styling into a template
+    cached per agent set: only x, y and the yaw quaternion are formatted per step.
     """
     n = len(cx)
     if n == 0:
         return ""
     k = np.asarray(kind)
-    key = k.tobytes() + k.dtype.char.encode()
+    length, width = np.asarray(length, float), np.asarray(width, float)
+    key = k.tobytes() + k.dtype.char.encode() + length.tobytes() + width.tobytes()
     tpl = _cube_templates.get(key)
     if tpl is None:
-        if len(_cube_templates) > 512:
+        if len(_cube_templates) > 256:
             _cube_templates.clear()
-        tpl = _cube_templates[key] = ",".join(_KIND_CUBE[min(max(int(i), 0), len(_KIND_CUBE) - 1)] for i in k)
+        top = len(_KIND_CUBE) - 1
+        tpl = _cube_templates[key] = ",".join(_KIND_CUBE[min(max(int(i), 0), top)] % (lo, wi)
+                                              for i, lo, wi in zip(k.tolist(), length.tolist(), width.tolist()))
     yaw = np.asarray(yaw, float)
-    flat = np.empty((n, 6))
+    flat = np.empty((n, 4))
     flat[:, 0], flat[:, 1] = cx, cy
     flat[:, 2], flat[:, 3] = np.sin(yaw / 2), np.cos(yaw / 2)
-    flat[:, 4], flat[:, 5] = length, width
     return tpl % tuple(flat.ravel().tolist())
 
 
@@ -186,6 +189,29 @@ def entity(t_ns: int, id_: str, *, cubes: str = "", lines: str = "", models: str
             '"texts":[],"models":[%s]}' % (time_json(t_ns), frame_id, id_, meta, cubes, lines, models))
 
 
+_ENTITY_TPL = ('{"timestamp":{"sec":%%d,"nsec":%%d},"frame_id":"%s","id":"%s","lifetime":{"sec":0,"nsec":0},'
+               '"frame_locked":false,"metadata":[],"arrows":[],"cubes":[%%s],"spheres":[],"cylinders":[],"lines":[],'
+               '"triangles":[],"texts":[],"models":[]}')
+_VEHICLES_TPL = '{"deletions":[],"entities":[%s,%s]}' % (_ENTITY_TPL % (WORLD, "ego"), _ENTITY_TPL % (WORLD, "agents"))
+
+
+def vehicles_update(t_ns: int, ego_cube: str, agent_cubes: str) -> bytes:
+    """The per-step SceneUpdate (entities "ego" and "agents") in one formatting operation."""
+    s, ns = divmod(t_ns, 1_000_000_000)
+    return (_VEHICLES_TPL % (s, ns, ego_cube, s, ns, agent_cubes)).encode()
+
+
+def ego_cube(x: float, y: float, yaw: float, template: str) -> str:
+    """A box from a `box_template` (size and colour baked in): only the pose is formatted."""
+    return template % (x, y, math.sin(yaw / 2), math.cos(yaw / 2))
+
+
+def box_template(length: float, width: float, height: float, rgba) -> str:
+    return ('{"pose":{"position":{"x":%%.3f,"y":%%.3f,"z":%.3f},"orientation":{"x":0,"y":0,"z":%%.6f,"w":%%.6f}},'
+            '"size":{"x":%.3f,"y":%.3f,"z":%.3f},"color":{"r":%.3f,"g":%.3f,"b":%.3f,"a":%.3f}}'
+            % (height / 2, length, width, height, *rgba))
+
+
 def scene_update(*entities: str) -> bytes:
     return ('{"deletions":[],"entities":[%s]}' % ",".join(entities)).encode()
 
@@ -205,6 +231,8 @@ EXPERT_RGBA = (1.0, 1.0, 1.0, 0.35)
 PLAN_RGBA = (0.15, 0.90, 0.35, 1.0)
 CANDIDATE_RGBA = (0.80, 0.80, 0.80, 0.45)
 TL_RGBA = {0: (0.6, 0.6, 0.6, 1.0), 1: (0.1, 0.85, 0.2, 1.0), 2: (1.0, 0.8, 0.0, 1.0), 3: (0.95, 0.1, 0.1, 1.0)}  # TLState
-_KIND_CUBE = [('{"pose":{"position":{"x":%%.2f,"y":%%.2f,"z":%.2f},"orientation":{"x":0,"y":0,"z":%%.5f,"w":%%.5f}},'
+# per kind: a cube template with the height and colour filled in, then (length, width) per agent,
+# leaving x, y, qz, qw for each step
+_KIND_CUBE = [('{"pose":{"position":{"x":%%%%.2f,"y":%%%%.2f,"z":%.2f},"orientation":{"x":0,"y":0,"z":%%%%.5f,"w":%%%%.5f}},'
                '"size":{"x":%%.2f,"y":%%.2f,"z":%.2f},"color":{"r":%.3f,"g":%.3f,"b":%.3f,"a":%.3f}}')
               % (h / 2, h, *c) for h, c in zip(AGENT_HEIGHT_M, AGENT_RGBA)]

@@ -153,8 +153,11 @@ def load_recording(path: str, net: str | None = None, with_map: bool = True, all
         raise InputError(f"{path} holds no rollout (the run stopped before its first step); nothing to replay")
     scores = text = None
     if "/cosim/scores" in topics:
-        text = bytes(topics["/cosim/scores"][-1].data)
-        scores = json.loads(text)
+        try:
+            text = json.loads(topics["/cosim/scores"][-1].data)["json"].encode()
+            scores = json.loads(text)
+        except (ValueError, KeyError, TypeError) as e:
+            raise InputError(f"{path}: unreadable /cosim/scores message ({e})") from None
     return Recording(path, meta, rollouts, complete, scores, text, centerlines, m, len(raw.messages))
 
 
@@ -193,28 +196,30 @@ def _rebuild(path: str, role: str, topics: dict, m):
         raise InputError(f"{path}: the {role} rollout has no begin record")
     cl = next((a.get("route_centerline") for v, a in ro if v.get("event") == "begin"), None)
     log = RolloutLog(begin["planner"], int(begin["seed"]), begin["network"], tuple(begin["route_edges"]))
-    ego = {v["i"]: (v, a) for v, a in decoded("ego")}
-    agents = {v["i"]: a for v, a in decoded("agents")}
+    n, last, pose_err = 0, None, []
+    for (v, a), (va, g) in zip(decoded("ego"), decoded("agents")):
+        if v["i0"] != n or va["i0"] != n or v["n"] != va["n"] or len(a["e"]) != v["n"] or len(g["count"]) != v["n"]:
+            raise InputError(f"{path}: the {role} rollout's instant blocks are out of order or damaged")
+        e, f, off = a["e"], g["f"], np.concatenate([[0], np.cumsum(g["count"])])
+        for k in range(v["n"]):
+            log.times_s.append(float(e[k, 0]))
+            log.progress_m.append(float(e[k, 1]))
+            log.ego.append(e[k, 2:].copy())
+            s0, s1 = off[k], off[k + 1]
+            log.agents.append(AgentStates(g["uid"][s0:s1].copy(), f[s0:s1, 0:2].copy(), f[s0:s1, 2].copy(),
+                                          f[s0:s1, 3].copy(), f[s0:s1, 4].copy(), f[s0:s1, 5].copy(), f[s0:s1, 6].copy(),
+                                          g["kind"][s0:s1].copy()))
+        pose_err += a["pose_err"].tolist()
+        n += v["n"]
+        last = v
     changes = {v["i"]: tuple(v["tls"]) for v, _ in decoded("tls")}
-    n = 0
-    while n in ego and n in agents and (n > 0 or 0 in changes):
-        n += 1
+    if n and 0 not in changes:
+        raise InputError(f"{path}: the {role} rollout has no traffic-light record at its first instant")
+    for i in range(n):
+        log.tls.append(changes.get(i, log.tls[-1] if log.tls else ()))
+    log.sumo_pose_error_m = pose_err
     if end is not None and n != end["n_instants"]:
         raise InputError(f"{path}: the {role} rollout has {n} complete instants of {end['n_instants']}; try --salvage")
-    last = None
-    for i in range(n):
-        v, a = ego[i]
-        t, prog = a["t"].tolist()
-        log.times_s.append(t)
-        log.progress_m.append(prog)
-        log.ego.append(a["state"])
-        if len(a["pose_err"]):
-            log.sumo_pose_error_m.append(float(a["pose_err"][0]))
-        g = agents[i]
-        log.agents.append(AgentStates(g["uid"], g["xy"], g["yaw_rad"], g["speed_mps"], g["accel_mps2"], g["length_m"],
-                                      g["width_m"], g["kind"]))
-        log.tls.append(changes.get(i, log.tls[-1] if log.tls else ()))
-        last = v
     for v, a in decoded("frames"):
         if v["step"] >= n:
             continue

@@ -2,16 +2,18 @@
 
 One file per `sim`: ZSTD-compressed chunks, one chunk per flush (every `flush_every_steps` steps,
 1 s of simulated time by default), so a run killed at any moment leaves every flushed message
-recoverable (`cosim replay --salvage`).
+recoverable (`cosim replay --salvage`). The observer only notes the step; the messages of a second
+are encoded at its flush, in one batch (cheaper than interleaving with SUMO: ~100 µs per step with
+30 agents, 4-9 % of a rollout's wall time).
 
 Channels (see cosim/recording/README.md for the full list):
   Foxglove (JSON, well-known schemas): /scene/road (road surface mesh), /scene/map (lane centre
   lines and borders, junction outlines), /scene/vehicles (ego + agents as oriented boxes),
   /scene/traffic_lights, /scene/plan (candidates + chosen plan), /scene/expert (the human
   reference's ego), /tf (world -> ego).
-  cosim (bit-exact arrays, cosim.recording.codec): /cosim/rollout (begin: route; end: end reason,
-  counters), /cosim/ego, /cosim/agents, /cosim/tls, /cosim/frames, and the same under /cosim/expert/;
-  /cosim/scores (JSON, scores.json's content).
+  cosim (JSON with bit-exact base64 arrays, cosim.recording.codec): /cosim/rollout (begin: route;
+  end: end reason, counters), /cosim/ego and /cosim/agents (one block of instants per flush),
+  /cosim/tls (on change), /cosim/frames, and the same under /cosim/expert/; /cosim/scores.
 Metadata records: cosim.recording (format version, versions), cosim.run (planner, seed, net and its
 sha256, routes, durations), cosim.config (config.json).
 """
@@ -44,20 +46,32 @@ def topic(role: str, name: str) -> str:
     return f"/cosim/{name}" if role == "planner" else f"/cosim/{role}/{name}"
 
 
-# cosim channel name -> schema description (stored as the schema's data; documentation for readers)
+# cosim channel name -> (description, typed fields of "v") -- stored as the channels' JSON schemas
 _COSIM_SCHEMAS = {
-    "rollout": {"v": "event begin: planner, seed, network, route_edges, route_edge_ids, start_lane, route_length_m; "
-                     "event end: end_reason, error, teleports, sumo_collisions, wall_s, n_instants, n_frames",
-                "a": "route_centerline (P,2) f8 (begin only)"},
-    "ego": {"v": "i (instant), tp (teleports so far), sc (SUMO collisions so far)",
-            "a": "t [time_s, progress_m] f8; state (11,) f8 rear-axle state (cosim.control.StateIndex); "
-                 "pose_err (0|1,) f8 |SUMO ego - controller ego|"},
-    "agents": {"v": "i", "a": "uid, xy (N,2), yaw_rad, speed_mps, accel_mps2, length_m, width_m, kind (cosim.types.AgentStates)"},
-    "tls": {"v": "i (first instant of this state), tls (per-TLS SUMO state strings, MapData.tls_ids order); "
-                 "written when the state changes", "a": ""},
-    "frames": {"v": "frame_id, prev_frame_id, step, time_s, command, progress_m, plan_dt_s",
-               "a": "plan_poses (N,3) f8 world frame (absent for the expert); candidates (M,N,3)"},
+    "rollout": ("event begin: planner, seed, network, route_edges, route_edge_ids, start_lane, route_length_m, "
+                "a.route_centerline (P,2); event end: end_reason, error, teleports, sumo_collisions, wall_s, "
+                "n_instants, n_frames",
+                {"event": "string", "planner": "string", "seed": "integer", "network": "string", "start_lane": "string",
+                 "route_length_m": "number", "end_reason": "string", "teleports": "integer", "sumo_collisions": "integer",
+                 "wall_s": "number", "n_instants": "integer", "n_frames": "integer"}),
+    "ego": ("a block of instants per flush (every 0.1 s step is in one): v.i0 (first instant), v.n, v.tp / v.sc "
+            "(teleports / SUMO collisions so far); a.e (n,13) float64: time_s, progress_m, the (11,) rear-axle state "
+            "(cosim.control.StateIndex); a.pose_err: |SUMO ego - controller ego| of instants >= 1 when the planner drives",
+            {"i0": "integer", "n": "integer", "tp": "integer", "sc": "integer"}),
+    "agents": ("a block of instants per flush: v.i0, v.n; a.count (n,) agents per instant, then per agent a.uid, a.kind, "
+               "a.f (.,7) float64: x, y, yaw_rad, speed_mps, accel_mps2, length_m, width_m (cosim.types.AgentStates; "
+               "x, y: the box centre)", {"i0": "integer", "n": "integer"}),
+    "tls": ("when the lights change: v.i (first instant of the state), v.tls (per-TLS SUMO state strings, "
+            "MapData.tls_ids order)", {"i": "integer", "tls": {"type": "array", "items": {"type": "string"}}}),
+    "frames": ("every planning frame: v.frame_id, prev_frame_id, step, time_s, command, progress_m, plan_dt_s; "
+               "a.plan_poses (N,3) world frame (absent for the expert), a.candidates (M,N,3)",
+               {"frame_id": "integer", "prev_frame_id": "integer", "step": "integer", "time_s": "number",
+                "command": "integer", "progress_m": "number", "plan_dt_s": "number"}),
 }
+_SCORES_SCHEMA = {"title": "cosim.Scores", "description": "json: scores.json's text (exact, may hold NaN); "
+                  "headline: EPDMS, PDMS and subscores (null where undefined)", "type": "object",
+                  "properties": {"json": {"type": "string"}, "headline": {"type": "object", "properties": {
+                      k: {"type": "number"} for k in ("epdms", "pdms", "nc", "dac", "ddc", "tlc", "ep", "ttc", "c", "lk", "hc", "ec")}}}}
 
 
 def sha256_file(path: str) -> str:
@@ -100,6 +114,8 @@ class _Role:
     begun: bool = False
     ended: bool = False
     n_instants: int = 0
+    n_blocked: int = 0  # instants already written to /cosim/ego and /cosim/agents
+    log: object = None
     n_frames: int = 0
     last_tls: tuple | None = None
     last_fx_tls: tuple | None = None
@@ -114,9 +130,7 @@ class Recorder:
     """
 
     def __init__(self, path: str, m, spec=None, planner_spec: str = "", *, flush_every_steps: int = 10,
-                 meta: dict | None = None, chunk_size: int = 4 << 20):
-        from cosim.recording.mesh import road_glb
-
+                 meta: dict | None = None, chunk_size: int = 4 << 20, compression: str = "zstd"):
         self.path = path
         self.m = m
         self.flush_every_steps = max(1, int(flush_every_steps))
@@ -127,7 +141,8 @@ class Recorder:
         self.closed = False
         os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
         self._f = open(path, "wb")
-        self._w = Writer(self._f, chunk_size=chunk_size, compression=CompressionType.ZSTD)
+        comp = {"zstd": CompressionType.ZSTD, "lz4": CompressionType.LZ4, "none": CompressionType.NONE}[compression]
+        self._w = Writer(self._f, chunk_size=chunk_size, compression=comp)
         self._w.start(profile="", library=LIBRARY)
         net = getattr(spec, "net", None) or m.path
         routes = getattr(spec, "routes", None)
@@ -145,11 +160,21 @@ class Recorder:
         self._schemas: dict[str, int] = {}
         self._channels: dict[str, int] = {}
         self._roles: dict[str, _Role] = {}
-        self._glb = road_glb(m)
+        self._glb: bytes | None = None
+        self._glb_error: BaseException | None = None
+        self._build_mesh()  # importing trimesh costs ~0.15 s: see README (overhead)
         self._static_written = False
         self._lights = None
         self.flush()
         atexit.register(self.close)
+
+    def _build_mesh(self) -> None:
+        from cosim.recording.mesh import road_glb
+
+        try:
+            self._glb = road_glb(self.m)
+        except Exception as e:  # noqa: BLE001 - reported when the mesh is written
+            self._glb_error = e
 
     # ------------------------------------------------------------------------------------- plumbing
     def _channel(self, topic_: str, schema: str, kind: str) -> int:
@@ -158,15 +183,14 @@ class Recorder:
             sid = self._schemas.get(schema)
             if sid is None:
                 if kind == "foxglove":
-                    sid = self._w.register_schema(schema, fx.SCHEMA_ENCODING, fx.schema_bytes(schema))
-                elif kind == "json":
-                    sid = self._w.register_schema(schema, "jsonschema", json.dumps({"title": schema, "type": "object"}).encode())
+                    data = fx.schema_bytes(schema)
+                elif kind == "scores":
+                    data = json.dumps(_SCORES_SCHEMA).encode()
                 else:
-                    desc = _COSIM_SCHEMAS[schema.split(".", 1)[1]]
-                    sid = self._w.register_schema(schema, codec.ENCODING, json.dumps(desc).encode())
-                self._schemas[schema] = sid
-            enc = codec.ENCODING if kind == "cosim" else "json"
-            cid = self._channels[topic_] = self._w.register_channel(topic_, enc, sid)
+                    desc, values = _COSIM_SCHEMAS[schema.split(".", 1)[1]]
+                    data = json.dumps(codec.json_schema(schema, desc, values)).encode()
+                sid = self._schemas[schema] = self._w.register_schema(schema, "jsonschema", data)
+            cid = self._channels[topic_] = self._w.register_channel(topic_, "json", sid)
         return cid
 
     def _add(self, cid: int, t_ns: int, data: bytes) -> None:
@@ -178,9 +202,30 @@ class Recorder:
     def flush(self) -> None:
         """Write the chunk in progress (compressed) and flush the file; what is flushed survives a kill."""
         t = time.perf_counter()
+        self._write_blocks()
         self._w.flush()
         self.flush_points.append((self._f.tell(), self.n_messages))
         self.flush_s += time.perf_counter() - t
+
+    def _write_blocks(self) -> None:
+        for r in self._roles.values():
+            self._drain(r)
+
+    def _drain(self, r: "_Role") -> None:
+        """Encode what the log gained since the last flush: per step the Foxglove scene, per frame the plan,
+        and one block of instants. Done at flush time, in one go: a tight loop runs about twice as fast
+        as the same work interleaved with SUMO's steps (caches stay warm)."""
+        log = r.log
+        if log is None or self.closed:
+            return
+        n = len(log.times_s)
+        for i in range(r.n_instants, n):
+            self._instant(r, log, i)
+        r.n_instants = n
+        for j in range(r.n_frames, len(log.frames)):
+            self._frame(r, log.frames[j])
+        r.n_frames = len(log.frames)
+        self._write_block(r)
 
     def _role(self, name: str) -> _Role:
         r = self._roles.get(name)
@@ -198,9 +243,13 @@ class Recorder:
     # --------------------------------------------------------------------------------- static scene
     def _write_static(self, t_ns: int) -> None:
         m = self.m
-        road = fx.entity(t_ns, "road", models=fx.model(self._glb))
-        cid = self._channel("/scene/road", "foxglove.SceneUpdate", "foxglove")
-        self._add(cid, t_ns, fx.scene_update(road))
+        if self._glb is not None:
+            road = fx.entity(t_ns, "road", models=fx.model(self._glb))
+            cid = self._channel("/scene/road", "foxglove.SceneUpdate", "foxglove")
+            self._add(cid, t_ns, fx.scene_update(road))
+        else:  # the recording stays useful without the road surface
+            print(f"cosim: warning: no road mesh in the recording ({type(self._glb_error).__name__}: {self._glb_error})",
+                  file=sys.stderr)
         seg = []  # lane centre lines and borders as LINE_LISTs (one primitive each)
         for conn in (False, True):
             idx = np.flatnonzero(m.lane_is_connector == conn)
@@ -232,7 +281,7 @@ class Recorder:
 
     # ------------------------------------------------------------------------------------ per step
     def __call__(self, log, step: int) -> None:
-        """Observer: write the instants and frames the log gained since the last call."""
+        """Observer: every flush_every_steps steps, write and flush what the log gained since the last flush."""
         r = self._role("planner")
         self._catch_up(r, log)
         if (step + 1) % self.flush_every_steps == 0:
@@ -241,14 +290,9 @@ class Recorder:
     def _catch_up(self, r: _Role, log) -> None:
         if self.closed:
             return
+        r.log = log
         if not r.begun:
             self._begin(r, log)
-        for i in range(r.n_instants, len(log.times_s)):
-            self._instant(r, log, i)
-        r.n_instants = len(log.times_s)
-        for j in range(r.n_frames, len(log.frames)):
-            self._frame(r, log.frames[j])
-        r.n_frames = len(log.frames)
 
     def _begin(self, r: _Role, log) -> None:
         t_ns = _ns(log.times_s[0]) if log.times_s else 0
@@ -266,18 +310,12 @@ class Recorder:
         r.begun = True
 
     def _instant(self, r: _Role, log, i: int) -> None:
-        # the hot path (every 0.1 s step): ~100 µs with 30 agents, most of it Foxglove string formatting
+        # per 0.1 s step (run in batches by _drain): ~60-100 µs with 30 agents, mostly Foxglove formatting
         t = log.times_s[i]
         t_ns = int(round(t * 1e9))
         ego = log.ego[i]
-        pe = log.sumo_pose_error_m
         c = r.channels
-        self._add(c["ego"], t_ns, codec.encode({"i": i, "tp": int(log.teleports), "sc": int(log.sumo_collisions)},
-                                              t=np.array([t, log.progress_m[i]], float), state=ego,
-                                              pose_err=np.array(pe[i - 1:i] if 1 <= i <= len(pe) else (), float)))
         a = log.agents[i]
-        self._add(c["agents"], t_ns, codec.encode({"i": i}, uid=a.uid, xy=a.xy_m, yaw_rad=a.yaw_rad, speed_mps=a.speed_mps,
-                                                 accel_mps2=a.accel_mps2, length_m=a.length_m, width_m=a.width_m, kind=a.kind))
         tls = tuple(log.tls[i])
         if tls != r.last_tls:  # lights change every few seconds: record the changes (the reader forward-fills)
             self._add(c["tls"], t_ns, codec.encode({"i": i, "tls": list(tls)}))
@@ -285,14 +323,12 @@ class Recorder:
         # Foxglove
         x, y, yaw = float(ego[0]), float(ego[1]), float(ego[2])
         d = _EGO.rear_axle_to_center_m
-        ego_cube = fx.cube(x + d * math.cos(yaw), y + d * math.sin(yaw), yaw, _EGO.length_m, _EGO.width_m, _EGO.height_m,
-                           fx.EGO_RGBA if r.name == "planner" else fx.EXPERT_RGBA)
+        box = fx.ego_cube(x + d * math.cos(yaw), y + d * math.sin(yaw), yaw, _EGO_BOX[r.name == "planner"])
         if r.name != "planner":
-            self._add(c["fx_ego"], t_ns, fx.scene_update(fx.entity(t_ns, r.name, cubes=ego_cube)))
+            self._add(c["fx_ego"], t_ns, fx.scene_update(fx.entity(t_ns, r.name, cubes=box)))
             return
         agent_cubes = fx.cubes(a.xy_m[:, 0], a.xy_m[:, 1], a.yaw_rad, a.length_m, a.width_m, a.kind)
-        self._add(c["fx_vehicles"], t_ns, fx.scene_update(fx.entity(t_ns, "ego", cubes=ego_cube),
-                                                          fx.entity(t_ns, "agents", cubes=agent_cubes)))
+        self._add(c["fx_vehicles"], t_ns, fx.vehicles_update(t_ns, box, agent_cubes))
         self._add(c["fx_tf"], t_ns, fx.frame_transform(t_ns, x, y, yaw))
         if tls != r.last_fx_tls and len(self.m.tls_ids):
             if self._lights is None:
@@ -305,6 +341,29 @@ class Recorder:
             body = fx.line(bars.reshape(-1, 3), (1, 1, 1, 1), 0.5, fx.LINE_LIST, colors=cols) if len(bars) else ""
             self._add(c["fx_traffic_lights"], t_ns, fx.scene_update(fx.entity(t_ns, "traffic_lights", lines=body)))
             r.last_fx_tls = tls
+
+    def _write_block(self, r: _Role) -> None:
+        """The instants since the last block as one /cosim/ego and one /cosim/agents message (a block per flush:
+        per-step messages would cost more than the rest of the recording)."""
+        log, i0, i1 = r.log, r.n_blocked, r.n_instants
+        if log is None or i1 <= i0:
+            return
+        t_ns = int(round(log.times_s[i0] * 1e9))
+        e = np.empty((i1 - i0, 13))
+        e[:, 0], e[:, 1], e[:, 2:] = log.times_s[i0:i1], log.progress_m[i0:i1], log.ego[i0:i1]
+        pe = np.array(log.sumo_pose_error_m[max(i0, 1) - 1:i1 - 1], float)  # instant i >= 1 has error i - 1
+        v = '{"i0":%d,"n":%d,"tp":%d,"sc":%d}' % (i0, i1 - i0, log.teleports, log.sumo_collisions)
+        self._add(r.channels["ego"], t_ns, codec.encode_raw(v, [("e", e), ("pose_err", pe)]))
+        A = log.agents[i0:i1]
+        cat = np.concatenate
+        f = np.empty((sum(len(a) for a in A), 7))
+        f[:, 0:2] = cat([a.xy_m for a in A]).reshape(-1, 2)
+        for k, name in enumerate(("yaw_rad", "speed_mps", "accel_mps2", "length_m", "width_m"), 2):
+            f[:, k] = cat([getattr(a, name) for a in A])
+        arrays = [("count", np.array([len(a) for a in A], np.int64)), ("uid", _le(cat([a.uid for a in A]))),
+                  ("kind", _le(cat([a.kind for a in A]))), ("f", f)]
+        self._add(r.channels["agents"], t_ns, codec.encode_raw('{"i0":%d,"n":%d}' % (i0, i1 - i0), arrays))
+        r.n_blocked = i1
 
     def _frame(self, r: _Role, f) -> None:
         t_ns = _ns(f.time_s)
@@ -323,6 +382,7 @@ class Recorder:
             self._add(r.channels["fx_plan"], t_ns, fx.scene_update(ent))
 
     def _end(self, r: _Role, log) -> None:
+        self._drain(r)
         t_ns = _ns(log.times_s[-1]) if log.times_s else 0
         v = {"event": "end", "end_reason": log.end_reason, "error": log.error, "teleports": int(log.teleports),
              "sumo_collisions": int(log.sumo_collisions), "wall_s": float(log.wall_s),
@@ -361,7 +421,11 @@ class Recorder:
     def add_scores(self, scores: dict) -> None:
         if self.closed or scores is None:
             return
-        self._add(self._channel("/cosim/scores", "cosim.Scores", "json"), self.t_max_ns, scores_json(scores))
+        text = scores_json(scores).decode()
+        head = {k: (v if isinstance(v, (int, float)) and math.isfinite(v) else None)
+                for k in _SCORES_SCHEMA["properties"]["headline"]["properties"] for v in [scores.get(k)]}
+        msg = json.dumps({"json": text, "headline": head}, separators=(",", ":")).encode()
+        self._add(self._channel("/cosim/scores", "cosim.Scores", "scores"), self.t_max_ns, msg)
         self.flush()
 
     def close(self, scores: dict | None = None) -> None:
@@ -370,6 +434,7 @@ class Recorder:
             return
         if scores is not None:
             self.add_scores(scores)
+        self._write_blocks()
         self.closed = True
         try:
             self._w.finish()
@@ -382,6 +447,15 @@ class Recorder:
 
     def __exit__(self, *exc):
         self.close()
+
+
+_EGO_BOX = {True: fx.box_template(_EGO.length_m, _EGO.width_m, _EGO.height_m, fx.EGO_RGBA),
+            False: fx.box_template(_EGO.length_m, _EGO.width_m, _EGO.height_m, fx.EXPERT_RGBA)}
+
+
+def _le(a) -> np.ndarray:
+    a = np.asarray(a)
+    return a if a.dtype.byteorder != ">" else a.astype(a.dtype.newbyteorder("<"))
 
 
 def _ns(t_s: float) -> int:

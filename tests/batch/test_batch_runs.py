@@ -31,7 +31,7 @@ def test_failing_runs_do_not_stop_the_others(nets, tmp_path, capsys):
     bad_routes = tmp_path / "bad.rou.xml"
     bad_routes.write_text('<routes><route id="ego" edges="w_in ghost"/></routes>')
     suite = write_suite(tmp_path, nets, ["idm", misbehaving("Boom"), misbehaving("Hang"), misbehaving("Segfault"),
-                                         misbehaving("NaNPlan"), "momadv2"],
+                                         misbehaving("NaNPlan"), {"spec": "momadv2:ckpt=absent.pt", "label": "momadv2"}],
                         seeds=[1], human=False, timeout_s=4,
                         extra_blocks=f'[[scenarios]]\nnet = "{nets["cross"]}"\nroutes = "{bad_routes}"\nplanners = ["idm"]\n')
     assert batch(suite, tmp_path / "o", "--workers", "2") == 0
@@ -43,7 +43,7 @@ def test_failing_runs_do_not_stop_the_others(nets, tmp_path, capsys):
     assert why["hang"][0] == "failed" and "timed out after 4 s" in why["hang"][1]
     assert why["segfault"][0] == "failed" and "SIGSEGV" in why["segfault"][1]
     assert why["nanplan"][0] == "failed" and "NaN" in why["nanplan"][1]
-    assert why["momadv2"][0] == "failed" and why["momadv2"][1]
+    assert why["momadv2"][0] == "failed" and "absent.pt" in why["momadv2"][1]  # bad input: recorded, not fatal
     assert why["bad routes"][0] == "failed" and "ghost" in why["bad routes"][1]
     assert "RuntimeError" in (tmp_path / "o" / "runs" / "cross-cross-s1-6s-w2" / "batch_planners__Boom" / "error.txt").read_text()
     md = (tmp_path / "o" / "summary.md").read_text()

@@ -114,3 +114,32 @@ def schema_fields_match(json_schema: dict, cls, path: str = "") -> list[str]:
             sub = message_class(f.message_type.full_name)
             out += schema_fields_match(s, sub, f"{path}.{name}")
     return out
+
+
+def foxglove_can_parse_schema(schema: dict, path: str = "") -> list[str]:
+    """The constraints of Foxglove's JSON-schema channel parser (every object typed with properties;
+    fields boolean/string/number/integer/object/array, enums as oneOf numeric consts)."""
+    out = []
+    if schema.get("type") != "object" or not isinstance(schema.get("properties"), dict):
+        return [f"{path or schema.get('title')}: not an object schema with properties"]
+    for name, f in schema["properties"].items():
+        p = f"{path}.{name}"
+        if isinstance(f.get("oneOf"), list):
+            if not all(isinstance(a.get("const"), (int, float)) for a in f["oneOf"]):
+                out.append(f"{p}: oneOf alternatives must be numeric consts")
+            continue
+        t = f.get("type")
+        if t == "object":
+            out += foxglove_can_parse_schema(f, p)
+        elif t == "array":
+            it = f.get("items", {})
+            if it.get("type") == "object":
+                out += foxglove_can_parse_schema(it, p + "[]")
+            elif it.get("type") not in ("boolean", "string", "number", "integer") or "contentEncoding" in it:
+                out.append(f"{p}: unsupported array items {it}")
+        elif t == "string":
+            if f.get("contentEncoding") not in (None, "base64"):
+                out.append(f"{p}: unsupported contentEncoding")
+        elif t not in ("boolean", "number", "integer"):
+            out.append(f"{p}: unsupported type {t!r}")
+    return out

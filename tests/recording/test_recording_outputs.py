@@ -85,3 +85,18 @@ def test_gif_is_an_animation(recorded, tmp_path):
     render_gif(load_recording(path), out, scores, stride=20)
     with Image.open(out) as im:
         assert im.n_frames == len(range(0, len(log.times_s), 20)) + 1
+
+
+def test_every_channel_opens_in_foxglove(recorded):
+    """No channel would show up in Foxglove as a problem: JSON messages, parseable JSON schemas, strict JSON."""
+    import recording_foxglove_check as fc
+
+    def strict(x):
+        raise ValueError(f"non-standard JSON constant {x}")
+    raw = read_raw(recorded[0])
+    for ch in raw.channels.values():
+        sc = raw.schemas[ch.schema_id]
+        assert (ch.message_encoding, sc.encoding) == ("json", "jsonschema"), ch.topic
+        assert fc.foxglove_can_parse_schema(json.loads(sc.data)) == [], ch.topic
+    for msg in raw.messages:
+        json.loads(msg.data, parse_constant=strict)
