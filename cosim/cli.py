@@ -76,7 +76,9 @@ def cmd_sim(a: argparse.Namespace) -> int:
         if a.planner != "expert" and not a.no_human:
             _, _, expert = run_scenario(spec, "expert", out, m)  # the human reference of the same scenario
             rec.add_expert(expert)  # recording (issue #5)
-        scores = evaluate(log, m, expert)
+        artefacts: dict = {}
+        scores = evaluate(log, m, expert, artefacts=artefacts)
+        rec.add_references(artefacts.get("reference_plans"))  # recording (issue #5): re-scoring reuses them
         if a.robust and planner_controls:
             from cosim.evaluation.robustness import two_stage
             scores["robustness"] = two_stage(spec, a.planner, log, m, out)

@@ -24,6 +24,7 @@ from cosim.rollout import RolloutLog
 from cosim.scoring.comfort import extended_comfort
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.scene import ScoringScene
+from cosim.scoring.progress import ego_progress_v1, ego_progress_v2
 from cosim.scoring.scorer import EPDMS_KEYS, score_proposals
 
 HISTORY_STEPS = 15  # NAVSIM's past trajectory: states at -1.5 ... -0.2 s (14 of them)
@@ -71,9 +72,24 @@ def _aggregate(sub: dict, ec: np.ndarray, has_ec: np.ndarray, cfg: ScorerConfig)
     return sub["nc"] * sub["dac"] * sub["ddc"] * sub["tlc"] * w / den
 
 
+def _pairwise_progress(view: dict, i: int, out: dict, j: int, cfg: ScorerConfig) -> None:
+    """EP (v2 and v1.1) and the v1.1 PDMS of proposal j normalised against the reference (index 0) alone."""
+    pair = [0, j]
+    view["ep"][i] = ego_progress_v2(out["progress_m"][pair], out["multiplicative"][pair], cfg)[1]
+    ep1 = ego_progress_v1(out["progress_m"][pair], out["multiplicative_v1"][pair], cfg)[1]
+    view["ep_v1"][i] = ep1
+    w = (cfg.v1_weight_ep, cfg.v1_weight_ttc, cfg.v1_weight_c, cfg.v1_weight_ddc)
+    weighted = w[0] * ep1 + w[1] * out["ttc_v1"][j] + w[2] * out["c"][j] + w[3] * out["ddc_v1"][j]
+    view["pdm_score_v1"][i] = out["multiplicative_v1"][j] * weighted / sum(w)
+
+
 def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
-                 cfg: ScorerConfig = ScorerConfig()) -> dict:
-    """Both views for every planning frame that has 4 s of rollout after it."""
+                 cfg: ScorerConfig = ScorerConfig(), references: np.ndarray | None = None) -> dict:
+    """Both views for every planning frame that has 4 s of rollout after it.
+
+    references: (F, 8, 3) PDM-Closed plans of these frames from an earlier scoring of the same
+    rollout (a recording stores them), so that re-scoring need not re-plan; None plans them here.
+    """
     route = log.route
     layers = scoring_map(m, route)
     ego = np.asarray(log.ego)
@@ -88,14 +104,17 @@ def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
     is_expert = frames[0].plan_poses is None
     plans = executed_plans(ego, steps, 8)[0] if is_expert else [f.plan_poses for f in frames]
 
-    pdm = PDMClosedPlanner(scorer=cfg, plan_steps=cfg.horizon_steps)  # the EP reference needs only 4 s
-    pdm.reset(m, route, log.seed)
-    builder = ObservationBuilder(m, route)
-    refs = []
-    for f, k in zip(frames, steps):
-        obs = builder.build(f.frame_id, f.prev_frame_id, log.times_s[k], ego[k], ego[max(0, k - 19):k + 1],
-                            log.agents[k], log.tls[k], log.progress_m[k])
-        refs.append(pdm.plan(obs).poses)
+    if references is not None and len(references) == len(frames):
+        refs = list(np.asarray(references, dtype=float))
+    else:
+        pdm = PDMClosedPlanner(scorer=cfg, plan_steps=cfg.horizon_steps)  # the EP reference needs only 4 s
+        pdm.reset(m, route, log.seed)
+        builder = ObservationBuilder(m, route)
+        refs = []
+        for f, k in zip(frames, steps):
+            obs = builder.build(f.frame_id, f.prev_frame_id, log.times_s[k], ego[k], ego[max(0, k - 19):k + 1],
+                                log.agents[k], log.tls[k], log.progress_m[k])
+            refs.append(pdm.plan(obs).poses)
     humans = human_plans(log, expert, steps) if expert is not None and not is_expert else None
 
     horizon = cfg.horizon_steps * cfg.dt_s
@@ -111,14 +130,18 @@ def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
     for i, k in enumerate(steps):
         scene = ScoringScene(layers.smap, agents_from_frames(log.agents[k:k + T], red[k:k + T], T))
         hist = ego[max(0, k - HISTORY_STEPS):max(0, k - 1)] if k >= HISTORY_STEPS else None
-        a = score_proposals(np.stack([sim[0, i], sim[1, i]]), scene, cfg, hist)
-        b = score_proposals(np.stack([sim[0, i], ego[k:k + T]]), scene, cfg, hist)
-        for key in keys:
-            ps[key][i], cl[key][i] = a[key][1], b[key][1]
+        # one scorer call for [reference, tracked plan, executed, (human)]: only EP couples proposals,
+        # so it is re-normalised per pair (reference, candidate) exactly as NAVSIM scores two at a time
+        group = [sim[0, i], sim[1, i], ego[k:k + T]] + ([sim[2, i]] if humans is not None else [])
+        out = score_proposals(np.stack(group), scene, cfg, hist)
+        for view, j in ((ps, 1), (cl, 2)):
+            for key in keys:
+                view[key][i] = out[key][j]
+            _pairwise_progress(view, i, out, j, cfg)
         if humans is not None:
-            h = score_proposals(sim[2, i][None], scene, cfg, None)
             for key in EPDMS_KEYS:
-                hum[key][i] = h[key][0]
+                hum[key][i] = out[key][3]
+            hum["hc"][i] = 1.0  # the human is scored without a past (NAVSIM): its HC is 1
     # EC between consecutive frames' simulated plans (both views share it: the executed trajectory
     # of two overlapping windows is one trajectory, so its own EC would always be 1)
     consecutive = np.r_[False, np.diff(steps) == PLAN_STRIDE]

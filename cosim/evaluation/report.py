@@ -43,9 +43,14 @@ def red_light_runs(log: RolloutLog, m: MapData) -> int:
 
 
 def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
-             cfg: ScorerConfig = ScorerConfig(), cl_cfg: ClosedLoopConfig = ClosedLoopConfig()) -> dict:
+             cfg: ScorerConfig = ScorerConfig(), cl_cfg: ClosedLoopConfig = ClosedLoopConfig(),
+             references: np.ndarray | None = None, artefacts: dict | None = None) -> dict:
+    """scores.json of a finished rollout. references: the EP reference plans of an earlier scoring
+    (see score_frames); artefacts, when given, receives them ("reference_plans") for the recording."""
     route = log.route
-    fr = score_frames(log, m, expert, cfg)
+    fr = score_frames(log, m, expert, cfg, references)
+    if artefacts is not None and "reference_plans" in fr:
+        artefacts["reference_plans"] = fr["reference_plans"]
     summary = summarize(log, route)
     ego = np.asarray(log.ego)
     out: dict = {"planner": log.planner, "seed": log.seed, "network": log.network, "n_frames": fr["n_frames"] if "n_frames" in fr else len(fr["steps"])}
@@ -95,7 +100,9 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
                                ego_progress_m=prog, expert_progress_m=exp_prog, ttc=float(raw["ttc"].min()),
                                speed_limit=slc, comfort=1.0 if comf is None or comf >= 1.0 else 0.0, cfg=cl_cfg)
     boxes, uid = agent_table(log)
-    others = np.array([s for a in log.agents for s, k in zip(a.speed_mps, a.kind) if k in (AgentType.CAR, AgentType.TRUCK)])
+    speeds = np.concatenate([a.speed_mps for a in log.agents]) if log.agents else np.zeros(0)
+    kinds_all = np.concatenate([a.kind for a in log.agents]) if log.agents else np.zeros(0)
+    others = speeds[np.isin(kinds_all, (int(AgentType.CAR), int(AgentType.TRUCK)))]
     out["bench2drive"] = bench2drive(route_completion=summary["route_completion"],
                                      collided_kinds=[kinds.get(u, 0) for u in col["first_contact_s"]],
                                      red_light_runs=runs, ego_speed_mps=ego[:, 3], others_speed_mps=others,

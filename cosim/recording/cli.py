@@ -90,7 +90,7 @@ def cmd_replay(a: argparse.Namespace) -> int:
         from cosim.evaluation.report import evaluate, format_table
 
         t = time.perf_counter()
-        new = evaluate(log, rec.map, rec.expert)
+        new = evaluate(log, rec.map, rec.expert, references=rec.references)
         dt = time.perf_counter() - t
         print(format_table(new))
         refs = []

@@ -100,6 +100,7 @@ class Recording:
     route_centerlines: dict  # role -> (P, 2) recorded centre line
     map: object | None = None  # MapData, when loaded
     n_messages: int = 0
+    references: object | None = None  # (F, 8, 3) EP reference plans of the live scoring, if recorded
 
     @property
     def planner(self):
@@ -158,7 +159,13 @@ def load_recording(path: str, net: str | None = None, with_map: bool = True, all
             scores = json.loads(text)
         except (ValueError, KeyError, TypeError) as e:
             raise InputError(f"{path}: unreadable /cosim/scores message ({e})") from None
-    return Recording(path, meta, rollouts, complete, scores, text, centerlines, m, len(raw.messages))
+    refs = None
+    if "/cosim/references" in topics:
+        try:
+            refs = codec.decode(topics["/cosim/references"][-1].data)[1]["plans"]
+        except (ValueError, KeyError) as e:
+            raise InputError(f"{path}: unreadable /cosim/references message ({e})") from None
+    return Recording(path, meta, rollouts, complete, scores, text, centerlines, m, len(raw.messages), refs)
 
 
 def _load_net(path: str, run: dict, net: str | None):

@@ -63,6 +63,8 @@ _COSIM_SCHEMAS = {
                "x, y: the box centre)", {"i0": "integer", "n": "integer"}),
     "tls": ("when the lights change: v.i (first instant of the state), v.tls (per-TLS SUMO state strings, "
             "MapData.tls_ids order)", {"i": "integer", "tls": {"type": "array", "items": {"type": "string"}}}),
+    "references": ("once, after scoring: a.plans (F,8,3) float64, the PDM-Closed plan (world frame) of every "
+                   "scored frame, the EP normaliser; re-scoring reuses it instead of re-planning", {"n": "integer"}),
     "frames": ("every planning frame: v.frame_id, prev_frame_id, step, time_s, command, progress_m, plan_dt_s; "
                "a.plan_poses (N,3) world frame (absent for the expert), a.candidates (M,N,3)",
                {"frame_id": "integer", "prev_frame_id": "integer", "step": "integer", "time_s": "number",
@@ -417,6 +419,13 @@ class Recorder:
 
     def add_metadata(self, name: str, data: dict) -> None:
         self._w.add_metadata(name, {k: str(v) for k, v in data.items()})
+
+    def add_references(self, plans) -> None:
+        """The EP reference (PDM-Closed) plans the live scoring computed, (F, 8, 3): re-scoring reuses them."""
+        if self.closed or plans is None or len(plans) == 0:
+            return
+        msg = codec.encode({"n": int(len(plans))}, plans=_le(np.asarray(plans, dtype=np.float64)))
+        self._add(self._channel("/cosim/references", "cosim.references", "cosim"), self.t_max_ns, msg)
 
     def add_scores(self, scores: dict) -> None:
         if self.closed or scores is None:
