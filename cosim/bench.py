@@ -61,6 +61,7 @@ def _stage_table(log) -> dict:
         "planner_ms_per_plan": 1000 * st["planner"] / frames,
         "controller_ms": 1000 * st["controller"] / steps,
         "observers_ms": 1000 * st["observers"] / steps,
+        "recording_share": st.get("recording_total", st["observers"]) / max(log.wall_s, 1e-9),
         "stepping_ms": 1000 * (st["world"] + st["observation"] + st["controller"] + st["observers"]) / steps,
         "wall_s": log.wall_s, "real_time_factor": sim_s / log.wall_s, "steps": steps, "frames": frames,
         "mean_agents": float(np.mean([len(a) for a in log.agents])),
@@ -164,19 +165,30 @@ def main(argv=None) -> int:
     m = load_map(a.net)
     spec = ScenarioSpec(a.net, a.routes, a.seconds, 0, 30.0)
     res["bare_libsumo"] = _bare_sumo(a.net, [a.routes], [], 0, 30.0, a.seconds)
+    from cosim.recording import Recorder
+
+    t0 = time.perf_counter()  # one-time cost per process: trimesh import and the road mesh of this map
+    Recorder(os.path.join(tmp, "warm.mcap"), m, spec, "warm").close()
+    res["recording_first_open_s"] = time.perf_counter() - t0
     logs = {}
     for p in a.planners.split(","):
-        lat = []
         try:
             from cosim.planners import make_planner
             make_planner(p)
         except InputError as e:
             res["planners"][p] = {"error": str(e)}
             continue
-        _, _, log = run_scenario(spec, p, tmp, m, frame_hooks=())
+        t0 = time.perf_counter()
+        rec = Recorder(os.path.join(tmp, f"{p}.mcap"), m, spec, p)  # recording on, as in `cosim sim`
+        t_open = time.perf_counter() - t0
+        _, _, log = run_scenario(spec, p, tmp, m, observers=(rec,))
+        t0 = time.perf_counter()
+        rec.end_rollout(log)
+        rec.close()
+        # recording = opening the file (map, road mesh) + per-step observer + finishing the file
+        log.stage_s["recording_total"] = t_open + log.stage_s["observers"] + time.perf_counter() - t0
         logs[p] = log
         res["planners"][p] = _stage_table(log)
-        del lat
     bare = res["bare_libsumo"]["step_ms"]
     for p, r in res["planners"].items():
         if "stepping_ms" in r:
@@ -231,7 +243,7 @@ def _check(res: dict) -> dict:
         out["score_subscores_ms"] = (res["scoring"]["score_subscores_ms"], "<=", TARGETS["score_subscores_ms"])
         out["score_all_ms"] = (res["scoring"]["score_all_ms"], "<=", TARGETS["score_all_ms"])
     out["peak_rss_mb"] = (res["peak_rss_mb"], "<=", TARGETS["peak_rss_mb"])
-    rec = [r["observers_ms"] / max(r["stepping_ms"] + r["planner_ms_per_plan"] / 5, 1e-9) for r in pl.values() if "observers_ms" in r]
+    rec = [r["recording_share"] for r in pl.values() if "recording_share" in r]
     if rec:
         out["recording_share"] = (max(rec), "<=", TARGETS["recording_share"])
     return {k: {"value": v, "target": f"{op} {t}", "met": bool(v <= t if op == "<=" else v >= t)} for k, (v, op, t) in out.items()}
@@ -256,6 +268,8 @@ def format_bench(res: dict) -> str:
     if "momadv2_latency" in res:
         q = res["momadv2_latency"]
         L.append(f"  MomADv2 latency (1 thread): p50 {q['p50_ms']:.2f} ms  p99 {q['p99_ms']:.2f} ms")
+    L.append(f"  recording: {100 * max(r.get('recording_share', 0) for r in res['planners'].values()):.1f} % of a rollout "
+             f"(worst planner), plus {res.get('recording_first_open_s', 0):.2f} s once per process (trimesh import, road mesh)")
     L.append(f"  peak worker memory {res['peak_rss_mb']:.0f} MB")
     for r in res.get("scaling", []):
         L.append(f"  traffic {r['vehicles']:>5} vehicles: bare {r['bare_step_ms']:.3f} ms/step, evaluator stepping "

@@ -79,20 +79,21 @@ def _ref_path(out: str, s: ScenarioKey) -> str:
     return os.path.join(out, "cache", "reference", f"{s.id}.pkl")
 
 
-def _load_reference(path: str) -> bytes | None:
+def _load_reference(path: str, validate: bool = False) -> bytes | None:
     try:
         with open(path, "rb") as f:
             data = f.read()
-        pickle.loads(data)
+        if validate:
+            pickle.loads(data)
         return data
     except Exception:
         return None
 
 
-def plan_jobs(suite: Suite, out: str, done: set[str]) -> tuple[list[Job], dict[str, bytes]]:
-    """Jobs for the runs not yet done; cached references are reused."""
+def plan_jobs(suite: Suite, out: str, done: set[str]) -> tuple[list[Job], set[str]]:
+    """Jobs for the runs not yet done, and the scenarios whose cached expert reference is reused."""
     jobs: list[Job] = []
-    cached: dict[str, bytes] = {}
+    cached: set[str] = set()
     by_scenario: dict[ScenarioKey, list[Task]] = {}
     for t in suite.tasks:
         if t.id not in done:
@@ -106,12 +107,12 @@ def plan_jobs(suite: Suite, out: str, done: set[str]) -> tuple[list[Job], dict[s
         if not (suite.human and others):
             jobs.extend(Job(t.id, "run", s, t) for t in todo)
             continue
-        ref = _load_reference(_ref_path(out, s))
-        if ref is not None:
-            cached[s.id] = ref
-        if ref is None or expert is not None:
-            jobs.append(Job(f"ref:{s.id}", "reference", s, expert, dependents=[] if ref is not None else others))
-        jobs.extend(Job(t.id, "run", s, t, needs_reference=True) for t in others if ref is not None)
+        have = _load_reference(_ref_path(out, s), validate=True) is not None
+        if have:
+            cached.add(s.id)
+        if not have or expert is not None:
+            jobs.append(Job(f"ref:{s.id}", "reference", s, expert, dependents=[] if have else others))
+        jobs.extend(Job(t.id, "run", s, t, needs_reference=True) for t in others if have)
     return jobs, cached
 
 
@@ -165,10 +166,6 @@ def _hms(s: float) -> str:
     return f"{s // 3600}:{s // 60 % 60:02d}:{s % 60:02d}" if s >= 3600 else f"{s // 60}:{s % 60:02d}"
 
 
-class _Terminate(Exception):
-    pass
-
-
 def run_batch(suite: Suite, out: str, backend, resume: bool = False, retry_failed: bool = False,
               progress: bool = True, tty: bool | None = None, stream=None) -> dict:
     """Run what the suite still lacks in `out`; returns counts. Ctrl-C / SIGTERM stop it cleanly (KeyboardInterrupt)."""
@@ -211,9 +208,10 @@ def run_batch(suite: Suite, out: str, backend, resume: bool = False, retry_faile
         if prog:
             prog.update(task.id, rec["status"] == "ok", rec["reason"], secs)
 
+    # expert references live in the cache folder, read when a run that needs one is submitted
     ready = deque(j for j in jobs if not j.needs_reference or j.scenario.id in cached)
-    refs: dict[str, bytes] = dict(cached)
-    pending_refs: dict[str, int] = {}  # scenario id -> runs still to be submitted with it
+    del cached
+    pending_refs: dict[str, int] = {}  # scenario id -> runs still to be submitted with its reference
     for j in ready:
         if j.needs_reference:
             pending_refs[j.scenario.id] = pending_refs.get(j.scenario.id, 0) + 1
@@ -230,16 +228,22 @@ def run_batch(suite: Suite, out: str, backend, resume: bool = False, retry_faile
     try:
         while ready or running:
             while ready and backend.capacity > 0:
-                # references first (they unlock other runs), then runs in suite order
-                j = next((x for x in ready if x.kind == "reference"), None) or ready[0]
+                # runs whose reference is there first (results stream early, few references in flight), then
+                # the next scenario's reference; the order changes no number
+                j = next((x for x in ready if x.kind == "run"), None) or ready[0]
                 ready.remove(j)
-                ref = refs.get(j.scenario.id) if j.needs_reference else None
+                ref = None
+                if j.needs_reference:
+                    ref = _load_reference(_ref_path(out, j.scenario))
+                    if ref is None:
+                        record(j.task, {"ok": False, "reason": "the cached expert reference of this scenario is "
+                                        "missing or unreadable (rerun with --resume)"}, True, None)
+                        continue
                 backend.submit(j.key, j.payload(), ref, suite.timeout_s, reference_key=j.scenario.id if ref else None)
                 running[j.key] = (j, time.monotonic())
                 if j.needs_reference:
                     pending_refs[j.scenario.id] -= 1
                     if pending_refs[j.scenario.id] == 0:
-                        refs.pop(j.scenario.id, None)
                         backend.release_reference(j.scenario.id)
             for key, res in backend.poll(0.5):
                 j, t0 = running.pop(key)
@@ -252,7 +256,6 @@ def run_batch(suite: Suite, out: str, backend, resume: bool = False, retry_faile
                             f.write(res["reference"])
                         os.replace(p + ".tmp", p)
                         if j.dependents:
-                            refs[j.scenario.id] = res["reference"]
                             pending_refs[j.scenario.id] = len(j.dependents)
                             ready.extend(Job(t.id, "run", j.scenario, t, needs_reference=True) for t in j.dependents)
                         if j.task is not None:
