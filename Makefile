@@ -13,8 +13,11 @@ SECONDS ?= 60
 SEED    ?= 0
 OUT     ?=
 MCAP    ?=
+SUITE   ?= suites/default.toml
+WORKERS ?=
+BACKEND ?= local
 
-.PHONY: help venv sim test networks bench replay clean
+.PHONY: help venv sim test networks bench replay score clean
 
 help:
 	@echo "make sim NET=networks/junction.net.xml [ROUTES=...] [PLANNER=pdm|idm|cv|expert] [SECONDS=60] [SEED=0] [OUT=dir]"
@@ -22,6 +25,7 @@ help:
 	@echo "make networks   rebuild networks/*.net.xml from their plain-XML sources with netconvert"
 	@echo "make bench      where the time goes: per-stage costs, real-time factors, scoring, memory, scaling"
 	@echo "make replay MCAP=runs/<run>/rollout.mcap   re-score a recording, write its .rrd and .png"
+	@echo "make score SUITE=suites/default.toml [WORKERS=N] [BACKEND=local|ray] [OUT=dir]   batch scoring"
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -45,6 +49,10 @@ networks: $(STAMP)
 replay: $(STAMP)
 	@test -n "$(MCAP)" || { echo "usage: make replay MCAP=runs/<run>/rollout.mcap"; exit 2; }
 	$(BIN)/cosim replay $(MCAP) --rescore --rrd $(MCAP:.mcap=.rrd) --png $(MCAP:.mcap=.png)
+
+score: $(STAMP)
+	$(BIN)/cosim batch --suite $(SUITE) --resume --backend $(BACKEND) $(if $(WORKERS),--workers $(WORKERS)) \
+		--out $(or $(OUT),runs/score-$(notdir $(SUITE:.toml=)))
 
 bench: $(STAMP)
 	$(BIN)/python -m cosim.bench --out runs/bench/bench.json

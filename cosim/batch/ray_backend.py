@@ -108,6 +108,7 @@ class RayBackend:
                 ref = self.ray.put(reference)
                 if reference_key is not None:
                     self._refs[reference_key] = ref
+        payload = {k: v for k, v in payload.items() if k != "scratch"}  # a cluster node has its own disk
         obj = self.remote.remote(dict(payload, files=files), ref)
         self.running[obj] = (key, time.monotonic() + timeout_s, timeout_s)
 

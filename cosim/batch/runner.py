@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import os
 import pickle
+import shutil
 import signal
 import sys
 import time
@@ -170,6 +171,27 @@ def run_batch(suite: Suite, out: str, backend, resume: bool = False, retry_faile
               progress: bool = True, tty: bool | None = None, stream=None) -> dict:
     """Run what the suite still lacks in `out`; returns counts. Ctrl-C / SIGTERM stop it cleanly (KeyboardInterrupt)."""
     os.makedirs(out, exist_ok=True)
+    lock = _lock(out)
+    try:
+        return _run_batch(suite, out, backend, resume, retry_failed, progress, tty, stream)
+    finally:
+        lock.close()
+
+
+def _lock(out: str):
+    """One batch per output folder at a time."""
+    import fcntl
+
+    f = open(os.path.join(out, ".lock"), "w")
+    try:
+        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        f.close()
+        raise InputError(f"another cosim batch is writing to {out}") from None
+    return f
+
+
+def _run_batch(suite: Suite, out: str, backend, resume: bool, retry_failed: bool, progress: bool, tty, stream) -> dict:
     results = os.path.join(out, RESULTS)
     records = read_records(results)
     if records and not resume:
@@ -186,6 +208,8 @@ def run_batch(suite: Suite, out: str, backend, resume: bool = False, retry_faile
     jobs, cached = plan_jobs(suite, out, done)
     n_runs = sum(1 for t in suite.tasks if t.id not in done)
     _write_session(out, suite, backend, resume, n_runs, len(jobs), stream)
+    scratch = os.path.join(out, ".scratch")  # runs' scratch files; a killed run's are removed here
+    shutil.rmtree(scratch, ignore_errors=True)
     writer = ResultsWriter(results)
     prog = Progress(len(jobs) + sum(len(j.dependents) for j in jobs), stream, tty) if progress else None
     counts = {"ok": 0, "failed": 0, "skipped": len(done & {t.id for t in suite.tasks}), "runs": n_runs}
@@ -239,7 +263,7 @@ def run_batch(suite: Suite, out: str, backend, resume: bool = False, retry_faile
                         record(j.task, {"ok": False, "reason": "the cached expert reference of this scenario is "
                                         "missing or unreadable (rerun with --resume)"}, True, None)
                         continue
-                backend.submit(j.key, j.payload(), ref, suite.timeout_s, reference_key=j.scenario.id if ref else None)
+                backend.submit(j.key, dict(j.payload(), scratch=scratch), ref, suite.timeout_s, reference_key=j.scenario.id if ref else None)
                 running[j.key] = (j, time.monotonic())
                 if j.needs_reference:
                     pending_refs[j.scenario.id] -= 1
@@ -273,8 +297,8 @@ def run_batch(suite: Suite, out: str, backend, resume: bool = False, retry_faile
                                    True, None)
                 else:
                     record(j.task, res, j.needs_reference, secs)
-    except KeyboardInterrupt:
-        backend.shutdown()
+    except BaseException:
+        backend.shutdown()  # no run outlives the batch (Ctrl-C, SIGTERM, or a bug here)
         raise
     finally:
         if in_main:
@@ -282,6 +306,7 @@ def run_batch(suite: Suite, out: str, backend, resume: bool = False, retry_faile
         writer.close()
         if prog:
             prog.close()
+        shutil.rmtree(scratch, ignore_errors=True)
     counts["wall_s"] = round(time.monotonic() - t_start, 2)
     _finish_session(out, counts)
     return counts

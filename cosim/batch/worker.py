@@ -76,7 +76,8 @@ def _normalize(scores: dict, net_name: str, timing: dict) -> dict:
 
 def execute(payload: dict, reference: bytes | None = None) -> dict:
     """payload: kind ('reference' | 'run'), planner, net, routes, seed, seconds, warmup_s, score (reference
-    jobs: also score the expert as a planner), optional files (shipped inputs). reference: the pickled expert
+    jobs: also score the expert as a planner), optional files (shipped inputs), optional scratch (a folder
+    for the run's scratch files, which the batch removes even when it had to kill the run). reference: the pickled expert
     RolloutLog of this scenario (the human), or None.
     Returns {ok, reason, scores, reference, timing, traceback}."""
     t0 = time.perf_counter()
@@ -85,7 +86,10 @@ def execute(payload: dict, reference: bytes | None = None) -> dict:
     out = {"ok": False, "reason": None, "scores": None, "reference": None, "traceback": None,
            "timing": {"pid": os.getpid(), "host": os.uname().nodename}}
     timing = out["timing"]
-    tmp = tempfile.mkdtemp(prefix="cosim-batch-")
+    scratch = payload.get("scratch")  # the batch's own folder (local), else the system's temp folder (Ray)
+    if scratch:
+        os.makedirs(scratch, exist_ok=True)
+    tmp = tempfile.mkdtemp(prefix="cosim-batch-", dir=scratch or None)
     try:
         net, routes = _materialize(payload, tmp)
         spec = ScenarioSpec(net, routes, float(payload["seconds"]), int(payload["seed"]), float(payload["warmup_s"]))
