@@ -8,7 +8,7 @@ STAMP   := $(VENV)/.installed-stamp
 
 NET     ?= networks/junction.net.xml
 ROUTES  ?= $(wildcard routes/$(notdir $(NET:.net.xml=.rou.xml)))
-PLANNER ?= pdm
+PLANNER ?= momadv2
 SECONDS ?= 60
 SEED    ?= 0
 OUT     ?=
@@ -17,13 +17,15 @@ SUITE   ?= suites/default.toml
 WORKERS ?=
 BACKEND ?= local
 
-.PHONY: help venv sim test networks bench replay score clean
+.PHONY: help venv sim test networks bench replay score data train clean
 
 help:
-	@echo "make sim NET=networks/junction.net.xml [ROUTES=...] [PLANNER=pdm|idm|cv|expert] [SECONDS=60] [SEED=0] [OUT=dir]"
+	@echo "make sim NET=networks/junction.net.xml [ROUTES=...] [PLANNER=momadv2[:opts]|pdm|idm|cv|expert] [SECONDS=60] [SEED=0] [OUT=dir]"
 	@echo "make test       run the test suite"
 	@echo "make networks   rebuild networks/*.net.xml from their plain-XML sources with netconvert"
 	@echo "make bench      where the time goes: per-stage costs, real-time factors, scoring, memory, scaling"
+	@echo "make data       generate MomADv2 expert demonstrations in SUMO (data/, not committed)"
+	@echo "make train      train MomADv2 stage I + II (resumable) into planner/checkpoints/momadv2.pt"
 	@echo "make replay MCAP=runs/<run>/rollout.mcap   re-score a recording, write its .rrd and .png"
 	@echo "make score SUITE=suites/default.toml [WORKERS=N] [BACKEND=local|ray] [OUT=dir]   batch scoring"
 
@@ -49,6 +51,14 @@ networks: $(STAMP)
 replay: $(STAMP)
 	@test -n "$(MCAP)" || { echo "usage: make replay MCAP=runs/<run>/rollout.mcap"; exit 2; }
 	$(BIN)/cosim replay $(MCAP) --rescore --rrd $(MCAP:.mcap=.rrd) --png $(MCAP:.mcap=.png)
+
+data: $(STAMP)
+	$(BIN)/python -m planner.data --out data --workers 2
+
+# OMP_WAIT_POLICY=PASSIVE: without it training slows 5-10x whenever another process takes a core
+train: $(STAMP)
+	OMP_WAIT_POLICY=PASSIVE $(BIN)/python -m planner.train --data data --out planner/checkpoints \
+		--steps1 4800 --steps2 2000 --variant-steps 300 --eval-every 400 --max-minutes 44
 
 score: $(STAMP)
 	$(BIN)/cosim batch --suite $(SUITE) --resume --backend $(BACKEND) $(if $(WORKERS),--workers $(WORKERS)) \

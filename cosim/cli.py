@@ -23,7 +23,8 @@ def _sim_parser(sub) -> None:
         "ego route that crosses at least one junction is picked."), formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--net", required=True, help="SUMO network (*.net.xml)")
     p.add_argument("--routes", default=None, help="SUMO demand (*.rou.xml); a <route id=\"ego\"> in it is the ego's route")
-    p.add_argument("--planner", default="pdm", help="momadv2[:options] | pdm | idm | cv | expert (default: %(default)s)")
+    p.add_argument("--planner", default="momadv2",
+                   help="momadv2[:opt=val,...] | pdm | idm | cv | expert | module:Class | file.py:Class (default: %(default)s)")
     p.add_argument("--seconds", type=float, default=60.0, help="simulated duration (default: %(default)s)")
     p.add_argument("--seed", type=int, default=0, help="seed for SUMO, generated traffic and the ego route (default: %(default)s)")
     p.add_argument("--out", default=None, help="run folder (default: runs/<net>-<planner>-s<seed>-<time>)")

@@ -32,6 +32,7 @@ from planner.ssmq import MEMORY_STRATEGIES, SSMQ, MemoryEntry, PlanningMemory
 DEFAULT_CKPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "checkpoints", "momadv2.pt")
 _ONOFF = {"on": True, "off": False, "1": True, "0": False, "true": True, "false": False}
 EGO_HALF_LEN, EGO_HALF_WID, EGO_CENTER_X = 2.6, 1.0, 1.4  # box around the rear axle (Pacifica-like)
+ROUTE_W, ROUTE_FREE_M = 6.0, 0.5  # rescore: score -= ROUTE_W * max(mean deviation from the route - ROUTE_FREE_M, 0)
 
 
 def load_model(path: str) -> tuple[MomADv2Model, dict, dict]:
@@ -89,16 +90,19 @@ def parse_opts(opts: str) -> dict:
 
 
 def headings(xy: np.ndarray, min_step: float = 0.3) -> np.ndarray:
-    """Yaw of each waypoint from the path direction (kept from the previous one when barely moving)."""
-    prev = np.vstack([[0.0, 0.0], xy[:-1]])
+    """Yaw of each waypoint from the path direction (kept from the previous one when barely moving).
+
+    xy (..., T, 2) -> (..., T); the start yaw (the ego's own) is 0 in the ego frame.
+    """
+    prev = np.concatenate([np.zeros_like(xy[..., :1, :]), xy[..., :-1, :]], -2)
     d = xy - prev
-    yaw = np.zeros(len(xy))
-    last = 0.0
-    for i in range(len(xy)):
-        if np.hypot(*d[i]) >= min_step:
-            last = float(np.arctan2(d[i, 1], d[i, 0]))
-        yaw[i] = last
-    return yaw
+    yaw = np.arctan2(d[..., 1], d[..., 0])
+    moving = np.hypot(d[..., 0], d[..., 1]) >= min_step
+    T = xy.shape[-2]
+    idx = np.where(moving, np.arange(T), -1)
+    last = np.maximum.accumulate(idx, axis=-1)  # index of the last moving step so far
+    out = np.take_along_axis(yaw, np.maximum(last, 0), -1)
+    return np.where(last >= 0, out, 0.0)
 
 
 def collision_free(cands: np.ndarray, feats: dict, n_steps: int = 8) -> np.ndarray:
@@ -112,7 +116,7 @@ def collision_free(cands: np.ndarray, feats: dict, n_steps: int = 8) -> np.ndarr
     ay = a[:, 1][None] + a[:, 5][None] * t[:, None]
     ar = np.hypot(a[:, 6], a[:, 7])[None] * 0.5 * 0.9
     c = cands[:, :n_steps]
-    yaw = np.stack([headings(ci) for ci in c])  # (M,n)
+    yaw = headings(c)  # (M,n)
     cx = c[..., 0] + EGO_CENTER_X * np.cos(yaw)
     cy = c[..., 1] + EGO_CENTER_X * np.sin(yaw)
     d = np.hypot(cx[..., None] - ax[None], cy[..., None] - ay[None])  # (M,n,A)
@@ -123,19 +127,19 @@ def collision_free(cands: np.ndarray, feats: dict, n_steps: int = 8) -> np.ndarr
 
 
 def route_deviation(cands: np.ndarray, feats: dict, n_steps: int = 8) -> np.ndarray | None:
-    """(M,) mean distance (m) of each candidate's first n_steps waypoints to the nearest on-route centre-line point
-    (lane centres and connectors), densified to ~1 m; None when no on-route centre line is in view."""
+    """(M,) mean distance (m) of each candidate's first n_steps waypoints to the on-route centre lines
+    (lane centres and connectors; point-to-segment); None when no on-route centre line is in view."""
     pm, at = feats["poly_mask"], feats["poly_attrs"]
     sel = pm & (at[:, 1] > 0.5) & ((at[:, 0] == 0) | (at[:, 0] == 3))
     if not sel.any():
         return None
     pts = feats["polys"][sel]  # (P,20,2)
-    seg = np.linalg.norm(pts[:, 1:] - pts[:, :-1], axis=-1).max()
-    k = int(min(8, max(1, np.ceil(seg))))
-    f = np.linspace(0, 1, k, endpoint=False)[None, None, :, None]
-    dense = (pts[:, :-1, None] * (1 - f) + pts[:, 1:, None] * f).reshape(-1, 2)
+    a = pts[:, :-1].reshape(-1, 2)
+    ab = pts[:, 1:].reshape(-1, 2) - a
     c = cands[:, :n_steps].reshape(-1, 2)
-    d2 = ((c[:, None] - dense[None]) ** 2).sum(-1).min(1)
+    ac = c[:, None] - a[None]  # (C,S,2)
+    t = np.clip((ac * ab[None]).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-9)[None], 0.0, 1.0)
+    d2 = ((ac - t[..., None] * ab[None]) ** 2).sum(-1).min(1)
     return np.sqrt(d2).reshape(len(cands), -1).mean(1)
 
 
@@ -167,6 +171,7 @@ class MomADv2Planner:
         self.solver, self.S = solver or cfg.fmref.solver, S or cfg.fmref.S
         strategy = self.model.ssmq.cfg.strategy
         self.memory = PlanningMemory(self.K, cfg.ssmq.dt_frame, check_continuity=strategy in ("continuity", "alignment", "full"))
+        self.model.freeze_queries()
         self.last_info: dict = {}
         self.timings_ms: list[float] = []
 
@@ -198,7 +203,7 @@ class MomADv2Planner:
         if self.rescore:  # SparseDrive collision rescore + a route (drivable-corridor) penalty
             dev = route_deviation(cands, feats)
             if dev is not None:
-                score = score - 2.0 * np.maximum(dev - 1.0, 0.0)
+                score = score - ROUTE_W * np.maximum(dev - ROUTE_FREE_M, 0.0)
             ok = collision_free(cands, feats)
             if ok.any():
                 score[~ok] = -1e9
@@ -219,6 +224,6 @@ class MomADv2Planner:
         feats = build_features(obs)
         xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s)
         poses = np.column_stack([xy, headings(xy)])
-        cp = np.concatenate([cands, np.stack([headings(c) for c in cands])[..., None]], -1)
+        cp = np.concatenate([cands, headings(cands)[..., None]], -1)
         self.timings_ms.append((time.perf_counter() - t0) * 1e3)
         return Plan(obs.to_world(poses), DT, candidates=obs.to_world(cp), info=dict(self.last_info))

@@ -146,13 +146,21 @@ class MomADv2Model(nn.Module):
         """Baseline planner: raw planning queries and their candidates. Q_raw (B,N,d), Y_base (B,N,T,2) disp."""
         B = mem.shape[0]
         anc = self.anchors
-        q = self.anchor_enc(anc.flatten(1) / self.cfg.pos_scale) + self.query_emb.weight
-        q = q[None].expand(B, -1, -1) + mem[:, :1]  # plus the ego (instance) token, as SparseDrive
+        q0 = getattr(self, "_q0", None)  # set by freeze_queries() for inference with fixed weights
+        if q0 is None:
+            q0 = self.anchor_enc(anc.flatten(1) / self.cfg.pos_scale) + self.query_emb.weight
+        q = q0[None].expand(B, -1, -1) + mem[:, :1]  # plus the ego (instance) token, as SparseDrive
         for layer in self.dec:
             q = layer(q, mem, pad)
         anchor_disp = torch.cat([anc[:, :1], anc[:, 1:] - anc[:, :-1]], 1)[None]
         cls, Y, status = self.heads(q, anchor_disp)
         return q, cls, Y, status
+
+    @torch.no_grad()
+    def freeze_queries(self):
+        """Cache the anchor/query embedding (constant once the weights are fixed): inference only."""
+        self._q0 = None
+        self._q0 = self.anchor_enc(self.anchors.flatten(1) / self.cfg.pos_scale) + self.query_emb.weight
 
     def base(self, b, ego_keep=None):
         mem, pad = self.encode(b, ego_keep)

@@ -39,7 +39,8 @@ class SelectiveSSMBlock(nn.Module):
         self.D = nn.Parameter(torch.ones(d_in))
         self.out_proj = nn.Linear(d_in, d)
 
-    def forward(self, x: torch.Tensor) -> torch.Tensor:  # (B, L, d)
+    def forward(self, x: torch.Tensor, last_only: bool = False) -> torch.Tensor:  # (B, L, d)
+        """last_only: return only the last token (B, 1, d), skipping the other outputs (same value)."""
         L = x.shape[1]
         xz = self.in_proj(self.norm(x))
         u, z = xz.chunk(2, dim=-1)
@@ -60,10 +61,14 @@ class SelectiveSSMBlock(nn.Module):
             if self.selective:
                 dBu = dt[:, t, :, None] * Bm[:, t, None, :] * u[:, t, :, None]
                 h = dA * h + dBu
-                ys.append((h * Cm[:, t, None, :]).sum(-1))
+                if not last_only or t == L - 1:
+                    ys.append((h * Cm[:, t, None, :]).sum(-1))
             else:
                 h = dA * h + dt[:, t, :, None] * self.B * u[:, t, :, None]
-                ys.append((h * self.C).sum(-1))
+                if not last_only or t == L - 1:
+                    ys.append((h * self.C).sum(-1))
+        if last_only:
+            x, u, z = x[:, -1:], u[:, -1:], z[:, -1:]
         y = torch.stack(ys, 1) + u * self.D
         y = y * F.silu(z)  # SiLU gate
         return x + self.out_proj(y)  # residual
@@ -75,9 +80,9 @@ class SelectiveSSMEncoder(nn.Module):
         self.layers = nn.ModuleList([SelectiveSSMBlock(d, selective=selective) for _ in range(n_layers)])
         self.norm = nn.LayerNorm(d)
 
-    def forward(self, x):
-        for blk in self.layers:
-            x = blk(x)
+    def forward(self, x, last_only: bool = False):
+        for i, blk in enumerate(self.layers):
+            x = blk(x, last_only=last_only and i == len(self.layers) - 1)
         return self.norm(x)
 
 

@@ -17,7 +17,7 @@ import numpy as np
 import torch
 import torch.nn as nn
 
-from planner.selective_ssm import make_temporal
+from planner.selective_ssm import SelectiveSSMEncoder, make_temporal
 
 MEMORY_STRATEGIES = ("none", "naive", "command", "continuity", "alignment", "full")
 
@@ -177,7 +177,10 @@ class SSMQ(nn.Module):
         scale = (info["w"] * info["n_valid"][:, None, None])[..., None]
         hist_tok = (scale * info["Qh"]).flip(1)  # (B,K,M,d), oldest first
         Z = torch.cat([hist_tok, Q[:, None]], 1).permute(0, 2, 1, 3).reshape(B * M, K + 1, d)
-        H = self.encoder(Z)[:, -1].reshape(B, M, d)  # eq. 12
+        if isinstance(self.encoder, SelectiveSSMEncoder) and not torch.is_grad_enabled():
+            H = self.encoder(Z, last_only=True)[:, -1].reshape(B, M, d)  # eq. 12 (only H[-1] is computed)
+        else:
+            H = self.encoder(Z)[:, -1].reshape(B, M, d)  # eq. 12
         dQ = torch.tanh(H - Q)  # eq. 13
         has = (info["n_valid"] > 0).to(Q.dtype)[:, None, None]
         g = has * torch.sigmoid(self.g_global) * info["r"][..., None] \

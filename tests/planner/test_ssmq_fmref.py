@@ -230,3 +230,24 @@ def test_fm_refine_identity_when_flow_matches_x0():
     y = torch.randn(1, T, 2)
     yd, yc = fm.refine(torch.randn(1, D), y)
     assert torch.allclose(yd, y, atol=1e-5)
+
+
+def test_selective_ssm_last_only_matches_full_scan():
+    from planner.selective_ssm import SelectiveSSMEncoder
+
+    for sel in (True, False):
+        torch.manual_seed(0)
+        enc = SelectiveSSMEncoder(16, selective=sel)
+        x = torch.randn(3, 5, 16)
+        assert torch.allclose(enc(x)[:, -1], enc(x, last_only=True)[:, -1], atol=1e-6)
+
+
+def test_selective_ssm_is_causal():
+    from planner.selective_ssm import SelectiveSSMEncoder
+
+    torch.manual_seed(0)
+    enc = SelectiveSSMEncoder(16)
+    x = torch.randn(2, 5, 16)
+    y = x.clone()
+    y[:, 3:] += 1.0  # change the future tokens only
+    assert torch.allclose(enc(x)[:, :3], enc(y)[:, :3], atol=1e-6)
