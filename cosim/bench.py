@@ -142,6 +142,38 @@ def _scaling(tmp: str, sizes=(50, 200, 1000), seconds: float = 20.0) -> list[dic
     return out
 
 
+def _batch_throughput(tmp: str, root: str) -> dict:
+    """The same small suite (4 runs) with 1 and 2 workers: wall time, speed-up, identical results."""
+    suite = os.path.join(tmp, "bench_suite.toml")
+    with open(suite, "w") as f:
+        f.write(f"""name = "bench"
+seconds = 30
+warmup_s = 30
+seeds = [2000, 2001]
+human = false
+planners = ["pdm"]
+
+[[scenarios]]
+nets = ["{root}/networks/junction.net.xml", "{root}/networks/arterial.net.xml"]
+routes = ["generated"]
+""")
+    out = {}
+    for w in (1, 2):
+        d = os.path.join(tmp, f"batch{w}")
+        t0 = time.perf_counter()
+        r = subprocess.run([sys.executable, "-m", "cosim", "batch", "--suite", suite, "--workers", str(w), "--out", d,
+                            "--quiet"], capture_output=True, text=True)
+        out[f"workers_{w}_s"] = time.perf_counter() - t0
+        out[f"workers_{w}_rc"] = r.returncode
+        with open(os.path.join(d, "results.jsonl")) as f:
+            recs = sorted(json.loads(line)["scores"]["epdms"] for line in f if line.strip())
+        out[f"workers_{w}_epdms"] = recs
+    out["speedup"] = out["workers_1_s"] / out["workers_2_s"]
+    out["identical"] = out["workers_1_epdms"] == out["workers_2_epdms"]
+    out["runs"] = 4
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="cosim-bench", description=__doc__)
     ap.add_argument("--net", default="networks/junction.net.xml")
@@ -200,6 +232,10 @@ def main(argv=None) -> int:
     res["peak_rss_mb"] = _peak_rss_child(a.net, a.routes, "momadv2" if "momadv2" in logs else "pdm", a.seconds)
     if not a.no_scaling:
         res["scaling"] = _scaling(tmp)
+        try:
+            res["batch"] = _batch_throughput(tmp, os.path.abspath("."))
+        except (OSError, KeyError, ValueError) as e:
+            res["batch"] = {"error": str(e)}
     res["targets"] = _check(res)
     os.makedirs(os.path.dirname(a.out) or ".", exist_ok=True)
     with open(a.out, "w") as f:
@@ -274,6 +310,10 @@ def format_bench(res: dict) -> str:
     for r in res.get("scaling", []):
         L.append(f"  traffic {r['vehicles']:>5} vehicles: bare {r['bare_step_ms']:.3f} ms/step, evaluator stepping "
                  f"{r['evaluator_stepping_ms']:.3f} ms/step ({r['ratio']:.2f}x), {r['agents_read_per_step']:.0f} agents read")
+    b = res.get("batch")
+    if b and "speedup" in b:
+        L.append(f"  batch of {b['runs']} runs: 1 worker {b['workers_1_s']:.1f} s, 2 workers {b['workers_2_s']:.1f} s "
+                 f"(x{b['speedup']:.2f}), identical results: {b['identical']}")
     L.append("  targets:")
     for k, v in res["targets"].items():
         L.append(f"    {k:<26} {v['value']:9.3f}  {v['target']:<8} {'met' if v['met'] else 'MISSED'}")

@@ -18,7 +18,7 @@ from cosim.vehicle import PACIFICA
 
 @dataclass(frozen=True)
 class IDMConfig:
-    min_gap_m: float = 1.0
+    min_gap_m: float = 2.0  # PDM uses 1.0; the LQR tracker overshoots a stop by up to ~1 m (navsim-metrics §2.4)
     headway_s: float = 1.5
     accel_max_mps2: float = 1.5
     decel_max_mps2: float = 3.0
