@@ -166,7 +166,7 @@ routes = ["generated"]
         out[f"workers_{w}_s"] = time.perf_counter() - t0
         out[f"workers_{w}_rc"] = r.returncode
         with open(os.path.join(d, "results.jsonl")) as f:
-            recs = sorted(json.loads(line)["scores"]["epdms"] for line in f if line.strip())
+            recs = sorted((json.loads(line)["metrics"] or {}).get("epdms") or -1.0 for line in f if line.strip())
         out[f"workers_{w}_epdms"] = recs
     out["speedup"] = out["workers_1_s"] / out["workers_2_s"]
     out["identical"] = out["workers_1_epdms"] == out["workers_2_epdms"]
