@@ -18,7 +18,7 @@ from cosim.map.netmap import MapData
 from cosim.map.route import Route, build_route
 from cosim.observation import ObservationBuilder
 from cosim.planners.base import Planner
-from cosim.types import AgentStates, Observation, Plan
+from cosim.types import Observation, Plan
 from cosim.vehicle import PACIFICA, wrap_angle
 from cosim.world import EgoLost, Snapshot, World
 
@@ -226,9 +226,3 @@ def agent_table(log: RolloutLog) -> tuple[np.ndarray, np.ndarray]:
             uid[t, : len(a)] = a.uid
     return boxes, uid
 
-
-def empty_agents() -> AgentStates:
-    return AgentStates.empty()
-
-
-__all__ = ["FrameRecord", "Observation", "RolloutConfig", "RolloutLog", "agent_table", "run_rollout"]

@@ -10,7 +10,7 @@ import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
-from planner.features import AGENT_DIM, EGO_DIM, N_PTS, T_FUT
+from planner.features import AGENT_DIM, EGO_DIM, T_FUT
 from planner.fmref import FMRef, FMRefConfig, cumsum
 from planner.ssmq import SSMQ, SSMQConfig
 

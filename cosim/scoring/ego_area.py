@@ -91,7 +91,7 @@ def compute_ego_area(geo: EgoGeometry, smap: ScoringMap) -> EgoArea:
     b, t = geo.center.shape[:2]
     n_state = b * t
     c_pt, c_poly = smap.index.query(geo.corners.reshape(-1, 2))
-    c_state, k = c_pt // 4, c_pt % 4
+    c_state = c_pt // 4
 
     # NON_DRIVABLE: union coverage of each corner by the DAC layers.
     sel = smap.drivable_mask[c_poly]

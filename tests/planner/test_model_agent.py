@@ -12,7 +12,7 @@ from cosim.errors import InputError
 from planner.agent import DEFAULT_CKPT, MomADv2Planner, parse_opts
 from planner.anchors import fit_anchors
 from planner.features import N_AGENTS, N_POLYS, N_PTS, T_FUT, reframe, reframe_poses
-from planner.fmref import cumsum, diff
+from planner.fmref import diff
 from planner.model import ModelConfig, MomADv2Model, planning_loss
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
