@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cosim.control import simulate
+from cosim.control import plan_to_reference, simulate
 from cosim.evaluation.layers import constant_velocity_agents, scoring_map
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
@@ -63,9 +63,11 @@ class PDMClosedPlanner:
         s0 = obs.route_progress_m
         props = idm_proposals(self.route, obs, s0, np.array(LATERAL_OFFSETS_M), np.array(SPEED_FRACTIONS),
                               steps=self.plan_steps, dt_s=0.1, cfg=self.idm)  # (15, steps + 1, 3)
-        props[:, 0] = obs.ego_state[:3]  # tracking starts from where the ego really is
         n = self.scorer.n_samples
-        states = simulate(props[:, :n], obs.ego_state, 0.1)
+        # score what will be executed: the plan as output (0.5 s poses) tracked from the real ego state,
+        # not the 0.1 s proposal, whose 0.5 s chords cut the inside of curves once output
+        refs = plan_to_reference(obs.ego_state, props[:, 5:n:5], PLAN_DT_S, self.scorer.horizon_steps * 0.1, 0.1)
+        states = simulate(refs, obs.ego_state, 0.1)
         lane_states = np.zeros((1, self.m.num_lanes), np.int8)
         lane_states[0, obs.map.lane] = obs.map.tl_state
         red = self.layers.red_light_mask(lane_states)[0]
