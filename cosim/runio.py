@@ -30,11 +30,12 @@ def save_rollout(log: RolloutLog, path: str) -> None:
 def write_json(path: str, obj: dict) -> None:
     tmp = path + ".tmp"
     with open(tmp, "w") as f:
-        json.dump(obj, f, indent=2, default=_default)
+        json.dump(obj, f, indent=2, default=json_default)
     os.replace(tmp, path)
 
 
-def _default(o):
+def json_default(o):
+    """json.dump default for numpy scalars and arrays."""
     if isinstance(o, np.generic):
         return o.item()
     if isinstance(o, np.ndarray):

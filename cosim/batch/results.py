@@ -9,7 +9,7 @@ from __future__ import annotations
 import json
 import os
 
-from cosim.runio import _default
+from cosim.runio import json_default
 
 RESULTS = "results.jsonl"
 
@@ -53,7 +53,7 @@ def rewrite(path: str, records: list[dict]) -> None:
     tmp = path + ".tmp"
     with open(tmp, "w") as f:
         for r in records:
-            f.write(json.dumps(r, default=_default) + "\n")
+            f.write(json.dumps(r, default=json_default) + "\n")
         f.flush()
         os.fsync(f.fileno())
     os.replace(tmp, path)
@@ -65,7 +65,7 @@ class ResultsWriter:
         self.f = open(path, "a")
 
     def append(self, rec: dict) -> None:
-        self.f.write(json.dumps(rec, default=_default) + "\n")  # one write per line
+        self.f.write(json.dumps(rec, default=json_default) + "\n")  # one write per line
         self.f.flush()
         os.fsync(self.f.fileno())
 

@@ -162,5 +162,6 @@ def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
         out[name] = v
     out["human"] = hum if humans is not None else None
     out["plans"] = np.asarray(plans)
+    out["layers"], out["red"] = layers, red  # reused by the scenario-level red-light count
     out["reference_plans"] = np.asarray(refs)
     return out

@@ -27,18 +27,20 @@ def _mean(a) -> float | None:
     return float(a.mean()) if len(a) else None
 
 
-def red_light_runs(log: RolloutLog, m: MapData) -> int:
-    """Distinct on-route red connectors the ego's box (corners or centre) entered while red."""
-    layers = scoring_map(m, log.route)
-    lights = LaneLights(m)
+def red_light_runs(log: RolloutLog, m: MapData, layers=None, red: np.ndarray | None = None) -> int:
+    """Distinct on-route red connectors the ego's box (corners or centre) entered while red.
+
+    layers / red: the SumoScoringMap and (S, P) red mask of this rollout when already built.
+    """
+    if layers is None or red is None:
+        layers = scoring_map(m, log.route)
+        lights = LaneLights(m)
+        red = layers.red_light_mask(np.stack([lights.lane_states(t) for t in log.tls]))
     ego = np.asarray(log.ego)
     c = rear_axle_to_center(ego[:, :2], ego[:, 2])
     pts = box_corners_and_center(c[:, 0], c[:, 1], ego[:, 2], PACIFICA.length_m, PACIFICA.width_m)  # (S, 5, 2)
-    lane_states = np.stack([lights.lane_states(t) for t in log.tls])
-    red = layers.red_light_mask(lane_states)
     q, p = layers.smap.index.query(pts.reshape(-1, 2))
-    t = q // 5
-    hit = red[t, p]
+    hit = red[q // 5, p]
     return int(len(np.unique(p[hit])))
 
 
@@ -79,7 +81,7 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
     kinds = {}
     for a in log.agents:
         kinds.update(zip(a.uid.tolist(), a.kind.tolist()))
-    runs = red_light_runs(log, m)
+    runs = red_light_runs(log, m, fr.get("layers"), fr.get("red"))
     raw = cl["raw"]
     out["scenario"] = {
         "at_fault_collision": bool((raw["nc"] < 1).any()), "collisions": col["agents_hit"],

@@ -34,6 +34,7 @@ import numpy as np
 from mcap.writer import CompressionType, Writer
 
 from cosim.recording import codec
+from cosim.runio import json_default
 from cosim.recording import foxglove as fx
 from cosim.vehicle import PACIFICA as _EGO
 
@@ -96,17 +97,9 @@ def _versions() -> dict:
     return out
 
 
-def _json_default(o):
-    if isinstance(o, np.generic):
-        return o.item()
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    raise TypeError(type(o))
-
-
 def scores_json(scores: dict) -> bytes:
     """scores.json's content as recorded (compact; floats written with repr, so they round-trip)."""
-    return json.dumps(scores, separators=(",", ":"), default=_json_default).encode()
+    return json.dumps(scores, separators=(",", ":"), default=json_default).encode()
 
 
 @dataclass
