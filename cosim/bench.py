@@ -60,7 +60,9 @@ def _stage_table(log) -> dict:
         "planner_ms_per_plan": 1000 * st["planner"] / frames,
         "controller_ms": 1000 * st["controller"] / steps,
         "observers_ms": 1000 * st["observers"] / steps,
-        "recording_share": st.get("recording_total", st["observers"]) / max(log.wall_s, 1e-9),
+        # share of the rollout's wall time without recording
+        "recording_share": st.get("recording_total", st["observers"]) / max(log.wall_s - st["observers"], 1e-9),
+        "recording_child_s": st.get("recording_child_s", 0.0),
         "stepping_ms": 1000 * (st["world"] + st["observation"] + st["controller"] + st["observers"]) / steps,
         "wall_s": log.wall_s, "real_time_factor": sim_s / log.wall_s, "steps": steps, "frames": frames,
         "mean_agents": float(np.mean([len(a) for a in log.agents])),
@@ -196,7 +198,7 @@ def main(argv=None) -> int:
     m = load_map(a.net)
     spec = ScenarioSpec(a.net, a.routes, a.seconds, 0, 30.0)
     res["bare_libsumo"] = _bare_sumo(a.net, [a.routes], [], 0, 30.0, a.seconds)
-    from cosim.recording import Recorder
+    from cosim.recording import Recorder, make_recorder
 
     t0 = time.perf_counter()  # one-time cost per process: trimesh import and the road mesh of this map
     Recorder(os.path.join(tmp, "warm.mcap"), m, spec, "warm").close()
@@ -210,14 +212,16 @@ def main(argv=None) -> int:
             res["planners"][p] = {"error": str(e)}
             continue
         t0 = time.perf_counter()
-        rec = Recorder(os.path.join(tmp, f"{p}.mcap"), m, spec, p)  # recording on, as in `cosim sim`
+        rec = make_recorder(os.path.join(tmp, f"{p}.mcap"), m, spec, p)  # recording on, as in `cosim sim`
         t_open = time.perf_counter() - t0
         _, _, log = run_scenario(spec, p, tmp, m, observers=(rec,))
         t0 = time.perf_counter()
         rec.end_rollout(log)
         rec.close()
-        # recording = opening the file (map, road mesh) + per-step observer + finishing the file
+        # recording = what the rollout's process spends on it: starting the recorder, the per-step observer
+        # (packing and shipping each second to the child), finishing (waiting for the child to close the file)
         log.stage_s["recording_total"] = t_open + log.stage_s["observers"] + time.perf_counter() - t0
+        log.stage_s["recording_child_s"] = getattr(rec, "flush_s", 0.0)
         logs[p] = log
         res["planners"][p] = _stage_table(log)
     bare = res["bare_libsumo"]["step_ms"]
@@ -304,7 +308,8 @@ def format_bench(res: dict) -> str:
         q = res["momadv2_latency"]
         L.append(f"  MomADv2 latency (1 thread): p50 {q['p50_ms']:.2f} ms  p99 {q['p99_ms']:.2f} ms")
     L.append(f"  recording: {100 * max(r.get('recording_share', 0) for r in res['planners'].values()):.1f} % of a rollout "
-             f"(worst planner), plus {res.get('recording_first_open_s', 0):.2f} s once per process (trimesh import, road mesh)")
+             f"(worst planner; encoding runs in a child process on another core), plus "
+             f"{res.get('recording_first_open_s', 0):.2f} s once per process for an in-process recorder (trimesh import, road mesh)")
     L.append(f"  peak worker memory {res['peak_rss_mb']:.0f} MB")
     for r in res.get("scaling", []):
         L.append(f"  traffic {r['vehicles']:>5} vehicles: bare {r['bare_step_ms']:.3f} ms/step, evaluator stepping "

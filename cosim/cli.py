@@ -55,8 +55,8 @@ def cmd_sim(a: argparse.Namespace) -> int:
     print(f"cosim sim: {net_name}, planner {a.planner}, seed {a.seed}, {a.seconds:.0f} s", flush=True)
     observers = () if a.quiet or not sys.stderr.isatty() else (_progress(a.seconds),)
     # --- recording (issue #5): cosim/recording writes <out>/rollout.mcap while the rollout runs ---
-    from cosim.recording import Recorder
-    rec = Recorder(os.path.join(out, "rollout.mcap"), m, spec, a.planner)
+    from cosim.recording import make_recorder
+    rec = make_recorder(os.path.join(out, "rollout.mcap"), m, spec, a.planner)  # encodes in a child process
     observers += (rec,)
     # --- end recording ---
     _, scenario, log = run_scenario(spec, a.planner, out, m, observers)
@@ -91,6 +91,9 @@ def cmd_sim(a: argparse.Namespace) -> int:
         rec.add_scores(scores)  # recording (issue #5)
         print(format_table(scores))
     rec.close()  # recording (issue #5)
+    if getattr(rec, "error", None):
+        print(f"cosim sim: warning: the recording is incomplete ({rec.error}); `cosim replay --salvage` can repair it",
+              file=sys.stderr)
     print(f"  run folder: {out}")
     return 0
 

@@ -9,6 +9,9 @@
   temporal=ssm|vssm|mlp|gru|lstm|transformer            temporal model (trained variants in the checkpoint)
   K=1..8               memory length;  solver=euler|heun;  S=steps (default 2)
   rescore=on|off       SparseDrive's collision-aware rescore of the command's candidates (CV agent forecasts)
+  retime=on|off        also offer each mode re-timed from the ego's speed (planner.postprocess)
+  select=rules|learned choose among the modes with the NAVSIM rules + 0.3 p (PLUTO, planner.select; default)
+                       or by the learned score with the collision/route rescore below
   ckpt=PATH            another planner file
 """
 
@@ -22,10 +25,13 @@ import numpy as np
 import torch
 
 from cosim.errors import InputError
+from cosim.map.polyline import Polyline
 from cosim.types import Observation, Plan
 from planner.features import DT, build_features, collate
 from planner.fmref import cumsum
 from planner.model import ModelConfig, MomADv2Model
+from planner.postprocess import brake_along, on_route_lines, retime, snap_to_lanes
+from planner.select import RuleSelector
 from planner.selective_ssm import TEMPORAL_MODELS
 from planner.ssmq import MEMORY_STRATEGIES, SSMQ, MemoryEntry, PlanningMemory
 
@@ -62,7 +68,7 @@ def parse_opts(opts: str) -> dict:
         k, v = k.strip(), v.strip()
         if not eq or not v:
             raise InputError(f"bad momadv2 option '{part}' (expected key=value)")
-        if k in ("ssmq", "fmref", "rescore"):
+        if k in ("ssmq", "fmref", "rescore", "retime"):
             if v.lower() not in _ONOFF:
                 raise InputError(f"momadv2 option {k} must be on or off, not '{v}'")
             out[k] = _ONOFF[v.lower()]
@@ -82,10 +88,14 @@ def parse_opts(opts: str) -> dict:
             if v not in ("euler", "heun"):
                 raise InputError(f"momadv2 solver must be euler or heun, not '{v}'")
             out[k] = v
+        elif k == "select":
+            if v not in ("rules", "learned"):
+                raise InputError(f"momadv2 select must be rules or learned, not '{v}'")
+            out[k] = v
         elif k == "ckpt":
             out[k] = v
         else:
-            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, ckpt)")
+            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, select, ckpt)")
     return out
 
 
@@ -149,7 +159,7 @@ class MomADv2Planner:
 
     def __init__(self, ckpt: str | None = None, ssmq: bool = True, fmref: bool = True, memory: str | None = None,
                  temporal: str | None = None, K: int | None = None, solver: str | None = None, S: int | None = None,
-                 rescore: bool = True):
+                 rescore: bool = True, retime: bool = True, select: str = "rules"):
         torch.set_num_threads(1)
         self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
         cfg = self.model.cfg
@@ -166,7 +176,8 @@ class MomADv2Planner:
         # a stage-I file (baseline planner only) plans with the baseline heads
         self.baseline_only = self.meta.get("stage") == "I"
         self.use_ssmq = ssmq and self.model.ssmq.cfg.strategy != "none" and not self.baseline_only
-        self.use_fmref, self.rescore = fmref and not self.baseline_only, rescore
+        self.use_fmref, self.rescore, self.retime = fmref and not self.baseline_only, rescore, retime
+        self.select, self.selector, self.route = select, None, None
         self.K = K or cfg.ssmq.K
         self.solver, self.S = solver or cfg.fmref.solver, S or cfg.fmref.S
         strategy = self.model.ssmq.cfg.strategy
@@ -182,10 +193,17 @@ class MomADv2Planner:
     def reset(self, m, route, seed: int) -> None:
         self.memory.reset()
         torch.manual_seed(seed)
+        self.selector = RuleSelector(m, route) if self.select == "rules" else None
+        self.route = route
 
     @torch.inference_mode()
-    def plan_local(self, feats: dict, frame_id: int, prev_id: int, time_s: float) -> tuple[np.ndarray, np.ndarray]:
-        """Ego-frame (T,2) plan and the command's (M_c,T,2) candidates from one frame's features."""
+    def plan_local(self, feats: dict, frame_id: int, prev_id: int, time_s: float,
+                   select=None, center=None) -> tuple[np.ndarray, np.ndarray]:
+        """Ego-frame (T,2) plan and the (N,T,2) candidates it was chosen from, from one frame's features.
+
+        select(cands (N,T,2), prob (N,)) -> (N,) ranking (<= 0 everywhere: brake) replaces the default
+        choice (classification + SparseDrive collision rescore + route penalty); center: the route
+        centre line ahead (ego-frame Polyline) along which re-timed plans continue past their end."""
         model, cfg = self.model, self.model.cfg
         b = collate([feats])
         cmd = b["command"]
@@ -198,19 +216,39 @@ class MomADv2Planner:
             Qt, cls_s, Ys, info = Qc, model.cmd_slice(cls, cmd), Ybc, {}
         else:
             Qt, cls_s, Ys, st_s, info = model.stage2(Qc, Ybc, cmd, hist, use_ssmq=self.use_ssmq, K=self.K)
-        cands = cumsum(Ys)[0].numpy()
-        score = cls_s[0].numpy().copy()
-        if self.rescore:  # SparseDrive collision rescore + a route (drivable-corridor) penalty
-            dev = route_deviation(cands, feats)
-            if dev is not None:
-                score = score - ROUTE_W * np.maximum(dev - ROUTE_FREE_M, 0.0)
-            ok = collision_free(cands, feats)
-            if ok.any():
-                score[~ok] = -1e9
+        if self.use_fmref:  # refine every mode (one batched call), so the choice is among executable plans
+            _, yc = model.fmref.refine(Qt[0], Ys[0], S=self.S, solver=self.solver)
+            cands = yc.numpy()
+        else:
+            cands = cumsum(Ys)[0].numpy()
+        logits = cls_s[0].numpy().astype(float)
+        prob = np.exp(logits - logits.max())
+        prob /= prob.sum()
+        v0, a0 = float(feats["ego"][0]), float(feats["ego"][2])
+        if self.retime:  # each mode re-timed from the ego's speed
+            rt = retime(cands, v0, a0, center=center)
+            if os.environ.get("MOMAD_SNAP"):
+                rt = snap_to_lanes(rt, on_route_lines(feats))
+            if os.environ.get("MOMAD_BOTH"):
+                cands = np.concatenate([cands, rt])
+                prob = np.concatenate([prob, prob])
+                logits = np.concatenate([logits, logits])
+            else:
+                cands = rt
+        if select is not None:
+            score = select(cands, prob)
+        else:
+            score = logits.copy()
+            if self.rescore:  # SparseDrive collision rescore + a route (drivable-corridor) penalty
+                dev = route_deviation(cands, feats)
+                if dev is not None:
+                    score = score - ROUTE_W * np.maximum(dev - ROUTE_FREE_M, 0.0)
+                ok = collision_free(cands, feats)
+                if ok.any():
+                    score[~ok] = -1e9
         j = int(np.argmax(score))
-        if self.use_fmref:
-            _, yc = model.fmref.refine(Qt[:, j], Ys[:, j], S=self.S, solver=self.solver)
-            plan = yc[0].numpy()
+        if select is not None and score[j] <= 0.0:
+            plan, j = brake_along(cands[int(np.argmax(prob))], v0), -1
         else:
             plan = cands[j]
         if self.use_ssmq:  # write the pre-enhancement query and baseline trajectories only
@@ -222,7 +260,16 @@ class MomADv2Planner:
     def plan(self, obs: Observation) -> Plan:
         t0 = time.perf_counter()
         feats = build_features(obs)
-        xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s)
+        select = None
+        if self.selector is not None:
+            def select(c, p):  # (N,T,2) local candidates -> ranking from the rules on their world poses
+                return self.selector.rank(obs, obs.to_world(np.concatenate([c, headings(c)[..., None]], -1)), p)[0]
+        center = None
+        if self.route is not None:
+            s0 = obs.route_progress_m
+            ahead = self.route.centerline.interpolate(s0 - 5.0 + 2.0 * np.arange(130))[:, :2]
+            center = Polyline.from_points(obs.to_local(ahead))
+        xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s, select, center)
         poses = np.column_stack([xy, headings(xy)])
         cp = np.concatenate([cands, headings(cands)[..., None]], -1)
         self.timings_ms.append((time.perf_counter() - t0) * 1e3)

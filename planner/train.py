@@ -31,7 +31,8 @@ from planner.ssmq import relative_pose
 
 STRIDE = 5  # 0.1 s frames -> 0.5 s planning interval
 KEYS = ("ego", "agents", "agent_mask", "polys", "poly_attrs", "poly_mask", "command")
-PERTURB = torch.tensor([1.0, 0.75, 0.35, 1.0, 0.5, 0.2, 0.1])  # x y yaw v a steer yaw_rate (PlanTF)
+PERTURB = torch.tensor([1.0, 0.75, 0.35, 2.0, 0.5, 0.2, 0.1])  # x y yaw v a steer yaw_rate (PlanTF; v widened)
+SPEED_TAU_S = 0.5  # speed recovery: the target's speed starts at the perturbed speed, converging with this constant
 
 
 class Dataset:
@@ -78,11 +79,18 @@ def augment(b, fut, gen, p=0.5, drop=0.5):
     ego = b["ego"].clone()
     ego[:, 1] = 0.0  # v_lat and steer carry no information (always 0 for the SUMO expert)
     ego[:, 3] = 0.0
-    ego[:, 0] = (ego[:, 0] + u[:, 3]).clamp(min=0)
+    v_new = (ego[:, 0] + u[:, 3]).clamp(min=0)
+    # speed recovery: shift the target along its own heading so its speed starts at the perturbed speed
+    # and returns to the expert's (offset dv * tau at most); without it a wrong speed input is unlearnable
+    ds = (v_new - ego[:, 0])[:, None] * SPEED_TAU_S * (1 - torch.exp(-t / SPEED_TAU_S))[None]
+    fut[..., 0] = fut[..., 0] + ds * torch.cos(fut[..., 2])
+    fut[..., 1] = fut[..., 1] + ds * torch.sin(fut[..., 2])
+    ego[:, 0] = v_new
     ego[:, 2] += u[:, 4]
     ego[:, 4] += u[:, 6]
     b["ego"] = ego
     keep = (torch.rand(B, ego.shape[1], generator=gen) >= drop).float()
+    keep[:, 0] = 1.0  # the speed is always seen: candidates must start from it (closed-loop comfort)
     return b, fut, keep, ego
 
 

@@ -282,6 +282,12 @@ class Recorder:
         if (step + 1) % self.flush_every_steps == 0:
             self.flush()
 
+    def update(self, log, flush: bool = True) -> None:
+        """Take what the log gained (the background recorder's child calls this once per flush)."""
+        self._catch_up(self._role("planner"), log)
+        if flush:
+            self.flush()
+
     def _catch_up(self, r: _Role, log) -> None:
         if self.closed:
             return

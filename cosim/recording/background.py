@@ -1,0 +1,191 @@
+"""The Recorder in a forked child process, so recording costs the rollout almost nothing.
+
+Why: encoding the per-step Foxglove scene and the MCAP records is pure Python (~0.1 ms per 0.1 s
+step), 20 % of the fastest rollouts (the `expert`). SUMO and the planner use one core; the child
+encodes, compresses and writes on the other. Every `flush_every_steps` the rollout's process packs the
+log's new entries into a few arrays and sends them down a pipe (~0.1 ms per second of simulation).
+
+Same file as the in-process Recorder (the child runs one), same crash safety: a flush in the rollout
+is a flush in the child; if the rollout's process is killed the child writes what it received and
+exits without finishing the file, which `cosim replay --salvage` repairs.
+"""
+
+from __future__ import annotations
+
+import atexit
+import multiprocessing
+import os
+
+import numpy as np
+
+from cosim.rollout import RolloutLog
+from cosim.types import AgentStates
+
+_FIELDS = ("uid", "xy_m", "yaw_rad", "speed_mps", "accel_mps2", "length_m", "width_m", "kind")
+CLOSE_TIMEOUT_S = 120.0
+
+
+def _pack_agents(agents: list) -> tuple[np.ndarray, dict]:
+    counts = np.array([len(a) for a in agents], np.int64)
+    if not len(agents):
+        return counts, {}
+    return counts, {f: np.concatenate([getattr(a, f) for a in agents]) for f in _FIELDS}
+
+
+def _unpack_agents(counts: np.ndarray, arrays: dict) -> list:
+    cuts = np.cumsum(counts)[:-1]
+    parts = {f: np.split(v, cuts) for f, v in arrays.items()}
+    return [AgentStates(*(parts[f][i] for f in _FIELDS)) for i in range(len(counts))]
+
+
+def _serve(conn, parent_end, path: str, m, spec, planner_spec: str, kw: dict) -> None:
+    """Child: own the Recorder; mirror the rollout log from the deltas; obey the parent's calls."""
+    from cosim.recording.writer import Recorder
+
+    parent_end.close()  # the fork copied it: without this the parent's death would never read as EOF
+    rec, log = None, None
+    try:
+        rec = Recorder(path, m, spec, planner_spec, **kw)
+        while True:
+            try:
+                msg = conn.recv()
+            except (EOFError, OSError):  # the rollout's process is gone: keep what was flushed, do not finish
+                rec.flush()
+                return
+            op = msg[0]
+            if op == "data":
+                _, head, d, flush = msg
+                if head is not None:
+                    log = RolloutLog(**head)
+                log.times_s += d["times_s"]
+                log.ego += list(d["ego"])
+                log.progress_m += d["progress_m"]
+                log.tls += d["tls"]
+                log.sumo_pose_error_m += d["pose_err"]
+                log.agents += _unpack_agents(*d["agents"])
+                log.frames += d["frames"]
+                log.teleports, log.sumo_collisions = d["teleports"], d["sumo_collisions"]
+                rec.update(log, flush)
+            elif op == "end_rollout":
+                for k, v in msg[1].items():
+                    setattr(log, k, v)
+                rec.end_rollout(log, msg[2])
+            elif op == "close":
+                rec.close(msg[1])
+                conn.send(("closed", {"n_messages": rec.n_messages, "flush_points": rec.flush_points,
+                                      "flush_s": rec.flush_s}))
+                return
+            else:  # add_expert, add_references, add_scores, add_metadata
+                getattr(rec, op)(*msg[1:])
+    except BaseException as e:  # report at close(); the parent must not hang on a dead child
+        try:
+            if rec is not None:
+                rec.flush()
+            conn.send(("error", f"{type(e).__name__}: {e}"))
+        except (OSError, ValueError, BrokenPipeError):
+            pass
+
+
+class BackgroundRecorder:
+    """Drop-in for Recorder (observer, end_rollout, add_expert, add_references, add_scores, close)."""
+
+    def __init__(self, path: str, m, spec=None, planner_spec: str = "", **kw):
+        ctx = multiprocessing.get_context("fork")
+        self._conn, child = ctx.Pipe()
+        self._proc = ctx.Process(target=_serve, args=(child, self._conn, path, m, spec, planner_spec, kw),
+                                 name="cosim-recorder", daemon=True)
+        self._proc.start()
+        child.close()
+        self.path = path
+        self.flush_every_steps = max(1, int(kw.get("flush_every_steps", 10)))
+        self.closed = False
+        self.error: str | None = None
+        self.n_messages, self.flush_points, self.flush_s = 0, [], 0.0
+        self._n_inst = self._n_frames = self._n_err = 0
+        self._head_sent = False
+        atexit.register(self.close)
+
+    def _send(self, *msg) -> None:
+        if self.closed:
+            return
+        try:
+            self._conn.send(msg)
+        except (BrokenPipeError, OSError):
+            self._fail("the recorder process stopped")
+
+    def _ship(self, log: RolloutLog, flush: bool) -> None:
+        head = None
+        if not self._head_sent:
+            head = dict(planner=log.planner, seed=log.seed, network=log.network, route_edges=tuple(log.route_edges),
+                        route=log.route)
+            self._head_sent = True
+        i0, i1 = self._n_inst, len(log.times_s)
+        d = {"times_s": log.times_s[i0:i1], "ego": np.array(log.ego[i0:i1], float).reshape(i1 - i0, 11),
+             "progress_m": log.progress_m[i0:i1], "tls": log.tls[i0:i1],
+             "pose_err": log.sumo_pose_error_m[self._n_err:], "agents": _pack_agents(log.agents[i0:i1]),
+             "frames": log.frames[self._n_frames:], "teleports": log.teleports, "sumo_collisions": log.sumo_collisions}
+        self._n_inst, self._n_frames, self._n_err = i1, len(log.frames), len(log.sumo_pose_error_m)
+        self._send("data", head, d, flush)
+
+    def __call__(self, log: RolloutLog, step: int) -> None:
+        if (step + 1) % self.flush_every_steps == 0:
+            self._ship(log, True)
+
+    def end_rollout(self, log: RolloutLog, config_path: str | None = None) -> None:
+        self._ship(log, False)
+        self._send("end_rollout", {"end_reason": log.end_reason, "error": log.error, "wall_s": log.wall_s,
+                                   "teleports": log.teleports, "sumo_collisions": log.sumo_collisions}, config_path)
+
+    def add_expert(self, log: RolloutLog) -> None:
+        self._send("add_expert", log)
+
+    def add_references(self, plans) -> None:
+        self._send("add_references", plans)
+
+    def add_metadata(self, name: str, data: dict) -> None:
+        self._send("add_metadata", name, data)
+
+    def add_scores(self, scores: dict) -> None:
+        self._send("add_scores", scores)
+
+    def close(self, scores: dict | None = None) -> None:
+        """Finish the file and wait for the child. Idempotent."""
+        if self.closed:
+            return
+        self._send("close", scores)
+        self.closed = True
+        atexit.unregister(self.close)
+        try:
+            if self._conn.poll(CLOSE_TIMEOUT_S):
+                kind, info = self._conn.recv()
+                if kind == "closed":
+                    self.n_messages, self.flush_points, self.flush_s = info["n_messages"], info["flush_points"], info["flush_s"]
+                else:
+                    self.error = info
+            else:
+                self.error = f"the recorder process did not finish within {CLOSE_TIMEOUT_S:.0f} s"
+        except (EOFError, OSError):
+            self.error = self.error or "the recorder process stopped"
+        self._proc.join(5.0)
+        if self._proc.is_alive():
+            self._proc.kill()
+        self._conn.close()
+
+    def _fail(self, why: str) -> None:
+        self.error = self.error or why
+        self.closed = True
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+def make_recorder(path: str, m, spec=None, planner_spec: str = "", **kw):
+    """BackgroundRecorder where fork exists (Linux), else the in-process Recorder."""
+    if "fork" in multiprocessing.get_all_start_methods() and os.environ.get("COSIM_RECORD_INPROCESS") != "1":
+        return BackgroundRecorder(path, m, spec, planner_spec, **kw)
+    from cosim.recording.writer import Recorder
+
+    return Recorder(path, m, spec, planner_spec, **kw)

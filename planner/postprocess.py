@@ -1,0 +1,164 @@
+"""Kinematic re-timing of planned paths from the ego's current speed (a closed-loop post-processing step).
+
+Why: the anchor modes regress speed profiles close to their anchors' (a 6-mode WTA decoder learns each
+cluster's mean), so in closed loop the first waypoint often asks for a speed far from the ego's own
+(measured on highway_merge: 5.5 or 30 m/s candidates at 11 m/s). Tracked literally, alternating modes
+demand +-10 m/s^2 and wreck the comfort and consistency terms. Re-timing keeps each candidate's *path*
+and its *intent* (the mode's speed profile as a target and its stop point as a hard limit) but makes the
+speed start at the ego's speed and follow it with bounded acceleration and jerk, like PDM-Closed's IDM
+proposals do. Pure numpy, batched over candidates.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cosim.map.polyline import Polyline
+
+
+@dataclass(frozen=True)
+class RetimeConfig:
+    dt_s: float = 0.5            # waypoint spacing of the plans
+    sub_dt_s: float = 0.1        # integration step
+    tau_s: float = 1.2           # speed-tracking time constant towards the mode's speed profile
+    accel_max_mps2: float = 1.8  # SUMO expert's accel; NAVSIM comfort bound is 2.40
+    decel_max_mps2: float = 4.0  # comfort braking; NAVSIM comfort bound is -4.05
+    jerk_max_mps3: float = 4.0   # NAVSIM lon. jerk bound 4.13
+    stop_speed_mps: float = 1.0  # a plan whose last segment is slower than this ends in a stop
+    hard_decel_mps2: float = 8.0  # braking allowed to honour a plan's stop point
+
+
+def _arc(paths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(M,T,2) waypoints -> (M,T+1,2) polyline from the origin and (M,T+1) cumulative arc length."""
+    pts = np.concatenate([np.zeros_like(paths[:, :1]), paths], 1)
+    seg = np.hypot(*np.diff(pts, axis=1).transpose(2, 0, 1))
+    return pts, np.concatenate([np.zeros((len(paths), 1)), np.cumsum(seg, 1)], 1)
+
+
+def _along(pts: np.ndarray, s_cum: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Points at arc lengths s (M,N) along polylines pts (M,T+1,2); linear extrapolation past the end."""
+    M, n1 = s_cum.shape
+    out = np.empty(s.shape + (2,))
+    for i in range(M):  # M <= 18 candidates; np.interp is per 1-D array
+        sc, p = s_cum[i], pts[i]
+        keep = np.concatenate([[True], np.diff(sc) > 1e-6])  # drop zero-length segments
+        sc, p = sc[keep], p[keep]
+        if len(sc) < 2:  # a standing plan: straight ahead
+            out[i, :, 0], out[i, :, 1] = s[i], 0.0
+            continue
+        x = np.interp(s[i], sc, p[:, 0])
+        y = np.interp(s[i], sc, p[:, 1])
+        over = s[i] > sc[-1]
+        if over.any():
+            d = p[-1] - p[-2]
+            d = d / max(np.hypot(*d), 1e-9)
+            x[over] = p[-1, 0] + d[0] * (s[i][over] - sc[-1])
+            y[over] = p[-1, 1] + d[1] * (s[i][over] - sc[-1])
+        out[i, :, 0], out[i, :, 1] = x, y
+    return out
+
+
+def extend_along(paths: np.ndarray, center: Polyline | None, length_m: float = 200.0, step_m: float = 4.0) -> np.ndarray:
+    """(M,T,2) paths -> (M,T+E,2): each continued past its end parallel to the route centre line (its
+    lateral offset kept), so a plan re-timed faster than predicted follows the road, not a tangent."""
+    paths = np.asarray(paths, float)
+    if center is None:
+        return paths
+    s_e, lat = center.project(paths[:, -1])
+    d = step_m * np.arange(1, int(length_m / step_m) + 1)
+    poses = center.interpolate(s_e[:, None] + d[None])  # (M,E,3), clamped at the centre line's end
+    nrm = np.stack([-np.sin(poses[..., 2]), np.cos(poses[..., 2])], -1)
+    ext = poses[..., :2] + lat[:, None, None] * nrm
+    return np.concatenate([paths, ext], 1)
+
+
+def retime(paths: np.ndarray, speed_mps: float, accel_mps2: float, cfg: RetimeConfig = RetimeConfig(),
+           center: Polyline | None = None) -> np.ndarray:
+    """(M,T,2) ego-frame plans -> (M,T,2) the same paths with a feasible speed profile from the ego's state.
+
+    The mode's segment speeds are the target (time constant tau_s), acceleration and jerk are bounded,
+    and a plan that ends in a stop is never driven past its last point (braking up to hard_decel_mps2).
+    Past a path's end it continues along `center` (the route centre line, ego frame) when given.
+    """
+    paths = np.asarray(paths, float)
+    M, T, _ = paths.shape
+    pts, s_cum = _arc(paths)
+    v_seg = np.diff(s_cum, axis=1) / cfg.dt_s                           # (M,T) the mode's speeds
+    stops = v_seg[:, -1] < cfg.stop_speed_mps
+    s_end = s_cum[:, -1]
+    if center is not None:
+        pts, s_cum = _arc(extend_along(paths, center))
+    n_sub = int(round(cfg.dt_s / cfg.sub_dt_s))
+    h = cfg.sub_dt_s
+    v = np.full(M, max(speed_mps, 0.0))
+    a = np.full(M, float(np.clip(accel_mps2, -cfg.decel_max_mps2, cfg.accel_max_mps2)))
+    s = np.zeros(M)
+    out_s = np.empty((M, T))
+    for k in range(T):
+        target = v_seg[:, k]
+        for _ in range(n_sub):
+            a_des = np.clip((target - v) / cfg.tau_s, -cfg.decel_max_mps2, cfg.accel_max_mps2)
+            a = np.clip(a_des, a - cfg.jerk_max_mps3 * h, a + cfg.jerk_max_mps3 * h)
+            # honour the stop point: brake at least as hard as needed to stop there
+            gap = np.maximum(s_end - s, 0.05)
+            need = -(v * v) / (2.0 * gap)
+            a = np.where(stops & (need < a), np.maximum(need, -cfg.hard_decel_mps2), a)
+            v_new = np.maximum(v + a * h, 0.0)
+            s = s + 0.5 * (v + v_new) * h
+            v = v_new
+            a = np.where(v <= 0.0, 0.0, a)
+        s = np.where(stops, np.minimum(s, s_end), s)
+        out_s[:, k] = s
+    return _along(pts, s_cum, out_s)
+
+
+def brake_along(path: np.ndarray, speed_mps: float, decel_mps2: float = 4.0, dt_s: float = 0.5) -> np.ndarray:
+    """(T,2) path -> (T,2) waypoints braking to a stop along it at decel_mps2 (the emergency fallback)."""
+    T = len(path)
+    t = dt_s * np.arange(1, T + 1)
+    v0 = max(speed_mps, 0.0)
+    tc = np.minimum(t, v0 / decel_mps2)
+    s = v0 * tc - 0.5 * decel_mps2 * tc ** 2
+    pts, s_cum = _arc(np.asarray(path, float)[None])
+    return _along(pts, s_cum, s[None])[0]
+
+
+@dataclass(frozen=True)
+class SnapConfig:
+    ramp_s: float = 1.5      # the correction grows linearly to full over this time (the ego starts where it is)
+    max_dist_m: float = 2.5  # farther from every on-route centre line: an intended manoeuvre, left alone
+    dt_s: float = 0.5
+
+
+def snap_to_lanes(paths: np.ndarray, lines: np.ndarray | None, cfg: SnapConfig = SnapConfig()) -> np.ndarray:
+    """(M,T,2) ego-frame plans -> (M,T,2) with each waypoint pulled onto the nearest on-route centre line.
+
+    lines (P,K,2): on-route lane centre lines and connectors (ego frame), or None. Why: the network's
+    lateral error (0.3-0.5 m at 1 s, one-sided in long curves) accumulates in closed loop into a drift
+    off single-lane ramps; the map knows where the lane is.
+    """
+    if lines is None or not len(lines):
+        return paths
+    M, T, _ = paths.shape
+    a = lines[:, :-1].reshape(-1, 2)
+    ab = lines[:, 1:].reshape(-1, 2) - a
+    q = paths.reshape(-1, 2)
+    aq = q[:, None] - a[None]                                           # (M*T, S, 2)
+    t = np.clip((aq * ab[None]).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-9)[None], 0.0, 1.0)
+    proj = a[None] + t[..., None] * ab[None]
+    d2 = ((q[:, None] - proj) ** 2).sum(-1)
+    k = d2.argmin(1)
+    near = proj[np.arange(len(q)), k]
+    dist = np.sqrt(d2[np.arange(len(q)), k])
+    w = np.minimum(1.0, cfg.dt_s * np.arange(1, T + 1) / cfg.ramp_s)[None].repeat(M, 0).reshape(-1)
+    w = np.where(dist <= cfg.max_dist_m, w, 0.0)
+    return (q + w[:, None] * (near - q)).reshape(M, T, 2)
+
+
+def on_route_lines(feats: dict) -> np.ndarray | None:
+    """The on-route lane centre lines and connectors of one frame's features, (P,K,2) or None."""
+    pm, at = feats["poly_mask"], feats["poly_attrs"]
+    sel = pm & (at[:, 1] > 0.5) & ((at[:, 0] == 0) | (at[:, 0] == 3))
+    return feats["polys"][sel].astype(float) if sel.any() else None

@@ -1,0 +1,53 @@
+"""Rule-based selection among the learned candidates (PLUTO's post-processing, planner-notes §3.2).
+
+Each candidate plan is tracked from the real ego state by the project's LQR + bicycle, scored by the
+same NAVSIM scorer PDM-Closed uses (constant-velocity agents, red on-route connectors as obstacles,
+drivable area, driving direction, progress, TTC, lane keeping, comfort), and ranked by
+`rule_score + learned_weight * p_mode` (PLUTO: 0.3). The network proposes; the rules only choose among
+its proposals. When every candidate fails a multiplier the planner brakes (PDM-Closed's fallback).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cosim.control import plan_to_reference, simulate
+from cosim.evaluation.layers import constant_velocity_agents, scoring_map
+from cosim.map.netmap import MapData
+from cosim.map.route import Route
+from cosim.planners.pdm import _selection_score
+from cosim.scoring.config import ScorerConfig
+from cosim.scoring.scene import ScoringScene
+from cosim.scoring.scorer import score_proposals
+from cosim.types import Observation
+
+
+@dataclass(frozen=True)
+class SelectConfig:
+    learned_weight: float = 0.3  # PLUTO's weight of the learned probability
+    plan_dt_s: float = 0.5
+
+
+class RuleSelector:
+    def __init__(self, m: MapData, route: Route, scorer: ScorerConfig = ScorerConfig(),
+                 cfg: SelectConfig = SelectConfig()):
+        self.m, self.scorer, self.cfg = m, scorer, cfg
+        self.layers = scoring_map(m, route)
+        self.last_scores: dict | None = None
+
+    def rank(self, obs: Observation, poses_world: np.ndarray, prob: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """poses_world (N,T,3) plans at plan_dt_s, prob (N,) learned mode probabilities ->
+        (N,) final ranking, (N,) rule score (0 = fails a multiplier)."""
+        n = self.scorer.n_samples
+        refs = plan_to_reference(obs.ego_state, poses_world, self.cfg.plan_dt_s, self.scorer.horizon_steps * 0.1, 0.1)
+        states = simulate(refs, obs.ego_state, 0.1)
+        lane_states = np.zeros((1, self.m.num_lanes), np.int8)
+        lane_states[0, obs.map.lane] = obs.map.tl_state
+        red = self.layers.red_light_mask(lane_states)[0]
+        scene = ScoringScene(self.layers.smap, constant_velocity_agents(obs.agents, red, n))
+        scores = score_proposals(states, scene, self.scorer)
+        rule = _selection_score(scores, self.scorer)
+        self.last_scores = scores
+        return np.where(rule > 0, rule + self.cfg.learned_weight * prob, 0.0), rule

@@ -1,0 +1,74 @@
+"""The background recorder (a forked child encodes and writes) makes the same file as the in-process one,
+and a killed run still leaves every shipped second salvageable."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+from cosim.recording.reader import load_recording, read_raw
+
+KILLER = r"""
+import os, signal, sys
+from cosim.map import load_map
+from cosim.recording import BackgroundRecorder
+from cosim.session import ScenarioSpec, run_scenario
+net, out = sys.argv[1], sys.argv[2]
+m = load_map(net)
+spec = ScenarioSpec(net, None, 15.0, 1, 20.0)
+rec = BackgroundRecorder(os.path.join(out, "rollout.mcap"), m, spec, "idm")
+with open(os.path.join(out, "child.pid"), "w") as f:
+    f.write(str(rec._proc.pid))
+def kill(log, step):
+    if step == 75:
+        os.kill(os.getpid(), signal.SIGKILL)
+run_scenario(spec, "idm", out, m, (rec, kill))
+"""
+
+
+def test_same_messages_as_in_process(nets, tmp_path):
+    from cosim.evaluation.report import evaluate
+    from cosim.map import load_map
+    from cosim.recording import BackgroundRecorder, Recorder
+    from cosim.session import ScenarioSpec, run_scenario
+
+    m = load_map(nets["cross"])
+    spec = ScenarioSpec(nets["cross"], None, 8.0, 3, 20.0)
+    a = Recorder(str(tmp_path / "a.mcap"), m, spec, "idm")
+    b = BackgroundRecorder(str(tmp_path / "b.mcap"), m, spec, "idm")
+    _, _, log = run_scenario(spec, "idm", str(tmp_path), m, (a, b))
+    _, _, expert = run_scenario(spec, "expert", str(tmp_path), m)
+    scores = evaluate(log, m, expert)
+    for r in (a, b):
+        r.end_rollout(log)
+        r.add_expert(expert)
+        r.close(scores)
+    assert b.error is None
+    ma, mb = read_raw(a.path).messages, read_raw(b.path).messages
+    assert len(ma) == len(mb) == b.n_messages > 100
+    assert [(x.channel_id, x.log_time, x.data) for x in ma] == [(x.channel_id, x.log_time, x.data) for x in mb]
+    assert b.flush_points  # the child flushed once per simulated second
+    assert load_recording(b.path).complete["planner"] is True
+
+
+def test_killed_run_leaves_salvageable_file(nets, tmp_path):
+    from cosim.recording.salvage import salvage
+
+    out = str(tmp_path / "run")
+    os.makedirs(out)
+    p = subprocess.run([sys.executable, "-c", KILLER, nets["cross"], out], capture_output=True, timeout=120)
+    assert p.returncode == -signal.SIGKILL, p.stderr.decode()[-2000:]
+    pid = int(open(os.path.join(out, "child.pid")).read())
+    for _ in range(200):  # the child sees the closed pipe, writes what it had, exits
+        try:
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            break
+        time.sleep(0.05)
+    fixed = os.path.join(out, "fixed.mcap")
+    salvage(os.path.join(out, "rollout.mcap"), fixed)
+    r = load_recording(fixed)
+    # shipped after steps 9, 19, ..., 69: instants 0..70 survive
+    assert len(r.planner.times_s) == 71
+    assert r.complete["planner"] is False
