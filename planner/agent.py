@@ -2,17 +2,21 @@
 
 `MomADv2Planner()` loads the shipped checkpoint planner/checkpoints/momadv2.pt;
 `MomADv2Planner.from_spec('ssmq=off,fmref=off,memory=naive,temporal=gru,K=2,solver=heun')` selects ablations
-('' = the full model). Options:
+('' = the full model). Per frame: network -> the command's M_c modes (each refined by FM-Ref) ->
+closed-loop post-processing (re-timing from the ego's speed, route snapping) -> choice of one mode.
+Options:
   ssmq=on|off          SSM-Q memory enhancement (off: single-frame planning through the same refinement head)
-  fmref=on|off         FM-Ref flow residual refinement of the selected trajectory
+  fmref=on|off         FM-Ref flow residual refinement of the modes
   memory=none|naive|command|continuity|alignment|full   memory strategy (paper Table: memory strategy)
   temporal=ssm|vssm|mlp|gru|lstm|transformer            temporal model (trained variants in the checkpoint)
   K=1..8               memory length;  solver=euler|heun;  S=steps (default 2)
-  rescore=on|off       SparseDrive's collision-aware rescore of the command's candidates (CV agent forecasts)
-  retime=on|off        also offer each mode re-timed from the ego's speed (planner.postprocess)
-  select=rules|learned choose among the modes with the NAVSIM rules + 0.3 p (PLUTO, planner.select; default)
-                       or by the learned score with the collision/route rescore below
+  retime=on|off        re-time each mode from the ego's speed (planner.postprocess; off: the modes as predicted)
+  snap=center|lanes|off  pull re-timed waypoints onto the route centre line / the nearest on-route lane
+  select=rules|learned choose with the NAVSIM rules + 0.3 p + a consistency bonus (PLUTO-style,
+                       planner.select; default), or by the learned score alone (with `rescore`)
+  rescore=on|off       with select=learned: SparseDrive's collision rescore (CV agent forecasts) + a route penalty
   ckpt=PATH            another planner file
+Pure network output, as the paper evaluates it: `momadv2:select=learned,retime=off`.
 """
 
 from __future__ import annotations
@@ -88,6 +92,10 @@ def parse_opts(opts: str) -> dict:
             if v not in ("euler", "heun"):
                 raise InputError(f"momadv2 solver must be euler or heun, not '{v}'")
             out[k] = v
+        elif k == "snap":
+            if v not in ("center", "lanes", "off"):
+                raise InputError(f"momadv2 snap must be center, lanes or off, not '{v}'")
+            out[k] = v
         elif k == "select":
             if v not in ("rules", "learned"):
                 raise InputError(f"momadv2 select must be rules or learned, not '{v}'")
@@ -95,7 +103,7 @@ def parse_opts(opts: str) -> dict:
         elif k == "ckpt":
             out[k] = v
         else:
-            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, select, ckpt)")
+            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, select, ckpt)")
     return out
 
 
@@ -159,7 +167,7 @@ class MomADv2Planner:
 
     def __init__(self, ckpt: str | None = None, ssmq: bool = True, fmref: bool = True, memory: str | None = None,
                  temporal: str | None = None, K: int | None = None, solver: str | None = None, S: int | None = None,
-                 rescore: bool = True, retime: bool = True, select: str = "rules"):
+                 rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules"):
         torch.set_num_threads(1)
         self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
         cfg = self.model.cfg
@@ -177,7 +185,8 @@ class MomADv2Planner:
         self.baseline_only = self.meta.get("stage") == "I"
         self.use_ssmq = ssmq and self.model.ssmq.cfg.strategy != "none" and not self.baseline_only
         self.use_fmref, self.rescore, self.retime = fmref and not self.baseline_only, rescore, retime
-        self.select, self.selector, self.route = select, None, None
+        self.select, self.selector, self.route, self.prev_plan = select, None, None, None
+        self.snap = snap
         self.K = K or cfg.ssmq.K
         self.solver, self.S = solver or cfg.fmref.solver, S or cfg.fmref.S
         strategy = self.model.ssmq.cfg.strategy
@@ -193,8 +202,9 @@ class MomADv2Planner:
     def reset(self, m, route, seed: int) -> None:
         self.memory.reset()
         torch.manual_seed(seed)
-        self.selector = RuleSelector(m, route) if self.select == "rules" else None
-        self.route = route
+        # the rules need the map and route; without them (synthetic frames) the learned choice is used
+        self.selector = RuleSelector(m, route) if self.select == "rules" and m is not None and route is not None else None
+        self.route, self.prev_plan = route, None
 
     @torch.inference_mode()
     def plan_local(self, feats: dict, frame_id: int, prev_id: int, time_s: float,
@@ -225,16 +235,12 @@ class MomADv2Planner:
         prob = np.exp(logits - logits.max())
         prob /= prob.sum()
         v0, a0 = float(feats["ego"][0]), float(feats["ego"][2])
-        if self.retime:  # each mode re-timed from the ego's speed
-            rt = retime(cands, v0, a0, center=center)
-            if os.environ.get("MOMAD_SNAP"):
-                rt = snap_to_lanes(rt, on_route_lines(feats))
-            if os.environ.get("MOMAD_BOTH"):
-                cands = np.concatenate([cands, rt])
-                prob = np.concatenate([prob, prob])
-                logits = np.concatenate([logits, logits])
-            else:
-                cands = rt
+        if self.retime:  # each mode re-timed from the ego's speed, then pulled onto the route's lanes
+            cands = retime(cands, v0, a0, center=center)
+            if self.snap == "center" and center is not None:
+                cands = snap_to_lanes(cands, center.points[None])
+            elif self.snap == "lanes":
+                cands = snap_to_lanes(cands, on_route_lines(feats))
         if select is not None:
             score = select(cands, prob)
         else:
@@ -263,7 +269,8 @@ class MomADv2Planner:
         select = None
         if self.selector is not None:
             def select(c, p):  # (N,T,2) local candidates -> ranking from the rules on their world poses
-                return self.selector.rank(obs, obs.to_world(np.concatenate([c, headings(c)[..., None]], -1)), p)[0]
+                return self.selector.rank(obs, obs.to_world(np.concatenate([c, headings(c)[..., None]], -1)), p,
+                                          self.prev_plan)[0]
         center = None
         if self.route is not None:
             s0 = obs.route_progress_m
@@ -273,4 +280,6 @@ class MomADv2Planner:
         poses = np.column_stack([xy, headings(xy)])
         cp = np.concatenate([cands, headings(cands)[..., None]], -1)
         self.timings_ms.append((time.perf_counter() - t0) * 1e3)
-        return Plan(obs.to_world(poses), DT, candidates=obs.to_world(cp), info=dict(self.last_info))
+        world = obs.to_world(poses)
+        self.prev_plan = (obs.time_s, world)
+        return Plan(world, DT, candidates=obs.to_world(cp), info=dict(self.last_info))

@@ -27,6 +27,9 @@ from cosim.types import Observation
 @dataclass(frozen=True)
 class SelectConfig:
     learned_weight: float = 0.3  # PLUTO's weight of the learned probability
+    consistency_weight: float = 0.2  # bonus for staying with the previous plan (hysteresis: EC, HC)
+    consistency_scale_m: float = 1.0  # bonus = w * exp(-mean distance over the overlap / scale)
+    consistency_steps: int = 4   # overlap compared: the next 2 s
     plan_dt_s: float = 0.5
 
 
@@ -37,9 +40,10 @@ class RuleSelector:
         self.layers = scoring_map(m, route)
         self.last_scores: dict | None = None
 
-    def rank(self, obs: Observation, poses_world: np.ndarray, prob: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """poses_world (N,T,3) plans at plan_dt_s, prob (N,) learned mode probabilities ->
-        (N,) final ranking, (N,) rule score (0 = fails a multiplier)."""
+    def rank(self, obs: Observation, poses_world: np.ndarray, prob: np.ndarray,
+             prev: tuple[float, np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """poses_world (N,T,3) plans at plan_dt_s, prob (N,) learned mode probabilities, prev = (time_s,
+        (T,3) world poses) of the previous plan -> (N,) final ranking, (N,) rule score (0 = fails a multiplier)."""
         n = self.scorer.n_samples
         refs = plan_to_reference(obs.ego_state, poses_world, self.cfg.plan_dt_s, self.scorer.horizon_steps * 0.1, 0.1)
         states = simulate(refs, obs.ego_state, 0.1)
@@ -50,4 +54,16 @@ class RuleSelector:
         scores = score_proposals(states, scene, self.scorer)
         rule = _selection_score(scores, self.scorer)
         self.last_scores = scores
-        return np.where(rule > 0, rule + self.cfg.learned_weight * prob, 0.0), rule
+        final = rule + self.cfg.learned_weight * prob + self._consistency(obs.time_s, poses_world, prev)
+        return np.where(rule > 0, final, 0.0), rule
+
+    def _consistency(self, t_s: float, poses: np.ndarray, prev) -> np.ndarray | float:
+        if prev is None or self.cfg.consistency_weight <= 0:
+            return 0.0
+        shift = int(round((t_s - prev[0]) / self.cfg.plan_dt_s))  # planning frames since the previous plan
+        old = prev[1][shift:shift + self.cfg.consistency_steps, :2]
+        n = len(old)
+        if shift < 1 or n == 0:
+            return 0.0
+        d = np.linalg.norm(poses[:, :n, :2] - old[None], axis=-1).mean(1)
+        return self.cfg.consistency_weight * np.exp(-d / self.cfg.consistency_scale_m)

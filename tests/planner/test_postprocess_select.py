@@ -1,0 +1,104 @@
+"""Closed-loop post-processing of the MomADv2 modes: re-timing, route snapping, rule-based selection."""
+
+import numpy as np
+import pytest
+
+from cosim.map.polyline import Polyline
+from planner.postprocess import RetimeConfig, SnapConfig, brake_along, extend_along, retime, snap_to_lanes
+
+
+def _straight(speed, T=12, dt=0.5, y=0.0):
+    t = dt * np.arange(1, T + 1)
+    return np.column_stack([speed * t, np.full(T, y)])
+
+
+def _speeds(p, v0, dt=0.5):
+    pts = np.vstack([[0.0, 0.0], p])
+    return np.linalg.norm(np.diff(pts, axis=0), axis=1) / dt
+
+
+def test_retime_starts_at_the_ego_speed_with_bounded_accel_and_jerk():
+    cfg = RetimeConfig()
+    modes = np.stack([_straight(30.0), _straight(5.0), _straight(12.0)])
+    out = retime(modes, 12.0, 0.0, cfg)
+    for p in out:
+        v = _speeds(p, 12.0)
+        a = np.diff(np.r_[12.0, v]) / 0.5
+        assert abs(v[0] - 12.0) <= cfg.accel_max_mps2 * 0.5 + 1e-6
+        assert a.max() <= cfg.accel_max_mps2 + 1e-6 and a.min() >= -cfg.decel_max_mps2 - 1e-6
+        assert np.abs(np.diff(a)).max() <= cfg.jerk_max_mps3 * 0.5 * 2 + 1e-6  # segment-average jerk
+    np.testing.assert_allclose(out[2], modes[2], atol=1e-6)  # a mode at the ego's speed is unchanged
+    v_fast, v_slow = _speeds(out[0], 12.0), _speeds(out[1], 12.0)
+    assert v_fast[-1] > 20.0 and v_slow[-1] < 7.0  # each mode's intent (its speed) is still the target
+
+
+def test_retime_keeps_the_path_and_never_passes_a_stop_point():
+    ang = np.linspace(0.05, 1.2, 12)
+    curve = np.column_stack([30 * np.sin(ang), 30 * (1 - np.cos(ang))])  # an arc, 36 m long
+    out = retime(curve[None], 4.0, 0.0)[0]
+    r = np.hypot(out[:, 0], out[:, 1] - 30.0)
+    assert np.abs(r[out[:, 0] < curve[-1, 0]] - 30.0).max() < 0.3  # still on the arc (chord error only)
+    stop = np.concatenate([_straight(8.0, T=4), np.repeat(_straight(8.0, T=4)[-1:], 8, 0)])  # stops at 16 m
+    out = retime(stop[None], 15.0, 0.0)[0]
+    assert out[:, 0].max() <= 16.0 + 1e-6 and np.all(np.diff(out[:, 0]) >= -1e-9)
+
+
+def test_extend_along_continues_parallel_to_the_route():
+    ang = np.linspace(0, np.pi / 2, 200)
+    center = Polyline.from_points(np.column_stack([50 * np.sin(ang), 50 * (1 - np.cos(ang))]))  # left turn
+    short = _straight(2.0, T=12, y=1.0)[None]  # 12 m straight, 1 m left of the centre line
+    ext = extend_along(short, center, length_m=40.0)
+    assert ext.shape[1] > 12
+    s, lat = center.project(ext[0, 12:])
+    np.testing.assert_allclose(lat, lat[0], atol=0.05)  # lateral offset kept
+    assert np.all(np.diff(s) > 0)
+    fast = retime(short, 10.0, 0.0, RetimeConfig(), center=center)[0]  # faster than the path is long
+    _, lat = center.project(fast)
+    assert np.abs(lat).max() < 1.5  # follows the curve instead of the tangent
+
+
+def test_snap_pulls_onto_the_line_with_a_ramp_and_ignores_far_points():
+    cfg = SnapConfig(ramp_s=1.5, max_dist_m=2.5)
+    line = np.column_stack([np.linspace(-10, 100, 50), np.zeros(50)])[None]
+    p = _straight(10.0, y=1.0)[None]
+    out = snap_to_lanes(p, line, cfg)[0]
+    np.testing.assert_allclose(out[:, 0], p[0, :, 0], atol=1e-9)
+    np.testing.assert_allclose(out[:2, 1], [1 - 1 / 3, 1 - 2 / 3], atol=1e-9)  # 0.5 s, 1.0 s of the ramp
+    assert np.abs(out[2:, 1]).max() < 1e-9
+    far = _straight(10.0, y=3.0)[None]
+    np.testing.assert_allclose(snap_to_lanes(far, line, cfg), far)
+    np.testing.assert_allclose(snap_to_lanes(p, None, cfg), p)
+
+
+def test_brake_along_stops_within_the_decel_bound():
+    out = brake_along(_straight(10.0), 10.0, 4.0)
+    v = _speeds(out, 10.0)
+    assert np.all(np.diff(out[:, 0]) >= -1e-9) and v[-1] == pytest.approx(0.0, abs=1e-9)
+    assert out[-1, 0] == pytest.approx(10.0 ** 2 / (2 * 4.0))
+
+
+def test_rules_prefer_the_candidate_that_brakes_for_a_stopped_car(nets):
+    """RuleSelector on a real map: keeping speed into a stopped car or leaving the road loses to braking."""
+    from cosim.map import load_map
+    from cosim.map.route import build_route
+    from cosim.observation import ObservationBuilder
+    from cosim.types import AgentStates
+    from cosim.control.state import make_state
+    from planner.select import RuleSelector
+
+    m = load_map(nets["straight"])
+    route = build_route(m, ["ab"])
+    y = float(route.centerline.points[0, 1])
+    ego = make_state(100.0, y, 0.0, 10.0)
+    car = AgentStates(np.array([7]), np.array([[130.0, y]]), np.zeros(1), np.zeros(1), np.zeros(1),
+                      np.full(1, 4.5), np.full(1, 1.8), np.zeros(1, np.int8))
+    obs = ObservationBuilder(m, route).build(3, 2, 1.5, ego, ego[None], car, (), 100.0)
+    t = 0.5 * np.arange(1, 13)
+    keep = np.column_stack([100 + 10 * t, np.full(12, y), np.zeros(12)])
+    tc = np.minimum(t, 10 / 3.0)
+    brake = np.column_stack([100 + 10 * tc - 1.5 * tc ** 2, np.full(12, y), np.zeros(12)])
+    off = keep.copy()
+    off[:, 1] += np.minimum(t, 2.0) * 6.0  # swerves 12 m off the single lane
+    rank, rule = RuleSelector(m, route).rank(obs, np.stack([keep, brake, off]), np.array([0.6, 0.2, 0.2]))
+    assert int(np.argmax(rank)) == 1 and rule[1] > 0
+    assert rule[0] == 0.0 and rule[2] == 0.0  # collision, off-road
