@@ -161,6 +161,16 @@ def route_deviation(cands: np.ndarray, feats: dict, n_steps: int = 8) -> np.ndar
     return np.sqrt(d2).reshape(len(cands), -1).mean(1)
 
 
+def compact(feats: dict) -> dict:
+    """Drop the padding rows (a batch of one): the same plan, up to float rounding (padding is masked out
+    of every attention), with fewer tokens and no mask (measured ~1.5 ms of the 8 ms)."""
+    f = dict(feats)
+    am, pm = np.asarray(f["agent_mask"], bool), np.asarray(f["poly_mask"], bool)
+    f["agents"], f["agent_mask"] = f["agents"][am], am[am]
+    f["polys"], f["poly_attrs"], f["poly_mask"] = f["polys"][pm], f["poly_attrs"][pm], pm[pm]
+    return f
+
+
 class MomADv2Planner:
     name = "momadv2"
     controls_ego = True
@@ -215,7 +225,7 @@ class MomADv2Planner:
         choice (classification + SparseDrive collision rescore + route penalty); center: the route
         centre line ahead (ego-frame Polyline) along which re-timed plans continue past their end."""
         model, cfg = self.model, self.model.cfg
-        b = collate([feats])
+        b = collate([compact(feats)])
         cmd = b["command"]
         Q, cls, Yb, st = model.base(b)
         Qc, Ybc = model.cmd_slice(Q, cmd), model.cmd_slice(Yb, cmd)

@@ -139,6 +139,8 @@ class MomADv2Model(nn.Module):
         et = self.ego_enc(torch.cat([ego * ego_keep, ego_keep], -1)) + self.cmd_emb(b["command"]) + self.type_emb.weight[0]
         tokens = torch.cat([et[:, None], at, pt], 1)
         pad = torch.cat([torch.zeros_like(b["agent_mask"][:, :1]), ~b["agent_mask"], ~b["poly_mask"]], 1)
+        if not self.training and not bool(pad.any()):
+            pad = None  # (compacted inference input) unmasked attention takes the faster kernel
         mem = self.enc_norm(self.encoder(tokens, src_key_padding_mask=pad))
         return mem, pad
 

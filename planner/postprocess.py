@@ -21,7 +21,7 @@ from cosim.map.polyline import Polyline
 @dataclass(frozen=True)
 class RetimeConfig:
     dt_s: float = 0.5            # waypoint spacing of the plans
-    sub_dt_s: float = 0.1        # integration step
+    sub_dt_s: float = 0.25       # integration step (the output is sampled at 0.5 s)
     tau_s: float = 1.2           # speed-tracking time constant towards the mode's speed profile
     accel_max_mps2: float = 1.8  # SUMO expert's accel; NAVSIM comfort bound is 2.40
     decel_max_mps2: float = 4.0  # comfort braking; NAVSIM comfort bound is -4.05

@@ -59,3 +59,16 @@ def test_bad_suite_is_one_line_exit_2(tmp_path, capsys):
     rc = main(["batch", "--suite", str(tmp_path / "absent.toml"), "--out", str(tmp_path / "o")])
     err = capsys.readouterr().err.strip().splitlines()
     assert rc == 2 and len(err) == 1 and "suite file not found" in err[0]
+
+
+@pytest.mark.parametrize("name", ["default", "ablations", "consistency"])
+def test_shipped_suites_load_and_their_planners_exist(name):
+    import os
+
+    from cosim.planners import make_planner
+
+    root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    s = load_suite(os.path.join(root, "suites", f"{name}.toml"))
+    assert s.tasks
+    for spec in sorted({t.planner.spec for t in s.tasks}):
+        make_planner(spec)  # an unknown planner or option would be an InputError
