@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-TARGETS = {"stepping_overhead_ratio": 2.0, "rtf_momadv2": 50.0, "score_subscores_ms": 2.0,
+TARGETS = {"stepping_overhead_ratio": 2.0, "rtf_momadv2": 50.0, "score_subscores_ms": 2.0, "momadv2_network_p50_ms": 8.0,
            "score_all_ms": 5.0, "recording_share": 0.10, "peak_rss_mb": 1536.0}
 
 
@@ -232,6 +232,9 @@ def main(argv=None) -> int:
         res["scoring"] = _score_costs(logs["pdm"], m, logs.get("expert"))
     if "momadv2" in logs:
         res["momadv2_latency"] = _latency(logs["momadv2"], m)
+        from planner.bench import measure
+
+        res["momadv2_latency"]["synthetic_32_agents_64_polylines"] = measure("", 200)
     res["peak_rss_mb"] = _peak_rss_child(a.net, a.routes, "momadv2" if "momadv2" in logs else "pdm", a.seconds)
     if not a.no_scaling:
         res["scaling"] = _scaling(tmp)
@@ -266,7 +269,9 @@ def _latency(log, m) -> dict:
         p.plan(obs)
         times.append(1000 * (time.perf_counter() - t0))
     t = np.array(times)
+    net = np.array(getattr(p, "network_ms", [np.nan]))
     return {"p50_ms": float(np.percentile(t, 50)), "p99_ms": float(np.percentile(t, 99)), "n": len(t),
+            "network_p50_ms": float(np.percentile(net, 50)), "network_p99_ms": float(np.percentile(net, 99)),
             "mean_agents": float(np.mean([len(a) for a in log.agents]))}
 
 
@@ -282,6 +287,9 @@ def _check(res: dict) -> dict:
         out["score_subscores_ms"] = (res["scoring"]["score_subscores_ms"], "<=", TARGETS["score_subscores_ms"])
         out["score_all_ms"] = (res["scoring"]["score_all_ms"], "<=", TARGETS["score_all_ms"])
     out["peak_rss_mb"] = (res["peak_rss_mb"], "<=", TARGETS["peak_rss_mb"])
+    syn = res.get("momadv2_latency", {}).get("synthetic_32_agents_64_polylines")
+    if syn:
+        out["momadv2_network_p50_ms"] = (syn["network_p50_ms"], "<=", TARGETS["momadv2_network_p50_ms"])
     rec = [r["recording_share"] for r in pl.values() if "recording_share" in r]
     if rec:
         out["recording_share"] = (max(rec), "<=", TARGETS["recording_share"])
@@ -306,7 +314,13 @@ def format_bench(res: dict) -> str:
                  f"{s['score_frames_ms']:.2f} ms, everything {s['score_all_ms']:.2f} ms ({s['frames']} frames)")
     if "momadv2_latency" in res:
         q = res["momadv2_latency"]
-        L.append(f"  MomADv2 latency (1 thread): p50 {q['p50_ms']:.2f} ms  p99 {q['p99_ms']:.2f} ms")
+        L.append(f"  MomADv2 latency (1 thread): network p50 {q.get('network_p50_ms', float('nan')):.2f} ms  "
+                 f"p99 {q.get('network_p99_ms', float('nan')):.2f} ms; whole plan incl. post-processing and rule "
+                 f"selection p50 {q['p50_ms']:.2f} ms  p99 {q['p99_ms']:.2f} ms (this scenario, {q['mean_agents']:.0f} agents)")
+        syn = q.get("synthetic_32_agents_64_polylines")
+        if syn:
+            L.append(f"  MomADv2 latency, 32 agents / 64 polylines: network p50 {syn['network_p50_ms']:.2f} ms  "
+                     f"p99 {syn['network_p99_ms']:.2f} ms")
     L.append(f"  recording: {100 * max(r.get('recording_share', 0) for r in res['planners'].values()):.1f} % of a rollout "
              f"(worst planner; encoding runs in a child process on another core), plus "
              f"{res.get('recording_first_open_s', 0):.2f} s once per process for an in-process recorder (trimesh import, road mesh)")

@@ -108,6 +108,7 @@ class World:
     _running: bool = False
     _route_len: int = 0
     _last_road: str = ""
+    _off_lane: bool = False
     sumo_step_s: float = 0.0  # time spent inside SUMO's own simulationStep (for the benchmark)
 
     # ---- lifecycle -------------------------------------------------------------------------
@@ -208,6 +209,10 @@ class World:
         if self.cfg.controlled_ego:
             if ego_rear_state is None:
                 raise ValueError("a controlled ego needs its next state every step")
+            if self._off_lane and traci.vehicle.getRouteIndex(EGO_ID) >= len(traci.vehicle.getRoute(EGO_ID)) - 1:
+                # SUMO 1.28 segfaults stepping an off-lane (moveToXY keepRoute=2) vehicle on its route's last
+                # edge (measured: arterial, generated traffic, seed 2000); end the rollout before that step
+                raise EgoLost("ego left the road network (off every lane at the end of its SUMO route)")
             x, y, yaw, v = (float(ego_rear_state[i]) for i in range(4))
             fx, fy = rear_axle_to_front(np.array([x, y]), np.array(yaw))
             try:
@@ -225,6 +230,7 @@ class World:
         snap = self._snapshot()
         if self.cfg.controlled_ego:
             self._keep_route_alive(snap.ego.road_id)
+            self._off_lane = not snap.ego.lane_id
         return snap
 
     def _keep_route_alive(self, road: str) -> None:

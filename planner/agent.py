@@ -203,7 +203,8 @@ class MomADv2Planner:
         self.memory = PlanningMemory(self.K, cfg.ssmq.dt_frame, check_continuity=strategy in ("continuity", "alignment", "full"))
         self.model.freeze_queries()
         self.last_info: dict = {}
-        self.timings_ms: list[float] = []
+        self.timings_ms: list[float] = []  # whole plan() per frame
+        self.network_ms: list[float] = []  # features + network (encoder to FM-Ref), before post-processing
 
     @classmethod
     def from_spec(cls, opts: str = "") -> "MomADv2Planner":
@@ -224,6 +225,7 @@ class MomADv2Planner:
         select(cands (N,T,2), prob (N,)) -> (N,) ranking (<= 0 everywhere: brake) replaces the default
         choice (classification + SparseDrive collision rescore + route penalty); center: the route
         centre line ahead (ego-frame Polyline) along which re-timed plans continue past their end."""
+        t_start = time.perf_counter()
         model, cfg = self.model, self.model.cfg
         b = collate([compact(feats)])
         cmd = b["command"]
@@ -241,6 +243,7 @@ class MomADv2Planner:
             cands = yc.numpy()
         else:
             cands = cumsum(Ys)[0].numpy()
+        self.network_ms.append((time.perf_counter() - t_start) * 1e3)
         logits = cls_s[0].numpy().astype(float)
         prob = np.exp(logits - logits.max())
         prob /= prob.sum()
@@ -276,6 +279,7 @@ class MomADv2Planner:
     def plan(self, obs: Observation) -> Plan:
         t0 = time.perf_counter()
         feats = build_features(obs)
+        t_feat = (time.perf_counter() - t0) * 1e3
         select = None
         if self.selector is not None:
             def select(c, p):  # (N,T,2) local candidates -> ranking from the rules on their world poses
@@ -287,6 +291,7 @@ class MomADv2Planner:
             ahead = self.route.centerline.interpolate(s0 - 5.0 + 2.0 * np.arange(130))[:, :2]
             center = Polyline.from_points(obs.to_local(ahead))
         xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s, select, center)
+        self.network_ms[-1] += t_feat
         poses = np.column_stack([xy, headings(xy)])
         cp = np.concatenate([cands, headings(cands)[..., None]], -1)
         self.timings_ms.append((time.perf_counter() - t0) * 1e3)

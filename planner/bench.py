@@ -31,18 +31,16 @@ def synthetic_obs(frame: int, rng, n_agents=32, n_polys=64):
     return Observation(frame, frame - 1, t, ego, ego[None].repeat(20, 0), a, mp, ("e",), 10.0 * t, 1)
 
 
-def main(argv=None) -> int:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--opts", default="")
-    ap.add_argument("--n", type=int, default=300)
-    a = ap.parse_args(argv)
+def measure(opts: str = "", n: int = 300) -> dict:
+    """Latency of MomADv2 on synthetic frames with 32 agents and 64 polylines, one thread: the whole plan()
+    (no map here, so the learned choice) and the network alone (features to FM-Ref), p50/p90/p99 in ms."""
     from planner.agent import MomADv2Planner
 
     torch.set_num_threads(1)
-    p = MomADv2Planner.from_spec(a.opts)
+    p = MomADv2Planner.from_spec(opts)
     torch.set_num_threads(1)
     rng = np.random.default_rng(0)
-    obs = [synthetic_obs(i, rng) for i in range(a.n + 20)]
+    obs = [synthetic_obs(i, rng) for i in range(n + 20)]
     p.reset(None, None, 0)
     ts = []
     for i, o in enumerate(obs):
@@ -50,10 +48,21 @@ def main(argv=None) -> int:
         p.plan(o)
         if i >= 20:
             ts.append((time.perf_counter() - t0) * 1e3)
-    ts = np.array(ts)
-    print(f"momadv2[{a.opts or 'full'}] plan latency, 1 thread, 32 agents / 64 polylines: "
-          f"p50 {np.percentile(ts, 50):.2f} ms  p90 {np.percentile(ts, 90):.2f} ms  p99 {np.percentile(ts, 99):.2f} ms "
-          f"(memory entries valid: {p.last_info.get('n_valid')})")
+    ts, net = np.array(ts), np.array(p.network_ms[20:])
+    out = {f"{k}_p{q}_ms": float(np.percentile(v, q)) for k, v in (("plan", ts), ("network", net)) for q in (50, 90, 99)}
+    out["n_valid"] = p.last_info.get("n_valid")
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--opts", default="")
+    ap.add_argument("--n", type=int, default=300)
+    a = ap.parse_args(argv)
+    r = measure(a.opts, a.n)
+    print(f"momadv2[{a.opts or 'full'}] latency, 1 thread, 32 agents / 64 polylines: network p50 {r['network_p50_ms']:.2f} ms "
+          f"p90 {r['network_p90_ms']:.2f} ms p99 {r['network_p99_ms']:.2f} ms; whole plan p50 {r['plan_p50_ms']:.2f} ms "
+          f"p99 {r['plan_p99_ms']:.2f} ms (memory entries valid: {r['n_valid']})")
     return 0
 
 

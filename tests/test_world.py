@@ -105,5 +105,5 @@ def test_ego_leaving_the_network_ends_the_rollout_with_a_reason(nets, tmp_path):
     from planners_for_tests import VeerOffRoad
 
     _, _, log = _rollout(nets["straight"], None, VeerOffRoad(), 30.0, tmp_path)
-    assert log.end_reason == "ego left the road network"
+    assert log.end_reason.startswith("ego left the road network")
     assert log.times_s[-1] - log.times_s[0] < 20.0
