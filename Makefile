@@ -58,7 +58,7 @@ data: $(STAMP)
 # OMP_WAIT_POLICY=PASSIVE: without it training slows 5-10x whenever another process takes a core
 train: $(STAMP)
 	OMP_WAIT_POLICY=PASSIVE $(BIN)/python -m planner.train --data data --out planner/checkpoints \
-		--steps1 6000 --steps2 2000 --variant-steps 300 --eval-every 400 --max-minutes 50
+		--steps1 4800 --steps2 2000 --variant-steps 300 --eval-every 400 --max-minutes 44
 
 score: $(STAMP)
 	$(BIN)/cosim batch --suite $(SUITE) --resume --backend $(BACKEND) $(if $(WORKERS),--workers $(WORKERS)) \

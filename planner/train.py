@@ -31,8 +31,10 @@ from planner.ssmq import relative_pose
 
 STRIDE = 5  # 0.1 s frames -> 0.5 s planning interval
 KEYS = ("ego", "agents", "agent_mask", "polys", "poly_attrs", "poly_mask", "command")
-PERTURB = torch.tensor([1.0, 0.75, 0.35, 2.0, 0.5, 0.2, 0.1])  # x y yaw v a steer yaw_rate (PlanTF; v widened)
-SPEED_TAU_S = 0.5  # speed recovery: the target's speed starts at the perturbed speed, converging with this constant
+PERTURB = torch.tensor([1.0, 0.75, 0.35, 1.0, 0.5, 0.2, 0.1])  # x y yaw v a steer yaw_rate (PlanTF)
+# --speed-recovery (not the shipped recipe, see planner/README.md): v perturbed by +-2 m/s, the target's speed
+# starting at the perturbed speed (converging with SPEED_TAU_S), and the speed never dropped
+SPEED_PERTURB_MPS, SPEED_TAU_S = 2.0, 0.5
 
 
 class Dataset:
@@ -60,11 +62,14 @@ def smoothstep(x):
     return x * x * (3 - 2 * x)
 
 
-def augment(b, fut, gen, p=0.5, drop=0.5):
+def augment(b, fut, gen, p=0.5, drop=0.5, speed_recovery=False):
     """Ego-state perturbation (recovery targets) and ego state dropout."""
     B = fut.shape[0]
     on = (torch.rand(B, generator=gen) < p).float()
-    u = (torch.rand(B, 7, generator=gen) * 2 - 1) * PERTURB * on[:, None]
+    rng = PERTURB.clone()
+    if speed_recovery:
+        rng[3] = SPEED_PERTURB_MPS
+    u = (torch.rand(B, 7, generator=gen) * 2 - 1) * rng * on[:, None]
     b = reframe(b, u[:, 0], u[:, 1], u[:, 2])
     fut = reframe_poses(fut, u[:, 0], u[:, 1], u[:, 2])
     # recovery target: blend the first 2 s from the perturbed ego back onto the expert path
@@ -80,17 +85,17 @@ def augment(b, fut, gen, p=0.5, drop=0.5):
     ego[:, 1] = 0.0  # v_lat and steer carry no information (always 0 for the SUMO expert)
     ego[:, 3] = 0.0
     v_new = (ego[:, 0] + u[:, 3]).clamp(min=0)
-    # speed recovery: shift the target along its own heading so its speed starts at the perturbed speed
-    # and returns to the expert's (offset dv * tau at most); without it a wrong speed input is unlearnable
-    ds = (v_new - ego[:, 0])[:, None] * SPEED_TAU_S * (1 - torch.exp(-t / SPEED_TAU_S))[None]
-    fut[..., 0] = fut[..., 0] + ds * torch.cos(fut[..., 2])
-    fut[..., 1] = fut[..., 1] + ds * torch.sin(fut[..., 2])
+    if speed_recovery:  # shift the target along its own heading: its speed starts at the perturbed speed
+        ds = (v_new - ego[:, 0])[:, None] * SPEED_TAU_S * (1 - torch.exp(-t / SPEED_TAU_S))[None]
+        fut[..., 0] = fut[..., 0] + ds * torch.cos(fut[..., 2])
+        fut[..., 1] = fut[..., 1] + ds * torch.sin(fut[..., 2])
     ego[:, 0] = v_new
     ego[:, 2] += u[:, 4]
     ego[:, 4] += u[:, 6]
     b["ego"] = ego
     keep = (torch.rand(B, ego.shape[1], generator=gen) >= drop).float()
-    keep[:, 0] = 1.0  # the speed is always seen: candidates must start from it (closed-loop comfort)
+    if speed_recovery:
+        keep[:, 0] = 1.0  # the speed is always seen
     return b, fut, keep, ego
 
 
@@ -244,6 +249,8 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--eval-every", type=int, default=500)
     ap.add_argument("--ckpt-minutes", type=float, default=3.0)
+    ap.add_argument("--speed-recovery", action="store_true",
+                    help="speed-perturbation recovery targets and no speed dropout (an experiment; not the shipped recipe)")
     ap.add_argument("--max-minutes", type=float, default=0,
                     help="stage I time budget in minutes, across resumes; the LR schedule follows it (0: no limit)")
     a = ap.parse_args(argv)
@@ -318,7 +325,7 @@ def main(argv=None) -> int:
                 g["lr"] = lr_at(step, a.steps1, a.lr, frac_time=el / (a.max_minutes * 60) if a.max_minutes else 0.0)
             idx = torch.randint(0, ds.n, (a.bs,), generator=gen)
             b, fut = ds.batch(idx)
-            b, fut, keep, ego_true = augment(b, fut, gen)
+            b, fut, keep, ego_true = augment(b, fut, gen, speed_recovery=a.speed_recovery)
             Q, cls, Y, st = model.base(b, keep)
             cmd = b["command"]
             loss, _, parts = planning_loss(model.cmd_slice(cls, cmd), model.cmd_slice(Y, cmd), st, disp(fut), ego_true)
