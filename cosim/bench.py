@@ -63,6 +63,7 @@ def _stage_table(log) -> dict:
         # share of the rollout's wall time without recording
         "recording_share": st.get("recording_total", st["observers"]) / max(log.wall_s - st["observers"], 1e-9),
         "recording_child_s": st.get("recording_child_s", 0.0),
+        "recording_backlog_s": st.get("recording_backlog_s", 0.0),
         "stepping_ms": 1000 * (st["world"] + st["observation"] + st["controller"] + st["observers"]) / steps,
         "wall_s": log.wall_s, "real_time_factor": sim_s / log.wall_s, "steps": steps, "frames": frames,
         "mean_agents": float(np.mean([len(a) for a in log.agents])),
@@ -184,10 +185,8 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default="runs/bench/bench.json")
     ap.add_argument("--no-scaling", action="store_true")
     a = ap.parse_args(argv)
-
-    import torch
-
-    torch.set_num_threads(1)
+    # torch is imported by the momadv2 planner when its turn comes (one thread: MomADv2Planner sets it), not
+    # here: as in `cosim sim --planner expert`, the recorder's fork is cheaper in a process without it
     from cosim.errors import InputError
     from cosim.map import load_map
     from cosim.session import ScenarioSpec, run_scenario
@@ -217,10 +216,16 @@ def main(argv=None) -> int:
         _, _, log = run_scenario(spec, p, tmp, m, observers=(rec,))
         t0 = time.perf_counter()
         rec.end_rollout(log)
+        t_end = time.perf_counter() - t0
+        # the child's backlog when the rollout ends (its start-up: hashing the net, the road mesh; then
+        # encoding lag) overlaps with the expert run and the scoring that follow in `cosim sim`
+        backlog = rec.sync() if hasattr(rec, "sync") else 0.0
+        t0 = time.perf_counter()
         rec.close()
         # recording = what the rollout's process spends on it: starting the recorder, the per-step observer
-        # (packing and shipping each second to the child), finishing (waiting for the child to close the file)
-        log.stage_s["recording_total"] = t_open + log.stage_s["observers"] + time.perf_counter() - t0
+        # (packing and shipping each second to the child), the end record, closing the file
+        log.stage_s["recording_total"] = t_open + log.stage_s["observers"] + t_end + time.perf_counter() - t0
+        log.stage_s["recording_backlog_s"] = backlog
         log.stage_s["recording_child_s"] = getattr(rec, "flush_s", 0.0)
         logs[p] = log
         res["planners"][p] = _stage_table(log)
@@ -322,7 +327,9 @@ def format_bench(res: dict) -> str:
             L.append(f"  MomADv2 latency, 32 agents / 64 polylines: network p50 {syn['network_p50_ms']:.2f} ms  "
                      f"p99 {syn['network_p99_ms']:.2f} ms")
     L.append(f"  recording: {100 * max(r.get('recording_share', 0) for r in res['planners'].values()):.1f} % of a rollout "
-             f"(worst planner; encoding runs in a child process on another core), plus "
+             f"(worst planner; encoding runs in a child process on another core; the child's backlog when a rollout ends, "
+             f"absorbed by the expert run and scoring in `cosim sim`: up to "
+             f"{max(r.get('recording_backlog_s', 0) for r in res['planners'].values()):.2f} s), plus "
              f"{res.get('recording_first_open_s', 0):.2f} s once per process for an in-process recorder (trimesh import, road mesh)")
     L.append(f"  peak worker memory {res['peak_rss_mb']:.0f} MB")
     for r in res.get("scaling", []):

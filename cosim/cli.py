@@ -31,6 +31,7 @@ def _sim_parser(sub) -> None:
     p.add_argument("--warmup", type=float, default=30.0, help="seconds of background traffic before the ego enters (default: %(default)s)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--no-score", action="store_true", help="skip NAVSIM scoring (scores.json)")
+    p.add_argument("--no-record", action="store_true", help="do not write rollout.mcap")
     p.add_argument("--robust", action="store_true",
                    help="also run the navhard-style two-stage protocol: perturbed restarts near the end, re-scored")
     p.add_argument("--no-human", action="store_true",
@@ -55,8 +56,8 @@ def cmd_sim(a: argparse.Namespace) -> int:
     print(f"cosim sim: {net_name}, planner {a.planner}, seed {a.seed}, {a.seconds:.0f} s", flush=True)
     observers = () if a.quiet or not sys.stderr.isatty() else (_progress(a.seconds),)
     # --- recording (issue #5): cosim/recording writes <out>/rollout.mcap while the rollout runs ---
-    from cosim.recording import make_recorder
-    rec = make_recorder(os.path.join(out, "rollout.mcap"), m, spec, a.planner)  # encodes in a child process
+    from cosim.recording import NullRecorder, make_recorder
+    rec = NullRecorder() if a.no_record else make_recorder(os.path.join(out, "rollout.mcap"), m, spec, a.planner)
     observers += (rec,)
     # --- end recording ---
     _, scenario, log = run_scenario(spec, a.planner, out, m, observers)

@@ -4,7 +4,7 @@ cosim.recording.writer.Recorder writes; cosim.recording.reader.load_recording re
 cosim.recording.salvage.salvage repairs a file whose writer was killed.
 """
 
-from cosim.recording.background import BackgroundRecorder, make_recorder
+from cosim.recording.background import BackgroundRecorder, NullRecorder, make_recorder
 from cosim.recording.writer import FORMAT_VERSION, Recorder
 
-__all__ = ["FORMAT_VERSION", "BackgroundRecorder", "Recorder", "make_recorder"]
+__all__ = ["FORMAT_VERSION", "BackgroundRecorder", "NullRecorder", "Recorder", "make_recorder"]

@@ -13,43 +13,72 @@ exits without finishing the file, which `cosim replay --salvage` repairs.
 from __future__ import annotations
 
 import atexit
+import contextlib
+import dataclasses
+import fcntl
 import multiprocessing
 import os
+import queue
+import threading
 
 import numpy as np
 
-from cosim.rollout import RolloutLog
+from cosim.rollout import FrameRecord, RolloutLog
 from cosim.types import AgentStates
 
-_FIELDS = ("uid", "xy_m", "yaw_rad", "speed_mps", "accel_mps2", "length_m", "width_m", "kind")
 CLOSE_TIMEOUT_S = 120.0
+PIPE_BYTES = 1 << 20  # Linux's default pipe-max-size
+_FLOATS = ("yaw_rad", "speed_mps", "accel_mps2", "length_m", "width_m")
 
 
-def _pack_agents(agents: list) -> tuple[np.ndarray, dict]:
+def _pack_agents(agents: list) -> tuple:
+    """AgentStates per instant -> (counts, uid, kind, (N, 7) floats): few, large arrays pickle fast."""
     counts = np.array([len(a) for a in agents], np.int64)
     if not len(agents):
-        return counts, {}
-    return counts, {f: np.concatenate([getattr(a, f) for a in agents]) for f in _FIELDS}
+        return counts, None, None, None
+    cat = np.concatenate
+    f = np.empty((int(counts.sum()), 7))
+    f[:, :2] = cat([a.xy_m for a in agents])
+    for k, name in enumerate(_FLOATS, 2):
+        f[:, k] = cat([getattr(a, name) for a in agents])
+    return counts, cat([a.uid for a in agents]), cat([a.kind for a in agents]), f
 
 
-def _unpack_agents(counts: np.ndarray, arrays: dict) -> list:
+def _unpack_agents(counts: np.ndarray, uid, kind, f) -> list:
+    if uid is None:
+        return []
     cuts = np.cumsum(counts)[:-1]
-    parts = {f: np.split(v, cuts) for f, v in arrays.items()}
-    return [AgentStates(*(parts[f][i] for f in _FIELDS)) for i in range(len(counts))]
+    u, k, fs = np.split(uid, cuts), np.split(kind, cuts), np.split(f, cuts)
+    return [AgentStates(u[i], fs[i][:, :2].copy(), *(fs[i][:, j].copy() for j in range(2, 7)), k[i])
+            for i in range(len(counts))]
 
 
-def _serve(conn, parent_end, path: str, m, spec, planner_spec: str, kw: dict) -> None:
-    """Child: own the Recorder; mirror the rollout log from the deltas; obey the parent's calls."""
+def _serve(conn, reply, parent_ends, path: str, m, spec, planner_spec: str, kw: dict) -> None:
+    """Child: own the Recorder; mirror the rollout log from the deltas; obey the parent's calls.
+    conn: the data pipe's reading end; reply: the answer pipe's writing end."""
     from cosim.recording.writer import Recorder
 
-    parent_end.close()  # the fork copied it: without this the parent's death would never read as EOF
-    rec, log = None, None
-    try:
-        rec = Recorder(path, m, spec, planner_spec, **kw)
+    for c in parent_ends:  # the fork copied them: without this the parent's death would never read as EOF
+        c.close()
+    with contextlib.suppress(OSError):
+        os.nice(10)  # the rollout comes first where the two share a CPU
+    inbox: queue.SimpleQueue = queue.SimpleQueue()
+
+    def drain() -> None:  # read at once, from the start: the parent must never find the pipe full
         while True:
             try:
-                msg = conn.recv()
-            except (EOFError, OSError):  # the rollout's process is gone: keep what was flushed, do not finish
+                inbox.put(conn.recv())
+            except (EOFError, OSError):
+                inbox.put(None)
+                return
+
+    threading.Thread(target=drain, daemon=True).start()
+    rec, log = None, None
+    try:
+        rec = Recorder(path, m, spec, planner_spec, **kw)  # ~0.3-0.6 s: hashing the net, trimesh, the road mesh
+        while True:
+            msg = inbox.get()
+            if msg is None:  # the rollout's process is gone: keep what was flushed, do not finish
                 rec.flush()
                 return
             op = msg[0]
@@ -63,17 +92,19 @@ def _serve(conn, parent_end, path: str, m, spec, planner_spec: str, kw: dict) ->
                 log.tls += d["tls"]
                 log.sumo_pose_error_m += d["pose_err"]
                 log.agents += _unpack_agents(*d["agents"])
-                log.frames += d["frames"]
+                log.frames += [FrameRecord(*fr) for fr in d["frames"]]
                 log.teleports, log.sumo_collisions = d["teleports"], d["sumo_collisions"]
                 rec.update(log, flush)
             elif op == "end_rollout":
                 for k, v in msg[1].items():
                     setattr(log, k, v)
                 rec.end_rollout(log, msg[2])
+            elif op == "sync":
+                reply.send(("synced", None))
             elif op == "close":
                 rec.close(msg[1])
-                conn.send(("closed", {"n_messages": rec.n_messages, "flush_points": rec.flush_points,
-                                      "flush_s": rec.flush_s}))
+                reply.send(("closed", {"n_messages": rec.n_messages, "flush_points": rec.flush_points,
+                                       "flush_s": rec.flush_s}))
                 return
             else:  # add_expert, add_references, add_scores, add_metadata
                 getattr(rec, op)(*msg[1:])
@@ -81,9 +112,13 @@ def _serve(conn, parent_end, path: str, m, spec, planner_spec: str, kw: dict) ->
         try:
             if rec is not None:
                 rec.flush()
-            conn.send(("error", f"{type(e).__name__}: {e}"))
+            reply.send(("error", f"{type(e).__name__}: {e}"))
         except (OSError, ValueError, BrokenPipeError):
             pass
+
+
+def astuple_shallow(fr: FrameRecord) -> tuple:
+    return tuple(getattr(fr, f.name) for f in dataclasses.fields(fr))
 
 
 class BackgroundRecorder:
@@ -91,11 +126,17 @@ class BackgroundRecorder:
 
     def __init__(self, path: str, m, spec=None, planner_spec: str = "", **kw):
         ctx = multiprocessing.get_context("fork")
-        self._conn, child = ctx.Pipe()
-        self._proc = ctx.Process(target=_serve, args=(child, self._conn, path, m, spec, planner_spec, kw),
-                                 name="cosim-recorder", daemon=True)
+        data_r, self._conn = ctx.Pipe(duplex=False)  # parent -> child
+        self._reply, reply_w = ctx.Pipe(duplex=False)  # child -> parent
+        with contextlib.suppress(OSError, AttributeError):
+            # room for ~1 min of deltas: the parent never waits while the child starts up (hashing the net,
+            # importing trimesh, the road mesh) or falls behind, and what is sent is in the kernel at once
+            fcntl.fcntl(self._conn.fileno(), fcntl.F_SETPIPE_SZ, PIPE_BYTES)
+        self._proc = ctx.Process(target=_serve, args=(data_r, reply_w, (self._conn, self._reply), path, m, spec,
+                                                      planner_spec, kw), name="cosim-recorder", daemon=True)
         self._proc.start()
-        child.close()
+        data_r.close()
+        reply_w.close()
         self.path = path
         self.flush_every_steps = max(1, int(kw.get("flush_every_steps", 10)))
         self.closed = False
@@ -123,7 +164,8 @@ class BackgroundRecorder:
         d = {"times_s": log.times_s[i0:i1], "ego": np.array(log.ego[i0:i1], float).reshape(i1 - i0, 11),
              "progress_m": log.progress_m[i0:i1], "tls": log.tls[i0:i1],
              "pose_err": log.sumo_pose_error_m[self._n_err:], "agents": _pack_agents(log.agents[i0:i1]),
-             "frames": log.frames[self._n_frames:], "teleports": log.teleports, "sumo_collisions": log.sumo_collisions}
+             "frames": [astuple_shallow(fr) for fr in log.frames[self._n_frames:]], "teleports": log.teleports,
+             "sumo_collisions": log.sumo_collisions}
         self._n_inst, self._n_frames, self._n_err = i1, len(log.frames), len(log.sumo_pose_error_m)
         self._send("data", head, d, flush)
 
@@ -148,6 +190,18 @@ class BackgroundRecorder:
     def add_scores(self, scores: dict) -> None:
         self._send("add_scores", scores)
 
+    def sync(self, timeout_s: float = CLOSE_TIMEOUT_S) -> float:
+        """Wait until the child has handled everything sent so far; returns the seconds waited."""
+        import time
+
+        t0 = time.perf_counter()
+        self._send("sync")
+        if not self.closed and self._reply.poll(timeout_s):
+            kind, info = self._reply.recv()
+            if kind == "error":
+                self._fail(info)
+        return time.perf_counter() - t0
+
     def close(self, scores: dict | None = None) -> None:
         """Finish the file and wait for the child. Idempotent."""
         if self.closed:
@@ -155,21 +209,27 @@ class BackgroundRecorder:
         self._send("close", scores)
         self.closed = True
         atexit.unregister(self.close)
+        done = False
         try:
-            if self._conn.poll(CLOSE_TIMEOUT_S):
-                kind, info = self._conn.recv()
+            if self._reply.poll(CLOSE_TIMEOUT_S):
+                kind, info = self._reply.recv()
                 if kind == "closed":
                     self.n_messages, self.flush_points, self.flush_s = info["n_messages"], info["flush_points"], info["flush_s"]
+                    done = True
                 else:
                     self.error = info
             else:
                 self.error = f"the recorder process did not finish within {CLOSE_TIMEOUT_S:.0f} s"
         except (EOFError, OSError):
             self.error = self.error or "the recorder process stopped"
-        self._proc.join(5.0)
-        if self._proc.is_alive():
-            self._proc.kill()
+        if not done:
+            self._proc.join(5.0)
+            if self._proc.is_alive():
+                self._proc.kill()
+        # else the file is complete: the child's own exit (~10 ms for a forked copy of a big process) is not
+        # waited for; multiprocessing reaps it
         self._conn.close()
+        self._reply.close()
 
     def _fail(self, why: str) -> None:
         self.error = self.error or why
@@ -189,3 +249,27 @@ def make_recorder(path: str, m, spec=None, planner_spec: str = "", **kw):
     from cosim.recording.writer import Recorder
 
     return Recorder(path, m, spec, planner_spec, **kw)
+
+
+class NullRecorder:
+    """`cosim sim --no-record`: the recorder interface, writing nothing."""
+
+    error = None
+
+    def __call__(self, log, step: int) -> None:
+        pass
+
+    def end_rollout(self, log, config_path=None) -> None:
+        pass
+
+    def add_expert(self, log) -> None:
+        pass
+
+    def add_references(self, plans) -> None:
+        pass
+
+    def add_scores(self, scores) -> None:
+        pass
+
+    def close(self, scores=None) -> None:
+        pass
