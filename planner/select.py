@@ -13,14 +13,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cosim.control import plan_to_reference, simulate
-from cosim.evaluation.layers import constant_velocity_agents, scoring_map
+from cosim.evaluation.layers import scoring_map
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
-from cosim.planners.pdm import _selection_score
+from cosim.planners.pdm import _selection_score, score_executed
 from cosim.scoring.config import ScorerConfig
-from cosim.scoring.scene import ScoringScene
-from cosim.scoring.scorer import score_proposals
 from cosim.types import Observation
 
 
@@ -44,14 +41,7 @@ class RuleSelector:
              prev: tuple[float, np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """poses_world (N,T,3) plans at plan_dt_s, prob (N,) learned mode probabilities, prev = (time_s,
         (T,3) world poses) of the previous plan -> (N,) final ranking, (N,) rule score (0 = fails a multiplier)."""
-        n = self.scorer.n_samples
-        refs = plan_to_reference(obs.ego_state, poses_world, self.cfg.plan_dt_s, self.scorer.horizon_steps * 0.1, 0.1)
-        states = simulate(refs, obs.ego_state, 0.1)
-        lane_states = np.zeros((1, self.m.num_lanes), np.int8)
-        lane_states[0, obs.map.lane] = obs.map.tl_state
-        red = self.layers.red_light_mask(lane_states)[0]
-        scene = ScoringScene(self.layers.smap, constant_velocity_agents(obs.agents, red, n))
-        scores = score_proposals(states, scene, self.scorer)
+        scores = score_executed(obs, poses_world, self.layers, self.m.num_lanes, self.scorer, self.cfg.plan_dt_s)
         rule = _selection_score(scores, self.scorer)
         self.last_scores = scores
         final = rule + self.cfg.learned_weight * prob + self._consistency(obs.time_s, poses_world, prev)

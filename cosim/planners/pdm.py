@@ -46,6 +46,20 @@ def _selection_score(scores: dict, cfg: ScorerConfig) -> np.ndarray:
     return mult * weighted
 
 
+def score_executed(obs: Observation, poses: np.ndarray, layers, num_lanes: int, scorer: ScorerConfig,
+                   plan_dt_s: float = PLAN_DT_S) -> dict:
+    """NAVSIM subscores of plans as they would be executed: (N, T, 3) world poses at plan_dt_s, tracked from
+    the real ego state by LQR + bicycle, against constant-velocity agents with red on-route connectors as
+    obstacles. Shared by PDM-Closed and MomADv2's rule selection."""
+    refs = plan_to_reference(obs.ego_state, poses, plan_dt_s, scorer.horizon_steps * 0.1, 0.1)
+    states = simulate(refs, obs.ego_state, 0.1)
+    lane_states = np.zeros((1, num_lanes), np.int8)
+    lane_states[0, obs.map.lane] = obs.map.tl_state
+    red = layers.red_light_mask(lane_states)[0]
+    scene = ScoringScene(layers.smap, constant_velocity_agents(obs.agents, red, scorer.n_samples))
+    return score_proposals(states, scene, scorer)
+
+
 class PDMClosedPlanner:
     name = "pdm"
     controls_ego = True
@@ -66,13 +80,7 @@ class PDMClosedPlanner:
         n = self.scorer.n_samples
         # score what will be executed: the plan as output (0.5 s poses) tracked from the real ego state,
         # not the 0.1 s proposal, whose 0.5 s chords cut the inside of curves once output
-        refs = plan_to_reference(obs.ego_state, props[:, 5:n:5], PLAN_DT_S, self.scorer.horizon_steps * 0.1, 0.1)
-        states = simulate(refs, obs.ego_state, 0.1)
-        lane_states = np.zeros((1, self.m.num_lanes), np.int8)
-        lane_states[0, obs.map.lane] = obs.map.tl_state
-        red = self.layers.red_light_mask(lane_states)[0]
-        scene = ScoringScene(self.layers.smap, constant_velocity_agents(obs.agents, red, n))
-        scores = score_proposals(states, scene, self.scorer)
+        scores = score_executed(obs, props[:, 5:n:5], self.layers, self.m.num_lanes, self.scorer)
         rank = _selection_score(scores, self.scorer)
         best = int(np.argmax(rank))
         self.last_scores = {k: v[best] for k, v in scores.items()}
