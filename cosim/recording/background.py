@@ -18,6 +18,7 @@ import dataclasses
 import fcntl
 import multiprocessing
 import os
+import pickle
 import queue
 import threading
 
@@ -67,7 +68,7 @@ def _serve(conn, reply, parent_ends, path: str, m, spec, planner_spec: str, kw: 
     def drain() -> None:  # read at once, from the start: the parent must never find the pipe full
         while True:
             try:
-                inbox.put(conn.recv())
+                inbox.put(pickle.loads(conn.recv_bytes()))
             except (EOFError, OSError):
                 inbox.put(None)
                 return
@@ -150,7 +151,7 @@ class BackgroundRecorder:
         if self.closed:
             return
         try:
-            self._conn.send(msg)
+            self._conn.send_bytes(pickle.dumps(msg, protocol=pickle.HIGHEST_PROTOCOL))  # plain pickle: cheaper
         except (BrokenPipeError, OSError):
             self._fail("the recorder process stopped")
 
