@@ -135,7 +135,6 @@ def _scaling(tmp: str, sizes=(50, 200, 1000), seconds: float = 20.0) -> list[dic
                        env=dict(os.environ, SUMO_HOME=sumo.SUMO_HOME))
         bare = _bare_sumo(net, [trips], [], 0, 300.0, seconds)
         spec = ScenarioSpec(net, trips, seconds, 0, 300.0)
-        from cosim.traffic import prepare_scenario  # noqa: F401  (routes given: no generation)
         _, _, log = run_scenario(spec, "idm", tmp)
         st = _stage_table(log)
         out.append({"target_vehicles": n, "vehicles": bare["vehicles_at_end"], "bare_step_ms": bare["step_ms"],

@@ -280,11 +280,9 @@ class MomADv2Planner:
         t0 = time.perf_counter()
         feats = build_features(obs)
         t_feat = (time.perf_counter() - t0) * 1e3
-        select = None
-        if self.selector is not None:
-            def select(c, p):  # (N,T,2) local candidates -> ranking from the rules on their world poses
-                return self.selector.rank(obs, obs.to_world(np.concatenate([c, headings(c)[..., None]], -1)), p,
-                                          self.prev_plan)[0]
+        select = None if self.selector is None else (  # (N,T,2) local candidates -> the rules' ranking
+            lambda c, p: self.selector.rank(obs, obs.to_world(np.concatenate([c, headings(c)[..., None]], -1)), p,
+                                            self.prev_plan)[0])
         center = None
         if self.route is not None:
             s0 = obs.route_progress_m
