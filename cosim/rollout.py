@@ -68,6 +68,7 @@ class RolloutLog:
     sumo_collisions: int = 0
     end_reason: str = ""
     error: str | None = None  # set when bad planner output stopped the run (exit code 2)
+    nominal_s: float | None = None  # the duration the run was asked for; scoring judges every frame of it
     route: Route | None = None  # the route as driven (its centre line starts in the ego's lane)
     wall_s: float = 0.0
     stage_s: dict = field(default_factory=dict)  # wall time per loop stage (observation, planner, ...)
@@ -109,7 +110,7 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
     at every planning frame (data collection), with plan None for the expert.
     """
     t_wall = time.perf_counter()
-    log = RolloutLog(planner.name, seed, m.path, route.edge_ids)
+    log = RolloutLog(planner.name, seed, m.path, route.edge_ids, nominal_s=float(cfg.seconds))
     stage = dict.fromkeys(("observation", "planner", "controller", "world", "observers"), 0.0)
     builder = ObservationBuilder(m, route)
     controlled = planner.controls_ego

@@ -1,12 +1,23 @@
-"""Per-frame scoring of a finished rollout, in NAVSIM's two views (issue #3).
+"""Per-frame scoring of a finished rollout, in NAVSIM's two views.
 
 1. pseudo-simulation: each 2 Hz frame's plan is tracked by LQR + bicycle for 4 s from that frame's
    ego state and scored against what the agents actually did in the rollout over those 4 s;
 2. closed loop: the same subscores over what the ego actually executed in the 4 s after the frame.
 
 The EP normaliser of both is PDM-Closed's plan from the same state, re-planned here from the
-recorded frame (so re-scoring needs no SUMO). The human for the penalty filter is the `expert`
-rollout of the same scenario and seed, matched by route progress and rebased onto the ego's pose.
+recorded frame (so re-scoring needs no SUMO).
+
+The human for the penalty filter (``human="expert"``, the default) is the `expert` rollout of the
+same scenario and seed at the same route progress, with its own states in its own world: a
+subscore is forgiven only where the expert itself failed it at that place (a map artefact, a queue
+it also waited in). Closed-loop NC is never forgiven: a contact the ego really had is not a false
+positive. ``human="rebased"`` is the earlier human (the expert's future rebased onto the ego's
+pose and tracked from the ego's state), kept as an explicit option; ``human="none"`` scores raw.
+
+Every rollout is judged over its whole nominal duration: when a run fails (it left the road, SUMO
+removed the ego, the planner failed) every planning frame of the nominal duration that has no
+complete 4 s window is a failed frame (every subscore 0). A run that completed its route simply
+has no frames after its end.
 """
 
 from __future__ import annotations
@@ -23,12 +34,16 @@ from cosim.planners.pdm import PDMClosedPlanner
 from cosim.rollout import RolloutLog
 from cosim.scoring.comfort import extended_comfort
 from cosim.scoring.config import ScorerConfig
-from cosim.scoring.scene import ScoringScene
 from cosim.scoring.progress import ego_progress_v1, ego_progress_v2
-from cosim.scoring.scorer import EPDMS_KEYS, score_proposals
+from cosim.scoring.scene import ScoringScene
+from cosim.scoring.scorer import EPDMS_KEYS, at_fault_objects, score_proposals
 
 HISTORY_STEPS = 15  # NAVSIM's past trajectory: states at -1.5 ... -0.2 s (14 of them)
 PLAN_STRIDE = 5  # steps between planning frames
+HUMAN_MODES = ("expert", "rebased", "none")
+COMPLETED_ENDS = ("time limit reached", "route completed")  # every other end of a rollout is a failure
+CLOSED_LOOP_UNFILTERED = ("nc",)  # never forgiven in the closed-loop view
+FRAME_KEYS = EPDMS_KEYS + ("c", "ep_v1", "ttc_v1", "pdm_score_v1", "progress_m")
 
 
 @dataclass(frozen=True)
@@ -39,6 +54,17 @@ class FrameScores:
     values: dict
 
 
+def run_failed(log: RolloutLog) -> bool:
+    """True when the rollout ended before its nominal duration for any reason but completing its route."""
+    return log.end_reason not in COMPLETED_ENDS
+
+
+def nominal_frame_steps(log: RolloutLog, cfg: ScorerConfig = ScorerConfig()) -> np.ndarray:
+    """Steps of every planning frame whose 4 s window fits in the run's nominal duration."""
+    n = int(round(log.nominal_s / cfg.dt_s)) if log.nominal_s else len(log.ego) - 1
+    return np.arange(0, n - cfg.horizon_steps + 1, PLAN_STRIDE)
+
+
 def executed_plans(ego: np.ndarray, steps: np.ndarray, n_poses: int) -> tuple[np.ndarray, np.ndarray]:
     """What the ego did after each frame, as plans: (F, n_poses, 3) poses at 0.5 s and (F, n_poses) validity."""
     idx = steps[:, None] + PLAN_STRIDE * np.arange(1, n_poses + 1)[None]
@@ -46,12 +72,15 @@ def executed_plans(ego: np.ndarray, steps: np.ndarray, n_poses: int) -> tuple[np
     return ego[np.minimum(idx, len(ego) - 1)][..., :3], valid
 
 
-def human_plans(log: RolloutLog, expert: RolloutLog, steps: np.ndarray, n_poses: int = 8) -> np.ndarray | None:
+def expert_index(log: RolloutLog, expert: RolloutLog, steps: np.ndarray) -> np.ndarray:
+    """(F,) the first instant of the expert rollout at or beyond the ego's route progress at each step."""
+    return np.searchsorted(np.asarray(expert.progress_m), np.asarray(log.progress_m)[steps])
+
+
+def human_plans(log: RolloutLog, expert: RolloutLog, steps: np.ndarray, n_poses: int = 8) -> np.ndarray:
     """(F, n_poses, 3) the expert's future from where it was at the ego's route progress, rebased on the ego."""
-    pe = np.asarray(expert.progress_m)
     ee = np.asarray(expert.ego)
-    p = np.asarray(log.progress_m)[steps]
-    j = np.minimum(np.searchsorted(pe, p), len(pe) - 1)
+    j = np.minimum(expert_index(log, expert, steps), len(ee) - 1)
     fut, _ = executed_plans(ee, j, n_poses)
     o_e, o = ee[j, :3], np.asarray(log.ego)[steps, :3]
     c, s = np.cos(o_e[:, 2]), np.sin(o_e[:, 2])
@@ -61,6 +90,40 @@ def human_plans(log: RolloutLog, expert: RolloutLog, steps: np.ndarray, n_poses:
     wx = o[:, None, 0] + c2[:, None] * lx - s2[:, None] * ly
     wy = o[:, None, 1] + s2[:, None] * lx + c2[:, None] * ly
     return np.stack([wx, wy, fut[..., 2] - o_e[:, None, 2] + o[:, None, 2]], -1)
+
+
+def red_mask(log: RolloutLog, m: MapData, layers) -> np.ndarray:
+    """(S, P) red on-route connector polygons of this rollout at every instant."""
+    lights = LaneLights(m)
+    return layers.red_light_mask(np.stack([lights.lane_states(t) for t in log.tls]))
+
+
+def expert_verdicts(log: RolloutLog, expert: RolloutLog, m: MapData, steps: np.ndarray,
+                    cfg: ScorerConfig) -> tuple[dict, np.ndarray]:
+    """What the expert itself scored at the ego's route progress: (F,) subscores of its own executed
+    4 s window in its own world, scored alone and without a past (NAVSIM's human: EP = HC = 1), and
+    (F,) whether the expert had a whole window there (elsewhere nothing is forgiven)."""
+    T = cfg.n_samples
+    ee = np.asarray(expert.ego)
+    j = expert_index(log, expert, steps)
+    has = j + T - 1 < len(ee)
+    hum = {k: np.ones(len(steps)) for k in EPDMS_KEYS}
+    if not has.any():
+        return hum, has
+    layers = scoring_map(m, expert.route)
+    red = red_mask(expert, m, layers)
+    cache: dict[int, dict] = {}
+    for i in np.flatnonzero(has):
+        k = int(j[i])
+        if k not in cache:  # the ego often waits where the expert passed once: score each instant once
+            scene = ScoringScene(layers.smap, agents_from_frames(expert.agents[k:k + T], red[k:k + T], T))
+            out = score_proposals(ee[k:k + T][None], scene, cfg, None)
+            cache[k] = {key: float(out[key][0]) for key in EPDMS_KEYS}
+        for key in EPDMS_KEYS:
+            hum[key][i] = cache[k][key]
+    hum["ep"][:] = 1.0  # scored alone: its own progress is the normaliser
+    hum["hc"][:] = 1.0  # no past
+    return hum, has
 
 
 def _aggregate(sub: dict, ec: np.ndarray, has_ec: np.ndarray, cfg: ScorerConfig) -> np.ndarray:
@@ -83,84 +146,133 @@ def _pairwise_progress(view: dict, i: int, out: dict, j: int, cfg: ScorerConfig)
     view["pdm_score_v1"][i] = out["multiplicative_v1"][j] * weighted / sum(w)
 
 
-def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
-                 cfg: ScorerConfig = ScorerConfig(), references: np.ndarray | None = None) -> dict:
-    """Both views for every planning frame that has 4 s of rollout after it.
+def _reference_plans(log: RolloutLog, m: MapData, frames: list, steps: np.ndarray, cfg: ScorerConfig) -> list:
+    """PDM-Closed's 4 s plan re-planned from each recorded frame (the EP normaliser)."""
+    ego = np.asarray(log.ego)
+    pdm = PDMClosedPlanner(scorer=cfg, plan_steps=cfg.horizon_steps)
+    pdm.reset(m, log.route, log.seed)
+    builder = ObservationBuilder(m, log.route)
+    refs = []
+    for f, k in zip(frames, steps):
+        obs = builder.build(f.frame_id, f.prev_frame_id, log.times_s[k], ego[k], ego[max(0, k - 19):k + 1],
+                            log.agents[k], log.tls[k], log.progress_m[k])
+        refs.append(pdm.plan(obs).poses)
+    return refs
 
-    references: (F, 8, 3) PDM-Closed plans of these frames from an earlier scoring of the same
+
+def _append_failed(view: dict, n: int) -> None:
+    for k in list(view):
+        view[k] = np.concatenate([view[k], np.zeros(n)])
+
+
+def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
+                 cfg: ScorerConfig = ScorerConfig(), references: np.ndarray | None = None,
+                 human: str = "expert") -> dict:
+    """Both views for every planning frame of the nominal duration (see the module docstring).
+
+    references: (F, 8, 3) PDM-Closed plans of the scored frames from an earlier scoring of the same
     rollout (a recording stores them), so that re-scoring need not re-plan; None plans them here.
+    human: "expert" | "rebased" | "none" (the penalty filter's human; needs `expert`).
     """
+    if human not in HUMAN_MODES:
+        raise ValueError(f"human must be one of {HUMAN_MODES}, got {human!r}")
     route = log.route
     layers = scoring_map(m, route)
     ego = np.asarray(log.ego)
     S, T = len(ego), cfg.n_samples
-    lights = LaneLights(m)
-    lane_states = np.stack([lights.lane_states(t) for t in log.tls])
-    red = layers.red_light_mask(lane_states)
+    red = red_mask(log, m, layers)
     frames = [f for f in log.frames if f.step + T - 1 < S]
-    if not frames:
+    failed = run_failed(log)
+    nominal = nominal_frame_steps(log, cfg)
+    steps = np.array([f.step for f in frames], int)
+    failed_steps = nominal[nominal > (steps.max() if len(steps) else -1)] if failed else np.zeros(0, int)
+    if not frames and not len(failed_steps):
         return {"n_frames": 0}
-    steps = np.array([f.step for f in frames])
-    is_expert = frames[0].plan_poses is None
-    plans = executed_plans(ego, steps, 8)[0] if is_expert else [f.plan_poses for f in frames]
-
-    if references is not None and len(references) == len(frames):
-        refs = list(np.asarray(references, dtype=float))
-    else:
-        pdm = PDMClosedPlanner(scorer=cfg, plan_steps=cfg.horizon_steps)  # the EP reference needs only 4 s
-        pdm.reset(m, route, log.seed)
-        builder = ObservationBuilder(m, route)
-        refs = []
-        for f, k in zip(frames, steps):
-            obs = builder.build(f.frame_id, f.prev_frame_id, log.times_s[k], ego[k], ego[max(0, k - 19):k + 1],
-                                log.agents[k], log.tls[k], log.progress_m[k])
-            refs.append(pdm.plan(obs).poses)
-    humans = human_plans(log, expert, steps) if expert is not None and not is_expert else None
-
-    horizon = cfg.horizon_steps * cfg.dt_s
-    groups = [refs, plans] + ([list(humans)] if humans is not None else [])
-    init = np.concatenate([ego[steps]] * len(groups))
-    ref_poses = np.stack([plan_to_reference(ego[k], p, 0.5, horizon, cfg.dt_s) for g in groups for k, p in zip(steps, g)])
-    sim = simulate(ref_poses, init, cfg.dt_s).reshape(len(groups), len(frames), T, -1)
-
-    keys = EPDMS_KEYS + ("c", "ep_v1", "ttc_v1", "pdm_score_v1", "progress_m")
+    is_expert = bool(log.frames) and log.frames[0].plan_poses is None
+    use_human = expert is not None and not is_expert and human != "none" and cfg.human_filter
+    keys = FRAME_KEYS
     ps = {k: np.zeros(len(frames)) for k in keys}
     cl = {k: np.zeros(len(frames)) for k in keys}
     hum = {k: np.ones(len(frames)) for k in EPDMS_KEYS}
-    for i, k in enumerate(steps):
-        scene = ScoringScene(layers.smap, agents_from_frames(log.agents[k:k + T], red[k:k + T], T))
-        hist = ego[max(0, k - HISTORY_STEPS):max(0, k - 1)] if k >= HISTORY_STEPS else None
-        # one scorer call for [reference, tracked plan, executed, (human)]: only EP couples proposals,
-        # so it is re-normalised per pair (reference, candidate) exactly as NAVSIM scores two at a time
-        group = [sim[0, i], sim[1, i], ego[k:k + T]] + ([sim[2, i]] if humans is not None else [])
-        out = score_proposals(np.stack(group), scene, cfg, hist)
-        for view, j in ((ps, 1), (cl, 2)):
-            for key in keys:
-                view[key][i] = out[key][j]
-            _pairwise_progress(view, i, out, j, cfg)
-        if humans is not None:
-            for key in EPDMS_KEYS:
-                hum[key][i] = out[key][3]
-            hum["hc"][i] = 1.0  # the human is scored without a past (NAVSIM): its HC is 1
-    # EC between consecutive frames' simulated plans (both views share it: the executed trajectory
-    # of two overlapping windows is one trajectory, so its own EC would always be 1)
-    consecutive = np.r_[False, np.diff(steps) == PLAN_STRIDE]
+    has_human = np.zeros(len(frames), bool)
+    plans, refs = [], []
     ec = np.full(len(frames), np.nan)
-    if consecutive.any():
-        i = np.flatnonzero(consecutive)
-        ec[i] = extended_comfort(sim[1, i], sim[1, i - 1], PLAN_STRIDE, cfg)
-    out = {"time_s": np.asarray(log.times_s)[steps], "steps": steps, "consecutive": consecutive}
+    at_fault: set[str] = set()
+    consecutive = np.r_[False, np.diff(steps) == PLAN_STRIDE] if len(steps) else np.zeros(0, bool)
+    if frames:
+        plans = executed_plans(ego, steps, 8)[0] if is_expert else [f.plan_poses for f in frames]
+        if references is not None and len(references) == len(frames):
+            refs = list(np.asarray(references, dtype=float))
+        else:
+            refs = _reference_plans(log, m, frames, steps, cfg)
+        rebased = human_plans(log, expert, steps) if use_human and human == "rebased" else None
+        if use_human and human == "expert":
+            hum, has_human = expert_verdicts(log, expert, m, steps, cfg)
+
+        horizon = cfg.horizon_steps * cfg.dt_s
+        groups = [refs, plans] + ([list(rebased)] if rebased is not None else [])
+        init = np.concatenate([ego[steps]] * len(groups))
+        ref_poses = np.stack([plan_to_reference(ego[k], p, 0.5, horizon, cfg.dt_s) for g in groups for k, p in zip(steps, g)])
+        sim = simulate(ref_poses, init, cfg.dt_s).reshape(len(groups), len(frames), T, -1)
+        for i, k in enumerate(steps):
+            scene = ScoringScene(layers.smap, agents_from_frames(log.agents[k:k + T], red[k:k + T], T))
+            hist = ego[max(0, k - HISTORY_STEPS):max(0, k - 1)] if k >= HISTORY_STEPS else None
+            # one scorer call for [reference, tracked plan, executed, (rebased human)]: only EP couples
+            # proposals, so it is re-normalised per pair (reference, candidate) as NAVSIM scores two at a time
+            group = [sim[0, i], sim[1, i], ego[k:k + T]] + ([sim[2, i]] if rebased is not None else [])
+            out = score_proposals(np.stack(group), scene, cfg, hist)
+            for view, j in ((ps, 1), (cl, 2)):
+                for key in keys:
+                    view[key][i] = out[key][j]
+                _pairwise_progress(view, i, out, j, cfg)
+            if out["nc"][2] < 1.0:  # who the ego really hit, at fault
+                at_fault.update(at_fault_objects(ego[k:k + T][None], scene, cfg)[0])
+            if rebased is not None:
+                for key in EPDMS_KEYS:
+                    hum[key][i] = out[key][3]
+                hum["hc"][i] = 1.0  # the human is scored without a past (NAVSIM): its HC is 1
+                has_human[i] = True
+        # EC between consecutive frames' simulated plans (both views share it: the executed trajectory
+        # of two overlapping windows is one trajectory, so its own EC would always be 1)
+        if consecutive.any():
+            i = np.flatnonzero(consecutive)
+            ec[i] = extended_comfort(sim[1, i], sim[1, i - 1], PLAN_STRIDE, cfg)
+
+    n_failed = len(failed_steps)
+    all_steps = np.r_[steps, failed_steps].astype(int)
+    is_failed = np.r_[np.zeros(len(frames), bool), np.ones(n_failed, bool)]
+    for view in (ps, cl):
+        _append_failed(view, n_failed)
+    for k in hum:
+        hum[k] = np.r_[hum[k], np.ones(n_failed)]
+    has_human = np.r_[has_human, np.zeros(n_failed, bool)]
+    ec = np.r_[ec, np.zeros(n_failed)]
+    has_ec = np.r_[consecutive, np.ones(n_failed, bool)]
+    t0 = float(log.times_s[0]) if log.times_s else 0.0
+    times = np.r_[np.asarray(log.times_s, float)[steps], t0 + failed_steps * cfg.dt_s]
+    out = {"time_s": times, "steps": all_steps, "consecutive": has_ec, "failed": is_failed,
+           "n_scored": len(frames), "n_failed": n_failed, "human_mode": human if use_human else "none",
+           "human_window": has_human}
     for name, view in (("pseudo_sim", ps), ("closed_loop", cl)):
         raw = {k: view[k].copy() for k in EPDMS_KEYS}
-        filt = {k: np.where(hum[k] == 0.0, 1.0, raw[k]) for k in EPDMS_KEYS} if humans is not None else raw
+        filt, forgiven = dict(raw), {}
+        for k in EPDMS_KEYS:
+            if not use_human or (name == "closed_loop" and k in CLOSED_LOOP_UNFILTERED):
+                forgiven[k] = 0
+                continue
+            human_failed = hum[k] == 0.0
+            filt[k] = np.where(human_failed, 1.0, raw[k])
+            forgiven[k] = int((human_failed & (raw[k] != 1.0)).sum())
         v = dict(filt)
         v["ec"] = ec
-        v["epdms"] = _aggregate(filt, ec, consecutive, cfg)
+        v["epdms"] = _aggregate(filt, ec, has_ec, cfg)
         v["pdms"] = view["pdm_score_v1"]
         v["c"], v["ep_v1"], v["ttc_v1"], v["progress_m"] = view["c"], view["ep_v1"], view["ttc_v1"], view["progress_m"]
         v["raw"] = raw
+        v["forgiven"] = forgiven
         out[name] = v
-    out["human"] = hum if humans is not None else None
+    out["human"] = hum if use_human else None
+    out["at_fault_agents"] = sorted(at_fault, key=lambda u: int(u) if u.lstrip("-").isdigit() else u)
     out["plans"] = np.asarray(plans)
     out["layers"], out["red"] = layers, red  # reused by the scenario-level red-light count
     out["reference_plans"] = np.asarray(refs)

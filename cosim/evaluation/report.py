@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from cosim.evaluation.closedloop import ClosedLoopConfig, bench2drive, nuplan_cls, segment_comfort, speed_limit_compliance
-from cosim.evaluation.frames import human_plans, score_frames
+from cosim.evaluation.frames import human_plans, run_failed, score_frames
 from cosim.evaluation.layers import scoring_map
 from cosim.evaluation.openloop import diversity, l2_at, plan_collision_rate, to_local, tpc, tpc_time_aligned
 from cosim.geometry.boxes import box_corners_and_center
@@ -14,6 +14,7 @@ from cosim.map.netmap import MapData
 from cosim.observation import LaneLights
 from cosim.rollout import RolloutLog, agent_table
 from cosim.scoring.config import ScorerConfig
+from cosim.scoring.ego_area import compute_ego_area, ego_geometry
 from cosim.summary import collisions, summarize
 from cosim.types import AgentType
 from cosim.vehicle import PACIFICA, rear_axle_to_center
@@ -44,13 +45,23 @@ def red_light_runs(log: RolloutLog, m: MapData, layers=None, red: np.ndarray | N
     return int(len(np.unique(p[hit])))
 
 
+def off_road_events(log: RolloutLog, layers, cfg: ScorerConfig = ScorerConfig()) -> int:
+    """Times the executed ego box left the drivable area (entries into non-drivable ground)."""
+    ego = np.asarray(log.ego)
+    if not len(ego):
+        return 0
+    off = compute_ego_area(ego_geometry(ego[None], cfg), layers.smap).non_drivable[0]
+    return int(off[0]) + int((off[1:] & ~off[:-1]).sum())
+
+
 def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
              cfg: ScorerConfig = ScorerConfig(), cl_cfg: ClosedLoopConfig = ClosedLoopConfig(),
-             references: np.ndarray | None = None, artefacts: dict | None = None) -> dict:
+             references: np.ndarray | None = None, artefacts: dict | None = None, human: str = "expert") -> dict:
     """scores.json of a finished rollout. references: the EP reference plans of an earlier scoring
-    (see score_frames); artefacts, when given, receives them ("reference_plans") for the recording."""
+    (see score_frames); artefacts, when given, receives them ("reference_plans") for the recording;
+    human: the penalty filter's human ("expert" | "rebased" | "none", see cosim.evaluation.frames)."""
     route = log.route
-    fr = score_frames(log, m, expert, cfg, references)
+    fr = score_frames(log, m, expert, cfg, references, human)
     if artefacts is not None and "reference_plans" in fr:
         artefacts["reference_plans"] = fr["reference_plans"]
     summary = summarize(log, route)
@@ -58,13 +69,26 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
     out: dict = {"planner": log.planner, "seed": log.seed, "network": log.network, "n_frames": fr["n_frames"] if "n_frames" in fr else len(fr["steps"])}
     if "closed_loop" not in fr:
         out.update({k: None for k in ("epdms", "pdms") + HEADLINE})
-        out["note"] = "rollout shorter than one 4 s scoring window"
+        out["note"] = "the nominal duration is shorter than one 4 s scoring window"
         return out
     cl, ps = fr["closed_loop"], fr["pseudo_sim"]
     out["epdms"], out["pdms"] = _mean(cl["epdms"]), _mean(cl["pdms"])
     for k in HEADLINE:
         out[k] = _mean(cl[k])
-    out["human_filter"] = expert is not None and log.planner != "expert"
+    col = collisions(log)
+    runs = red_light_runs(log, m, fr.get("layers"), fr.get("red"))
+    raw = cl["raw"]
+    # failures in the headline, beside EPDMS
+    out["at_fault_collisions"] = len(fr["at_fault_agents"])
+    out["off_road"] = off_road_events(log, fr["layers"], cfg)
+    out["red_lights"] = runs
+    out["route_completion"] = summary["route_completion"]
+    out["failed_run"] = run_failed(log)
+    out["frames"] = {"nominal": int(len(fr["steps"])), "scored": fr["n_scored"], "failed": fr["n_failed"],
+                     "end_reason": log.end_reason}
+    out["human_filter"] = {
+        "mode": fr["human_mode"], "frames_with_human": int(np.sum(fr["human_window"])),
+        "forgiven_frames": {"closed_loop": cl["forgiven"], "pseudo_sim": ps["forgiven"]}}
     out["closed_loop_pdms_cols"] = {"ttc_v1": _mean(cl["ttc_v1"]), "ep_v1": _mean(cl["ep_v1"])}
 
     def per_frame(v: dict) -> dict:
@@ -74,19 +98,19 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
 
     out["pseudo_sim"] = {"epdms": _mean(ps["epdms"]), "pdms": _mean(ps["pdms"]),
                          **{k: _mean(ps[k]) for k in HEADLINE}, "per_frame": per_frame(ps)}
-    out["closed_loop"] = {"per_frame": per_frame(cl), "time_s": np.round(fr["time_s"], 2).tolist()}
+    out["closed_loop"] = {"per_frame": per_frame(cl), "time_s": np.round(fr["time_s"], 2).tolist(),
+                          "failed_frame": fr["failed"].tolist()}
 
     # scenario level
-    col = collisions(log)
     kinds = {}
     for a in log.agents:
         kinds.update(zip(a.uid.tolist(), a.kind.tolist()))
-    runs = red_light_runs(log, m, fr.get("layers"), fr.get("red"))
-    raw = cl["raw"]
     out["scenario"] = {
-        "at_fault_collision": bool((raw["nc"] < 1).any()), "collisions": col["agents_hit"],
-        "left_drivable_area": bool((raw["dac"] < 1).any()), "red_light_violations": runs,
-        "route_completion": summary["route_completion"], "end_reason": log.end_reason,
+        "at_fault_collision": bool(out["at_fault_collisions"] or (raw["nc"][~fr["failed"]] < 1).any()),
+        "at_fault_agents": [int(u) for u in fr["at_fault_agents"]], "collisions": col["agents_hit"],
+        "left_drivable_area": bool(out["off_road"] or (raw["dac"][~fr["failed"]] < 1).any()),
+        "off_road_events": out["off_road"], "red_light_violations": runs,
+        "route_completion": summary["route_completion"], "end_reason": log.end_reason, "failed_run": out["failed_run"],
         "distance_m": summary["distance_m"],
     }
     # nuPlan CLS
@@ -98,9 +122,13 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
     limits = route.speed_limit_at(np.asarray(log.progress_m))
     slc = speed_limit_compliance(ego[:, 3], limits, 0.1, cl_cfg)
     comf = segment_comfort(ego, cl_cfg, cfg)
-    out["nuplan"] = nuplan_cls(at_fault_nc=float(raw["nc"].min()), dac=float(raw["dac"].min()), ddc=float(raw["ddc"].min()),
-                               ego_progress_m=prog, expert_progress_m=exp_prog, ttc=float(raw["ttc"].min()),
+    lived = ~fr["failed"]
+    worst = {k: float(raw[k][lived].min()) if lived.any() else 0.0 for k in ("nc", "dac", "ddc", "ttc")}
+    out["nuplan"] = nuplan_cls(at_fault_nc=worst["nc"], dac=worst["dac"], ddc=worst["ddc"],
+                               ego_progress_m=prog, expert_progress_m=exp_prog, ttc=worst["ttc"],
                                speed_limit=slc, comfort=1.0 if comf is None or comf >= 1.0 else 0.0, cfg=cl_cfg)
+    if out["failed_run"]:  # the run did not finish: nuPlan would have had no score for it
+        out["nuplan"]["cls"] = 0.0
     boxes, uid = agent_table(log)
     speeds = np.concatenate([a.speed_mps for a in log.agents]) if log.agents else np.zeros(0)
     kinds_all = np.concatenate([a.kind for a in log.agents]) if log.agents else np.zeros(0)
@@ -136,8 +164,29 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
     return out
 
 
+def format_headline(s: dict) -> str:
+    """EPDMS with the failures beside it: one line a reader cannot miss."""
+    if s.get("epdms") is None:
+        return "EPDMS  -   (the nominal duration is shorter than one 4 s scoring window)"
+    fr = s.get("frames") or {}
+    failed = f", {fr['failed']} of {fr['nominal']} frames failed ({fr['end_reason']})" if fr.get("failed") else ""
+    return (f"EPDMS {s['epdms']:.3f}   at-fault collisions {s['at_fault_collisions']}   off-road {s['off_road']}   "
+            f"red lights {s['red_lights']}   route completion {100 * s['route_completion']:.1f} %{failed}")
+
+
+def format_forgiven(s: dict) -> str | None:
+    """Per subscore, how many frames the human filter forgave (closed loop / pseudo-simulation)."""
+    h = s.get("human_filter") or {}
+    if h.get("mode", "none") == "none":
+        return "human filter: off"
+    cl, ps = h["forgiven_frames"]["closed_loop"], h["forgiven_frames"]["pseudo_sim"]
+    cells = "  ".join(f"{k.upper()} {cl[k]}/{ps[k]}" for k in cl)
+    return (f"human filter ({h['mode']}: the expert's own rollout at the same route progress, "
+            f"{h['frames_with_human']} frames): forgiven frames closed loop/pseudo-sim  {cells}")
+
+
 def format_table(s: dict) -> str:
-    """NAVSIM-style tables: EPDMS with its subscores, then PDMS."""
+    """The headline with failures, then NAVSIM-style tables: EPDMS with its subscores, then PDMS."""
     def f(x):
         return "  -  " if x is None else f"{x:5.3f}"
     cols = ("nc", "dac", "ddc", "tlc", "ep", "ttc", "lk", "hc", "ec")
@@ -146,7 +195,9 @@ def format_table(s: dict) -> str:
     head2 = " ".join(f"{c:>5}" for c in ("NC", "DAC", "TTC", "C", "EP")) + "   PDMS"
     ps = s.get("closed_loop_pdms_cols") or {}
     row2 = " ".join(f(x) for x in (s.get("nc"), s.get("dac"), ps.get("ttc_v1"), s.get("c"), ps.get("ep_v1"))) + "  " + f(s.get("pdms"))
-    lines = ["closed loop (4 s windows every 0.5 s):", "  " + head, "  " + row, "  " + head2, "  " + row2]
+    lines = [format_headline(s), "closed loop (4 s windows every 0.5 s):", "  " + head, "  " + row, "  " + head2, "  " + row2]
+    if s.get("human_filter"):
+        lines.append(format_forgiven(s))
     p = s.get("pseudo_sim") or {}
     if p:
         lines.append(f"pseudo-simulation (NAVSIM view): EPDMS {f(p.get('epdms'))}  PDMS {f(p.get('pdms'))}")

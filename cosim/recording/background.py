@@ -159,7 +159,7 @@ class BackgroundRecorder:
         head = None
         if not self._head_sent:
             head = dict(planner=log.planner, seed=log.seed, network=log.network, route_edges=tuple(log.route_edges),
-                        route=log.route)
+                        route=log.route, nominal_s=log.nominal_s)
             self._head_sent = True
         i0, i1 = self._n_inst, len(log.times_s)
         d = {"times_s": log.times_s[i0:i1], "ego": np.array(log.ego[i0:i1], float).reshape(i1 - i0, 11),

@@ -202,7 +202,8 @@ def _rebuild(path: str, role: str, topics: dict, m):
     if begin is None:
         raise InputError(f"{path}: the {role} rollout has no begin record")
     cl = next((a.get("route_centerline") for v, a in ro if v.get("event") == "begin"), None)
-    log = RolloutLog(begin["planner"], int(begin["seed"]), begin["network"], tuple(begin["route_edges"]))
+    log = RolloutLog(begin["planner"], int(begin["seed"]), begin["network"], tuple(begin["route_edges"]),
+                     nominal_s=begin.get("nominal_s"))
     n, last, pose_err = 0, None, []
     for (v, a), (va, g) in zip(decoded("ego"), decoded("agents")):
         if v["i0"] != n or va["i0"] != n or v["n"] != va["n"] or len(a["e"]) != v["n"] or len(g["count"]) != v["n"]:

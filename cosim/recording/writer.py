@@ -301,7 +301,7 @@ class Recorder:
             self._write_static(t_ns)
         route = log.route
         v = {"event": "begin", "planner": log.planner, "seed": int(log.seed), "network": log.network,
-             "route_edges": list(log.route_edges)}
+             "route_edges": list(log.route_edges), "nominal_s": log.nominal_s}
         arrays = {}
         if route is not None:
             v.update(route_edge_ids=list(route.edge_ids), start_lane=self.m.lane_ids[route.lane_sequence[0]],

@@ -27,6 +27,7 @@ from cosim.scoring.shapes import segment_hits_box
 __all__ = [
     "CollisionEvents",
     "collision_events",
+    "at_fault_events",
     "no_at_fault_collision",
     "time_to_collision",
     "time_to_collision_variants",
@@ -147,12 +148,21 @@ def no_at_fault_collision(
     ev: CollisionEvents, geo: EgoGeometry, area: EgoArea, agents: ScoringAgents, cfg: ScorerConfig
 ) -> np.ndarray:
     """NC per proposal ``(B,)`` in {0, 0.5, 1} (§4.1)."""
+    out = np.ones(geo.boxes.shape[0])
+    b, n, value = at_fault_events(ev, geo, area, agents, cfg)
+    np.minimum.at(out, b, value)
+    return out
+
+
+def at_fault_events(
+    ev: CollisionEvents, geo: EgoGeometry, area: EgoArea, agents: ScoringAgents, cfg: ScorerConfig
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The collisions NC counts (§4.1): proposal ``(E,)``, object index ``(E,)`` and NC value ``(E,)``."""
     n_b = geo.boxes.shape[0]
-    out = np.ones(n_b)
     m = ev.offset_steps == 0
     b, t, n = ev.b[m], ev.t[m], ev.n[m]
     if b.shape[0] == 0:
-        return out
+        return b, n, np.zeros(0)
     with np.errstate(invalid="ignore"):
         stopped_ego = geo.speed_mps[b, t] <= cfg.nc_stopped_speed_mps
         stopped_track = ~agents.is_agent[n] | (agents.first_speed_mps[n] <= cfg.nc_stopped_speed_mps)
@@ -170,8 +180,7 @@ def no_at_fault_collision(
     key = b * agents.n_objects + n
     counted = at_fault & (t < _first_ignored(key, t, ~at_fault, n_b * agents.n_objects))
     value = np.where(agents.is_agent[n], cfg.nc_agent_value, cfg.nc_static_object_value)
-    np.minimum.at(out, b[counted], value[counted])
-    return out
+    return b[counted], n[counted], value[counted]
 
 
 def time_to_collision(

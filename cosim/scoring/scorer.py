@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.control.simulate import plan_to_reference, simulate
-from cosim.scoring.collisions import collision_events, no_at_fault_collision, time_to_collision_variants
+from cosim.scoring.collisions import at_fault_events, collision_events, no_at_fault_collision, time_to_collision_variants
 from cosim.scoring.comfort import comfort_v1, extended_comfort, history_comfort
 from cosim.scoring.compliance import (
     centerline_distance_m,
@@ -29,7 +29,8 @@ from cosim.scoring.ego_area import compute_ego_area, ego_geometry
 from cosim.scoring.progress import ego_progress_v1, ego_progress_v2, raw_progress_m
 from cosim.scoring.scene import ScoringScene
 
-__all__ = ["EPDMS_KEYS", "HUMAN_FILTERED_KEYS", "PDMS_KEYS", "Plan", "PreviousFrame", "score_plan", "score_proposals"]
+__all__ = ["EPDMS_KEYS", "HUMAN_FILTERED_KEYS", "PDMS_KEYS", "Plan", "PreviousFrame", "at_fault_objects", "score_plan",
+           "score_proposals"]
 
 EPDMS_KEYS = ("nc", "dac", "ddc", "tlc", "ep", "ttc", "lk", "hc")
 PDMS_KEYS = ("nc", "dac", "ep_v1", "ttc_v1", "c", "ddc_v1")
@@ -105,6 +106,15 @@ def score_proposals(
     weighted1 = w1[0] * out["ep_v1"] + w1[1] * out["ttc_v1"] + w1[2] * out["c"] + w1[3] * out["ddc_v1"]
     out["pdm_score_v1"] = out["multiplicative_v1"] * weighted1 / sum(w1)
     return out
+
+
+def at_fault_objects(states: np.ndarray, scene: ScoringScene, cfg: ScorerConfig = ScorerConfig()) -> list[tuple[str, ...]]:
+    """Per proposal of ``(B, 41, 11)`` states: the ids of the objects NC counts an at-fault collision with."""
+    states = np.asarray(states, dtype=np.float64)
+    geo = ego_geometry(states, cfg)
+    area = compute_ego_area(geo, scene.map)
+    b, n, _ = at_fault_events(collision_events(geo, scene.agents, cfg), geo, area, scene.agents, cfg)
+    return [tuple(sorted({scene.agents.ids[j] for j in n[b == i]})) for i in range(len(states))]
 
 
 def _simulate_plans(ego_state: np.ndarray, plans: list[Plan], cfg: ScorerConfig) -> np.ndarray:
