@@ -158,7 +158,10 @@ planners = ["pdm"]
 nets = ["{root}/networks/junction.net.xml", "{root}/networks/arterial.net.xml"]
 routes = ["generated"]
 """)
+    from cosim.batch.results import RESULTS, read_records
+
     out = {}
+    recs = {}
     for w in (1, 2):
         d = os.path.join(tmp, f"batch{w}")
         t0 = time.perf_counter()
@@ -166,13 +169,41 @@ routes = ["generated"]
                             "--quiet"], capture_output=True, text=True)
         out[f"workers_{w}_s"] = time.perf_counter() - t0
         out[f"workers_{w}_rc"] = r.returncode
-        with open(os.path.join(d, "results.jsonl")) as f:
-            recs = sorted((json.loads(line)["metrics"] or {}).get("epdms") or -1.0 for line in f if line.strip())
-        out[f"workers_{w}_epdms"] = recs
+        path = os.path.join(d, RESULTS)
+        if not os.path.isfile(path):
+            raise OSError(f"the {w}-worker batch wrote no {RESULTS} (exit code {r.returncode})")
+        recs[w] = read_records(path)
+        out[f"workers_{w}_epdms"] = {rec["id"]: (rec.get("metrics") or {}).get("epdms") for rec in recs[w]}
     out["speedup"] = out["workers_1_s"] / out["workers_2_s"]
-    out["identical"] = out["workers_1_epdms"] == out["workers_2_epdms"]
+    cmp = compare_results(recs[1], recs[2])
+    out["identical"] = cmp["identical"]
+    out["differences"] = {k: v for k, v in cmp.items() if k != "identical" and v}
     out["runs"] = 4
     return out
+
+
+_NOT_COMPARED = ("timing",)  # wall times: the only part of a record that may differ between two batches
+
+
+def _canonical(rec: dict) -> str:
+    # JSON text, so that NaN equals NaN and key order does not matter
+    return json.dumps({k: v for k, v in rec.items() if k not in _NOT_COMPARED}, sort_keys=True, default=str)
+
+
+def compare_results(a: list[dict], b: list[dict]) -> dict:
+    """Are two batches' results.jsonl records the same, run by run?
+
+    Records are matched by run id (the last record of an id wins, as the reports read them; the
+    order of the lines is the order runs finished, which depends on the workers) and compared
+    field by field, metrics, status and end reason included, everything but the wall times.
+    """
+    from cosim.batch.results import latest
+
+    da, db = latest(a), latest(b)
+    differing = sorted(i for i in da.keys() & db.keys() if _canonical(da[i]) != _canonical(db[i]))
+    only_a, only_b = sorted(da.keys() - db.keys()), sorted(db.keys() - da.keys())
+    return {"identical": bool(da) and not (differing or only_a or only_b), "runs_compared": len(da.keys() & db.keys()),
+            "differing": differing, "only_in_first": only_a, "only_in_second": only_b}
 
 
 def main(argv=None) -> int:
