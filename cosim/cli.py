@@ -36,6 +36,9 @@ def _sim_parser(sub) -> None:
                    help="also run the navhard-style two-stage protocol: perturbed restarts near the end, re-scored")
     p.add_argument("--no-human", action="store_true",
                    help="skip the expert run of the same scenario (the human for the penalty filter, EP/L2 references)")
+    p.add_argument("--human", choices=("expert", "rebased", "none"), default="expert",
+                   help="the penalty filter's human: the expert's own rollout at the same route progress (default), "
+                        "the expert's future rebased onto the ego (the pre-0.2 rule), or none (docs/scoring.md)")
 
 
 def cmd_sim(a: argparse.Namespace) -> int:
@@ -70,18 +73,15 @@ def cmd_sim(a: argparse.Namespace) -> int:
     summary = summarize(log, log.route)
     write_json(os.path.join(out, "summary.json"), summary)
     print(format_summary(summary))
-    if log.error:
-        rec.close()  # recording (issue #5)
-        raise InputError(log.error + f" (the rollout so far is saved in {out})")
-    if not a.no_score:
+    if not a.no_score and len(log.ego) > 1:  # a failed run is scored too: its missing frames count as failed
         expert = None
         if a.planner != "expert" and not a.no_human:
             _, _, expert = run_scenario(spec, "expert", out, m)  # the human reference of the same scenario
             rec.add_expert(expert)  # recording (issue #5)
         artefacts: dict = {}
-        scores = evaluate(log, m, expert, artefacts=artefacts)
+        scores = evaluate(log, m, expert, artefacts=artefacts, human=a.human)
         rec.add_references(artefacts.get("reference_plans"))  # recording (issue #5): re-scoring reuses them
-        if a.robust and planner_controls:
+        if a.robust and planner_controls and not log.error:
             from cosim.evaluation.robustness import two_stage
             scores["robustness"] = two_stage(spec, a.planner, log, m, out)
             r = scores["robustness"]
@@ -92,6 +92,8 @@ def cmd_sim(a: argparse.Namespace) -> int:
         rec.add_scores(scores)  # recording (issue #5)
         print(format_table(scores))
     rec.close()  # recording (issue #5)
+    if log.error:
+        raise InputError(log.error + f" (the rollout so far is saved and scored in {out})")
     if getattr(rec, "error", None):
         print(f"cosim sim: warning: the recording is incomplete ({rec.error}); `cosim replay --salvage` can repair it",
               file=sys.stderr)

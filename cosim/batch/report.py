@@ -1,9 +1,11 @@
 """summary.md, summary.csv and plots/*.png from results.jsonl: NAVSIM-style tables per planner.
 
-A planner's score is the mean over its finished scenarios of each scenario's score (itself the mean
-over the 4 s windows every 0.5 s of the rollout, as `cosim sim` reports it). "± x" is the standard
-deviation over seeds of the per-seed means (sample std; none with one seed). Failed runs are left
-out of the means and counted in their own column and table.
+A planner's score is the mean over all its finished scenarios of each scenario's score (itself the
+mean over the 4 s windows every 0.5 s of the rollout's nominal duration, as `cosim sim` reports it: a
+run that ended early, off the road or with a planner error, has its missing frames counted as
+failed, so every finished run is in the means). "± x" is the standard deviation over seeds of the
+per-seed means (sample std; none with one seed). Runs that crashed or had bad input have no scores:
+they are counted in their own column and table.
 """
 
 from __future__ import annotations
@@ -39,14 +41,18 @@ CL_COLS = [_m("ps_epdms", "EPDMS (pseudo-sim)", "pseudo_sim", "epdms"), _m("ps_p
            _m("cls", "CLS", "nuplan", "cls"), _m("ds", "DS", "bench2drive", "driving_score", fmt="{:.1f}"),
            _m("success", "success", "bench2drive", "success"),
            _m("route_completion", "RC", "scenario", "route_completion"),
-           _m("collision", "at-fault coll.", "scenario", "at_fault_collision"),
+           _m("collision", "runs w/ at-fault coll.", "scenario", "at_fault_collision"),
            _m("off_road", "left road", "scenario", "left_drivable_area"),
            _m("red_light", "red lights", "scenario", "red_light_violations", fmt="{:.2f}")]
+# the failures beside EPDMS: means per run
+HEAD_COLS = [_m("at_fault_collisions", "at-fault coll./run", fmt="{:.2f}"), _m("off_road_events", "off-road/run", "off_road", fmt="{:.2f}"),
+             _m("red_lights", "red lights/run", fmt="{:.2f}"), _m("rc", "RC", "route_completion"),
+             _m("ended_early", "ended early", "failed_run", fmt="{:.2f}")]
 OL_COLS = [_m("l2_1s", "L2 1s", "open_loop", "l2_1s", fmt="{:.2f}"), _m("l2_2s", "L2 2s", "open_loop", "l2_2s", fmt="{:.2f}"),
            _m("l2_3s", "L2 3s", "open_loop", "l2_3s", fmt="{:.2f}"), _m("l2_avg", "L2 avg", "open_loop", "l2_avg", fmt="{:.2f}"),
            _m("col_avg", "plan coll.", "open_loop", "col_avg"), _m("tpc_3s", "TPC 3s", "open_loop", "tpc_3s", fmt="{:.2f}"),
            _m("div_avg", "diversity", "open_loop", "div_avg", fmt="{:.2f}")]
-ALL_METRICS = list({m.key: m for m in EPDMS_COLS + PDMS_COLS + CL_COLS + OL_COLS}.values())
+ALL_METRICS = list({m.key: m for m in EPDMS_COLS + HEAD_COLS + PDMS_COLS + CL_COLS + OL_COLS}.values())
 BY_KEY = {m.key: m for m in ALL_METRICS}
 
 
@@ -108,8 +114,9 @@ class Report:
         self.missing = [t.id for t in suite.tasks if t.id not in recs]
         self.ok = [r for r in self.records if r["status"] == "ok"]
         self.failed = [r for r in self.records if r["status"] != "ok"]
-        # finished, but too short for one 4 s scoring window (e.g. off the road at once): no scores
+        # finished without scores: only a nominal duration shorter than one 4 s window does that
         self.unscored = [r for r in self.ok if (r.get("metrics") or {}).get("epdms") is None]
+        self.ended_early = [r for r in self.ok if (r.get("metrics") or {}).get("failed_run")]
         self.planners = [p for p in suite.planners if any(t.planner == p for t in suite.tasks if t.id in ids)]
         self.nets = list(dict.fromkeys(s.net_name for s in suite.scenarios))
         self.seeds = sorted({s.seed for s in suite.scenarios})
@@ -119,6 +126,24 @@ class Report:
 
     def n_unscored(self, p: PlannerEntry, net: str | None = None) -> int:
         return sum(1 for r in self.unscored if r["planner"] == p.spec and (net is None or r["net"] == net))
+
+    def n_ended_early(self, p: PlannerEntry) -> int:
+        return sum(1 for r in self.ended_early if r["planner"] == p.spec)
+
+    def forgiven(self, p: PlannerEntry) -> tuple[dict, int, int]:
+        """Frames the human filter forgave per subscore (closed loop), summed over runs; frames with a
+        human window; all frames."""
+        tot: dict[str, int] = {}
+        with_human = frames = 0
+        for r in self.ok_of(p):
+            h, m = (r.get("metrics") or {}).get("human_filter") or {}, r.get("metrics") or {}
+            frames += (m.get("frames") or {}).get("nominal", 0)
+            if not isinstance(h, dict) or h.get("mode", "none") == "none":
+                continue
+            with_human += h.get("frames_with_human", 0)
+            for k, v in h["forgiven_frames"]["closed_loop"].items():
+                tot[k] = tot.get(k, 0) + v
+        return tot, with_human, frames
 
     def n_failed(self, p: PlannerEntry, net: str | None = None) -> int:
         return sum(1 for r in self.failed if r["planner"] == p.spec and (net is None or r["net"] == net))
@@ -136,20 +161,31 @@ class Report:
               f"Human reference (expert run of each scenario): {'yes' if s.human else 'no'}.",
               "", "Scores are means over a planner's finished scenarios; each scenario's score is the mean over its "
               "4 s windows every 0.5 s (closed loop: the rollout as driven; pseudo-sim: NAVSIM's one-plan view). "
-              "'± x' is the standard deviation over seeds of the per-seed means. Failed runs are excluded from the "
-              "means and counted under 'failed'; runs that finished too early for one 4 s window have no "
-              "scores and are counted under 'unscored'.", ""]
+              "'± x' is the standard deviation over seeds of the per-seed means. Every finished run is in the means: "
+              "a run that ended early (off the road, ego removed, planner error) counts its missing frames as failed "
+              "(every subscore 0), and is counted under 'ended early'. Runs that crashed or had bad input have no "
+              "scores; they are counted under 'crashed' and listed under Failures.", ""]
 
         def rows(cols, with_counts=False):
             out = []
             for p in self.planners:
                 recs = self.ok_of(p)
-                r = [_esc(p.label)] + ([str(len(recs)), str(self.n_failed(p)), str(self.n_unscored(p))] if with_counts else [])
+                r = [_esc(p.label)] + ([str(len(recs)), str(self.n_failed(p)), str(self.n_ended_early(p))] if with_counts else [])
                 out.append(r + [_fmt(_stat(recs, m).mean, m) for m in cols])
             return out
 
-        L += ["## EPDMS (closed loop)", ""]
-        L += _table(["planner", "runs", "failed", "unscored"] + [m.title for m in EPDMS_COLS], rows(EPDMS_COLS, True)) + [""]
+        L += ["## EPDMS (closed loop) and the failures beside it", ""]
+        L += _table(["planner", "runs", "crashed", "ended early"] + [m.title for m in EPDMS_COLS + HEAD_COLS[:4]],
+                    rows(EPDMS_COLS + HEAD_COLS[:4], True)) + [""]
+        L += ["## What the human filter forgave (closed loop)", "",
+              "Frames where a subscore failed and the expert itself failed it at the same route progress "
+              "(docs/scoring.md); closed-loop NC is never forgiven.", ""]
+        fk = ("nc", "dac", "ddc", "tlc", "ep", "ttc", "lk", "hc")
+        frows = []
+        for p in self.planners:
+            tot, wh, n = self.forgiven(p)
+            frows.append([_esc(p.label), str(n), str(wh)] + [str(tot.get(k, 0)) for k in fk])
+        L += _table(["planner", "frames", "with a human"] + [k.upper() for k in fk], frows) + [""]
         L += ["## PDMS (closed loop)", ""]
         L += _table(["planner"] + [m.title for m in PDMS_COLS], rows(PDMS_COLS)) + [""]
         L += ["## Closed loop: pseudo-simulation, nuPlan CLS, Bench2Drive, scenario outcomes", ""]
@@ -157,7 +193,8 @@ class Report:
         L += ["## Open loop (against the expert; L2 in m)", ""]
         L += _table(["planner"] + [m.title for m in OL_COLS], rows(OL_COLS)) + [""]
 
-        cmp_cols = [BY_KEY[k] for k in ("epdms", "pdms", "ps_epdms", "cls", "ds", "route_completion", "collision")]
+        cmp_cols = [BY_KEY[k] for k in ("epdms", "pdms", "ps_epdms", "cls", "ds", "route_completion", "collision",
+                                         "at_fault_collisions", "off_road_events", "red_lights")]
         L += ["## Planners side by side (mean ± std over seeds)", ""]
         L += _table(["planner", "seeds"] + [m.title for m in cmp_cols],
                     [[_esc(p.label), str(len({r['seed'] for r in self.ok_of(p)}))] + [_pm(_stat(self.ok_of(p), m), m) for m in cmp_cols]
@@ -195,7 +232,7 @@ class Report:
                         [[_esc(k), str(len(v)), _esc(", ".join(dict.fromkeys(r["label"] for r in v))), f"`{v[0]['id']}`"]
                          for k, v in sorted(reasons.items(), key=lambda kv: -len(kv[1]))], text_cols=4) + [""]
         if self.unscored:
-            L += ["Finished but unscored (the rollout ended before one 4 s scoring window):", ""]
+            L += ["Finished but unscored (the nominal duration is shorter than one 4 s scoring window):", ""]
             ends: dict[tuple, list[dict]] = {}
             for r in self.unscored:
                 ends.setdefault((r["label"], _short(r.get("end_reason"))), []).append(r)
@@ -221,7 +258,8 @@ class Report:
                 net = None if scope == "all" else scope
                 recs = self.ok_of(p, net)
                 row = {"planner": p.spec, "label": p.label, "group": p.group or "", "scope": scope,
-                       "runs": len(recs), "failed": self.n_failed(p, net), "unscored": self.n_unscored(p, net),
+                       "runs": len(recs), "failed": self.n_failed(p, net),
+                       "ended_early": sum(1 for r in recs if (r.get("metrics") or {}).get("failed_run")),
                        "seeds": len({r["seed"] for r in recs})}
                 for m in ALL_METRICS:
                     st = _stat(recs, m)

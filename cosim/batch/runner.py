@@ -67,7 +67,7 @@ def make_record(task: Task, res: dict, human: bool) -> dict:
     return {"id": task.id, "scenario": s.id, "net": s.net_name, "routes": s.routes_name, "seed": s.seed,
             "seconds": s.seconds, "warmup_s": s.warmup_s, "planner": task.planner.spec, "label": task.planner.label,
             "group": task.planner.group, "status": "ok" if res.get("ok") else "failed", "reason": res.get("reason"),
-            "end_reason": res.get("end_reason"), "simulated_s": res.get("simulated_s"),
+            "end_reason": res.get("end_reason"), "planner_error": res.get("planner_error"), "simulated_s": res.get("simulated_s"),
             "human_reference": human and task.planner.spec != EXPERT, "metrics": compact(res.get("scores")),
             "timing": res.get("timing") or {}}
 

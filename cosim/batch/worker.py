@@ -103,9 +103,10 @@ def execute(payload: dict, reference: bytes | None = None) -> dict:
         timing["rollout_s"] = round(t2 - t1, 3)
         out["end_reason"] = log.end_reason
         out["simulated_s"] = round(float(log.times_s[-1] - log.times_s[0]), 2) if log.times_s else 0.0
-        if log.error:
+        if log.error and is_ref:
             out["reason"] = log.error
             return out
+        out["planner_error"] = log.error  # a planner that fails is scored: its missing frames count as failed
         if is_ref:
             out["reference"] = pickle.dumps(log, protocol=pickle.HIGHEST_PROTOCOL)
         if not is_ref or payload.get("score"):

@@ -37,12 +37,16 @@ def test_failing_runs_do_not_stop_the_others(nets, tmp_path, capsys):
     assert batch(suite, tmp_path / "o", "--workers", "2") == 0
     recs = stable(records(tmp_path / "o"))
     assert len(recs) == 7
-    why = {r["label"] if r["routes"] == "cross" else "bad routes": (r["status"], r["reason"] or "") for r in recs.values()}
+    why = {r["label"] if r["routes"] == "cross" else "bad routes": (r["status"], r["reason"] or r["planner_error"] or "")
+           for r in recs.values()}
     assert why["idm"] == ("ok", "")
     assert why["boom"][0] == "failed" and "RuntimeError: planner exploded" in why["boom"][1]
     assert why["hang"][0] == "failed" and "timed out after 4 s" in why["hang"][1]
     assert why["segfault"][0] == "failed" and "SIGSEGV" in why["segfault"][1]
-    assert why["nanplan"][0] == "failed" and "NaN" in why["nanplan"][1]
+    # a planner that returns NaN is scored, not excluded: every frame it never drove counts as failed
+    assert why["nanplan"][0] == "ok" and "NaN" in why["nanplan"][1]
+    nan = next(r for r in recs.values() if r["label"] == "nanplan")["metrics"]
+    assert nan["failed_run"] and nan["epdms"] == 0.0 and nan["frames"]["failed"] == nan["frames"]["nominal"] > 0
     assert why["momadv2"][0] == "failed" and "absent.pt" in why["momadv2"][1]  # bad input: recorded, not fatal
     assert why["bad routes"][0] == "failed" and "ghost" in why["bad routes"][1]
     assert "RuntimeError" in (tmp_path / "o" / "runs" / "cross-cross-s1-6s-w2" / "batch_planners__Boom" / "error.txt").read_text()
