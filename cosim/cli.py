@@ -88,6 +88,9 @@ def cmd_sim(a: argparse.Namespace) -> int:
             if r.get("epdms_two_stage") is not None:
                 print(f"two-stage (navhard-style): stage 1 {r['stage1_epdms']:.3f} x stage 2 {r['stage2_epdms']:.3f}"
                       f" = {r['epdms_two_stage']:.3f}  ({len(r['restarts'])} perturbed restarts at {r['t1_s']} s)")
+            if r.get("replay_exact") is False:
+                print("cosim sim: warning: a stage-2 restart did not replay the stage-1 world exactly "
+                      "(scores.json robustness.restarts[*].replay_first_difference)", file=sys.stderr)
         write_json(os.path.join(out, "scores.json"), scores)
         rec.add_scores(scores)  # recording (issue #5)
         print(format_table(scores))

@@ -23,8 +23,12 @@ class ScenarioSpec:
 
 
 def run_scenario(spec: ScenarioSpec, planner_spec: str, out_dir: str, m: MapData | None = None,
-                 observers=(), frame_hooks=(), ego_script=None, perturb=None) -> tuple[MapData, Scenario, RolloutLog]:
-    """Run `planner_spec` on the scenario; generated traffic files go to out_dir."""
+                 observers=(), frame_hooks=(), ego_script=None, perturb=None,
+                 rollout_s: float | None = None) -> tuple[MapData, Scenario, RolloutLog]:
+    """Run `planner_spec` on the scenario; generated traffic files go to out_dir.
+
+    rollout_s: drive only this long (a two-stage restart); the traffic and the ego route are still
+    generated for spec.seconds, so that the restart's world is the original one."""
     planner = make_planner(planner_spec)
     m = m or load_map(spec.net)
     os.makedirs(out_dir, exist_ok=True)
@@ -35,7 +39,7 @@ def run_scenario(spec: ScenarioSpec, planner_spec: str, out_dir: str, m: MapData
                   continuation=lambda e: continuation(m, e))
     world.start()
     try:
-        log = run_rollout(world, m, route, planner, spec.seed, RolloutConfig(seconds=spec.seconds),
+        log = run_rollout(world, m, route, planner, spec.seed, RolloutConfig(seconds=spec.seconds if rollout_s is None else rollout_s),
                           observers, frame_hooks, ego_script, perturb)
     finally:
         world.close()

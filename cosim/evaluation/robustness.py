@@ -137,10 +137,10 @@ def two_stage(spec: ScenarioSpec, planner_spec: str, log: RolloutLog, m: MapData
     stage1 = _mean_epdms(log, m, 0, k1 - 40)
     seconds = (k1 / 10.0) + cfg.stage2_s
     seed = spec.seed if restart_seed is None else restart_seed
-    s2_spec = ScenarioSpec(spec.net, spec.routes, seconds, seed, spec.warmup_s)
+    s2_spec = ScenarioSpec(spec.net, spec.routes, spec.seconds, seed, spec.warmup_s)
     runs = []
     for lat, lon, dyaw, vf in cfg.perturbations:
-        _, _, rl = run_scenario(s2_spec, planner_spec, out_dir, m, ego_script=ego[: k1 + 1],
+        _, _, rl = run_scenario(s2_spec, planner_spec, out_dir, m, rollout_s=seconds, ego_script=ego[: k1 + 1],
                                 perturb=_perturber(lat, lon, dyaw, vf))
         replay = replay_difference(log, rl, k1)  # the restarted world up to T1 against stage 1
         d = float(np.hypot(lat, lon))
