@@ -2,11 +2,12 @@
 
 from cosim.control.bicycle import BicycleConfig, propagate
 from cosim.control.lqr import LQRConfig, ReferenceProfiles, fit_reference_profiles, lqr_control
-from cosim.control.simulate import interpolate_poses, plan_to_reference, simulate
+from cosim.control.simulate import bicycle_step_s, interpolate_poses, plan_to_reference, simulate
 from cosim.control.state import N_STATE, StateIndex, make_state, make_states
 
 __all__ = [
     "BicycleConfig",
+    "bicycle_step_s",
     "LQRConfig",
     "N_STATE",
     "ReferenceProfiles",

@@ -43,15 +43,15 @@ def propagate(
     delta_lag = delta + dt_s / (dt_s + cfg.steering_angle_time_constant_s) * (delta_ideal - delta)
     steer_rate = (delta_lag - delta) / dt_s
 
-    # 2.-3. Euler step with old v, heading, steering angle
+    # 2.-3. Euler step with old v, heading, steering angle; x + (rate) * dt as NAVSIM rounds it
     out = np.empty_like(states)
-    out[:, S.X] = states[:, S.X] + dt_s * v * np.cos(theta)
-    out[:, S.Y] = states[:, S.Y] + dt_s * v * np.sin(theta)
-    out[:, S.HEADING] = wrap_angle(theta + dt_s * v * np.tan(delta) / cfg.wheel_base_m)
-    v_new = v + dt_s * accel
+    out[:, S.X] = states[:, S.X] + v * np.cos(theta) * dt_s
+    out[:, S.Y] = states[:, S.Y] + v * np.sin(theta) * dt_s
+    out[:, S.HEADING] = wrap_angle(theta + v * np.tan(delta) / cfg.wheel_base_m * dt_s)
+    v_new = v + accel * dt_s
     out[:, S.VELOCITY_X] = v_new
     out[:, S.VELOCITY_Y] = 0.0
-    delta_new = np.clip(delta + dt_s * steer_rate, -cfg.max_steering_angle_rad, cfg.max_steering_angle_rad)
+    delta_new = np.clip(delta + steer_rate * dt_s, -cfg.max_steering_angle_rad, cfg.max_steering_angle_rad)
     out[:, S.STEERING_ANGLE] = delta_new
 
     # 4. outputs

@@ -9,12 +9,34 @@ Two decoupled one-step LQR problems per simulation step:
 Reference speed and curvature come from two regularised least-squares fits of the reference
 *poses* only (:func:`fit_reference_profiles`).
 
-Implementation notes (mathematically identical to NAVSIM, written for speed):
+Velocity-fit regulariser (``LQRConfig.velocity_fit``). The unknowns are [v0, a_0 .. a_{M-2}] for
+M displacements, penalised by ``jerk_penalty * |R x|^2`` with an (M-2, M) matrix R:
 
-* Velocity fit. Each displacement is modelled as dt * v_j * (cos th_j, sin th_j) with unit
-  direction, so the normal equations only involve s_j = projection of the j-th displacement
-  onto the reference heading, and the normal matrix is the same for every trajectory. It is
-  inverted once per (T, dt, penalty) and cached.
+* ``"navsim"`` (default): the matrix NAVSIM actually builds. Its banded-difference helper writes
+  the +1 band and then overwrites it with the -1 diagonal, so R x = (-a_0, ..., -a_{M-4},
+  a_{M-2} - a_{M-3}): the accelerations themselves are penalised, plus one true difference in the
+  last row (spec §2.3 ⚠). NAVSIM's scores are reproduced only with this matrix.
+* ``"nuplan"``: the matrix nuPlan's ``tracker_utils.py`` intends, R x = (a_1 - a_0, ...,
+  a_{M-2} - a_{M-3}), a penalty on every jerk.
+
+Implementation notes (same numbers as NAVSIM's tracker, to ~1e-13 on the states; written for speed):
+
+* Velocity fit. Each displacement is modelled as dt * v_j * (cos th_j, sin th_j) with a unit
+  direction, so the normal equations only involve s_j = the j-th displacement projected on the
+  reference heading, and the normal matrix is the same for every trajectory: it is inverted once
+  per (T, dt, penalty, matrix) and cached. NAVSIM instead solves the full 2M-row problem with a
+  per-trajectory pseudo-inverse, whose rounding differs from the cached operator by ~1e-14.
+  That only matters where a fitted speed is compared with the stopping threshold: a plan at
+  exactly 0.2 m/s fits to within a few 1e-15 of 0.2, and which side it lands on decides between
+  the LQR and the stopping P-controller. Trajectories with any fitted speed within
+  ``_THRESHOLD_BAND_MPS`` of ``stopping_velocity_mps`` are therefore refitted by
+  :func:`_velocity_fit_full`, which follows NAVSIM's floating-point route operation by
+  operation (full design matrix, batched ``einsum`` products in the same layout, ``pinv``), so
+  the controller that runs is the one NAVSIM runs (on the same numpy/LAPACK build).
+* The longitudinal chain (the LQR gain grouped as NAVSIM groups it, the stopping P-controller,
+  the bicycle's acceleration lag and speed update) follows NAVSIM's order too, so the ego speed
+  compared with the threshold is bit-identical once the fitted profile is. The lateral chain
+  feeds no threshold and is only equal to rounding (~1e-15 rad/s per step).
 * Curvature fit. The design matrix is diag(v) @ L0 with the same lower-triangular L0, so the
   normal matrix L0^T diag(v^2) L0 + Q is assembled directly and solved batched.
 * Lateral LQR. The 10-step products of the sparse 3x3 step matrices are expanded into
@@ -31,6 +53,12 @@ import numpy as np
 from cosim.control.state import StateIndex as S
 from cosim.vehicle import PACIFICA, wrap_angle
 
+VELOCITY_FITS = ("navsim", "nuplan")
+
+# fitted speeds closer than this to the stopping threshold are refitted along NAVSIM's exact
+# floating-point route (the cached-operator fit agrees with it to ~1e-13 m/s)
+_THRESHOLD_BAND_MPS = 1e-9
+
 
 @dataclass(frozen=True)
 class LQRConfig:
@@ -45,6 +73,11 @@ class LQRConfig:
     stopping_proportional_gain: float = 0.5
     stopping_velocity_mps: float = 0.2
     wheel_base_m: float = PACIFICA.wheel_base_m
+    velocity_fit: str = "navsim"  # jerk-penalty matrix of the velocity fit: "navsim" (as built) or "nuplan" (intended)
+
+    def __post_init__(self) -> None:
+        if self.velocity_fit not in VELOCITY_FITS:
+            raise ValueError(f"velocity_fit must be one of {VELOCITY_FITS}, got {self.velocity_fit!r}")
 
 
 @dataclass(frozen=True)
@@ -58,6 +91,12 @@ class ReferenceProfiles:
     dt_s: float
 
 
+def normalize_angle(a: np.ndarray) -> np.ndarray:
+    """atan2(sin a, cos a): NAVSIM's wrap for heading increments and errors (differs from
+    :func:`cosim.vehicle.wrap_angle` by rounding only)."""
+    return np.arctan2(np.sin(a), np.cos(a))
+
+
 @lru_cache(maxsize=32)
 def _integration_matrix(n: int, dt_s: float) -> np.ndarray:
     """(n, n) L0: row j maps [x0, d_0..d_{n-2}] to dt * (x0 + dt * sum_{i<j} d_i)."""
@@ -67,23 +106,68 @@ def _integration_matrix(n: int, dt_s: float) -> np.ndarray:
     return m
 
 
-def _difference_penalty(n: int) -> np.ndarray:
-    """(n-2, n) matrix: differences of consecutive entries 1..n-1 (entry 0 unpenalised)."""
-    d = np.zeros((max(n - 2, 0), n))
-    idx = np.arange(n - 2)
-    d[idx, idx + 1] = -1.0
-    d[idx, idx + 2] = 1.0
-    return d
+def jerk_matrix(n: int, kind: str = "navsim") -> np.ndarray:
+    """(n-2, n) regulariser R acting on [v0, a_0 .. a_{n-2}] (see the module docstring)."""
+    if kind not in VELOCITY_FITS:
+        raise ValueError(f"kind must be one of {VELOCITY_FITS}, got {kind!r}")
+    m = max(n - 2, 0)
+    r = np.zeros((m, n))
+    if m == 0:
+        return r
+    idx = np.arange(m)
+    if kind == "nuplan":
+        r[idx, idx + 1] = -1.0
+        r[idx, idx + 2] = 1.0
+    else:
+        r[idx, idx + 1] = -1.0
+        r[m - 1, n - 1] = 1.0
+    return r
 
 
 @lru_cache(maxsize=32)
-def _velocity_fit_operator(n: int, dt_s: float, jerk_penalty: float) -> np.ndarray:
+def _jerk_gram(n: int, jerk_penalty: float, kind: str) -> np.ndarray:
+    """jerk_penalty * R^T R (integer entries before scaling, so exact in any summation order)."""
+    r = jerk_matrix(n, kind)
+    g = jerk_penalty * (r.T @ r)
+    g.setflags(write=False)
+    return g
+
+
+@lru_cache(maxsize=32)
+def _velocity_fit_operator(n: int, dt_s: float, jerk_penalty: float, kind: str) -> np.ndarray:
     """(n, n) K with [v0, a_0..a_{n-2}] = K @ s, s = displacements projected on headings."""
     l0 = _integration_matrix(n, dt_s)
-    r = _difference_penalty(n)
-    k = np.linalg.pinv(l0.T @ l0 + jerk_penalty * (r.T @ r)) @ l0.T
+    k = np.linalg.pinv(l0.T @ l0 + _jerk_gram(n, jerk_penalty, kind)) @ l0.T
     k.setflags(write=False)
     return k
+
+
+@lru_cache(maxsize=32)
+def _lower_rows_mask(n: int) -> np.ndarray:
+    """(2n, n) bool: rows 2j, 2j+1 (x and y of displacement j) use unknowns 0..j."""
+    m = np.repeat(np.tril(np.ones((n, n), dtype=bool)), 2, axis=0)
+    m.setflags(write=False)
+    return m
+
+
+def _velocity_fit_full(diff_xy: np.ndarray, head: np.ndarray, dt_s: float, jerk_penalty: float, kind: str) -> np.ndarray:
+    """[v0, a_0..] (B, n) from the full 2n-row problem, rounding like NAVSIM's fit.
+
+    diff_xy (B, n, 2) displacements, head (B, n) headings at their start. The design matrix has
+    rows (cos, sin)_j * [dt, dt^2, ..., dt^2, 0, ...]; the solution is
+    pinv(A^T A + w R^T R) A^T y, the products taken as batched einsums over A and its
+    transposed view in this order (the grouping, the layout and pinv set the last bits).
+    """
+    b, n, _ = diff_xy.shape
+    unit = np.empty((b, 2 * n))
+    unit[:, 0::2] = np.cos(head)
+    unit[:, 1::2] = np.sin(head)
+    a = np.where(_lower_rows_mask(n), (unit * dt_s**2)[..., None], 0.0)  # (B, 2n, n), C order
+    a[..., 0] = unit * dt_s
+    a_t = a.transpose(0, 2, 1)
+    normal = np.einsum("bij, bjk -> bik", a_t, a) + _jerk_gram(n, jerk_penalty, kind)
+    gain = np.einsum("bij, bjk -> bik", np.linalg.pinv(normal), a_t)
+    return np.einsum("bij, bj -> bi", gain, diff_xy.reshape(b, -1))
 
 
 @lru_cache(maxsize=32)
@@ -95,7 +179,7 @@ def _max_index(n: int) -> np.ndarray:
 
 
 def _integrate(initial: np.ndarray, derivatives: np.ndarray, dt_s: float) -> np.ndarray:
-    """(B,), (B, n) -> (B, n+1): initial, initial + dt*d_0, ..."""
+    """(B,), (B, n) -> (B, n+1): initial, initial + dt*d_0, ... (sequential cumulative sum)."""
     out = np.empty((initial.shape[0], derivatives.shape[1] + 1))
     out[:, 0] = 0.0
     np.cumsum(derivatives * dt_s, axis=1, out=out[:, 1:])
@@ -107,18 +191,23 @@ def fit_reference_profiles(ref_poses: np.ndarray, dt_s: float, cfg: LQRConfig = 
     poses = np.asarray(ref_poses, dtype=np.float64)
     if poses.ndim != 3 or poses.shape[1] < 3 or poses.shape[2] != 3:
         raise ValueError(f"ref_poses must be (B, T+1>=3, 3), got {poses.shape}")
+    dt_s = float(dt_s)
     diff = np.diff(poses, axis=1)  # (B, T, 3)
     n = diff.shape[1]
     head = poses[:, :-1, 2]
 
     # (a) initial speed + acceleration profile, jerk-regularised
     s = diff[..., 0] * np.cos(head) + diff[..., 1] * np.sin(head)  # (B, T)
-    sol = s @ _velocity_fit_operator(n, float(dt_s), float(cfg.jerk_penalty)).T
+    sol = s @ _velocity_fit_operator(n, dt_s, float(cfg.jerk_penalty), cfg.velocity_fit).T
+    velocity = _integrate(sol[:, 0], sol[:, 1:], dt_s)  # (B, T)
+    near = np.any(np.abs(velocity - cfg.stopping_velocity_mps) <= _THRESHOLD_BAND_MPS, axis=1)
+    if near.any():
+        sol[near] = _velocity_fit_full(diff[near, :, :2], head[near], dt_s, float(cfg.jerk_penalty), cfg.velocity_fit)
+        velocity[near] = _integrate(sol[near, 0], sol[near, 1:], dt_s)
     accel = sol[:, 1:]
-    velocity = _integrate(sol[:, 0], accel, dt_s)  # (B, T)
 
     # (b) initial curvature + curvature-rate profile given the fitted speeds
-    dtheta = wrap_angle(diff[..., 2])
+    dtheta = normalize_angle(diff[..., 2])
     # L0^T diag(v^2) L0 has entry coef_c * coef_d * sum_{i >= max(c, d)} v_i^2
     coef = np.full(n, dt_s * dt_s)
     coef[0] = dt_s
@@ -127,11 +216,11 @@ def fit_reference_profiles(ref_poses: np.ndarray, dt_s: float, cfg: LQRConfig = 
     diag = np.full(n, cfg.curvature_rate_penalty)
     diag[0] = cfg.initial_curvature_penalty
     gram[:, np.arange(n), np.arange(n)] += diag
-    rhs = (velocity * dtheta) @ _integration_matrix(n, float(dt_s))  # (B, T) = L0^T (v * dtheta)
+    rhs = (velocity * dtheta) @ _integration_matrix(n, dt_s)  # (B, T) = L0^T (v * dtheta)
     sol_k = np.linalg.solve(gram, rhs[..., None])[..., 0]
     curv_rate = sol_k[:, 1:]
     curvature = _integrate(sol_k[:, 0], curv_rate, dt_s)
-    return ReferenceProfiles(velocity, accel, curvature, curv_rate, float(dt_s))
+    return ReferenceProfiles(velocity, accel, curvature, curv_rate, dt_s)
 
 
 def lqr_control(
@@ -173,10 +262,11 @@ def lqr_control(
         kappa[:, :n_avail] = curv_prof[:, k:ref_idx]
         kappa[:, n_avail:] = curv_prof[:, ref_idx, None]
 
-    # longitudinal one-step LQR, or P stopping controller
+    # longitudinal one-step LQR, or P stopping controller; gain grouped as ((-1/(B q B + r)) B) q
     stop = (v_ref <= cfg.stopping_velocity_mps) & (v <= cfg.stopping_velocity_mps)
     b_lon = n_h * dt
-    accel_lqr = -(b_lon * cfg.q_longitudinal * (v - v_ref)) / (b_lon * b_lon * cfg.q_longitudinal + cfg.r_longitudinal)
+    gain_lon = -1.0 / (b_lon * cfg.q_longitudinal * b_lon + cfg.r_longitudinal) * b_lon * cfg.q_longitudinal
+    accel_lqr = gain_lon * (v - v_ref)
     accel = np.where(stop, -cfg.stopping_proportional_gain * (v - v_ref), accel_lqr)
 
     # lateral: affine map over the horizon, linearised along v_i = v + a*dt*i

@@ -26,17 +26,30 @@ def simulate(
 
     ref_poses (B, T+1, 3) rear-axle [x, y, heading] at dt_s spacing, index 0 = now;
     initial_states (B, 11) or (11,) (broadcast). Returns states (B, T+1, 11), states[:, 0] = initial.
+    The tracker runs at dt_s, the bicycle at :func:`bicycle_step_s` (dt_s), as in NAVSIM.
     """
     ref = np.asarray(ref_poses, dtype=np.float64)
     b, t1, _ = ref.shape
     init = np.broadcast_to(np.asarray(initial_states, dtype=np.float64), (b, N_STATE))
     profiles = fit_reference_profiles(ref, dt_s, lqr)
+    step_s = bicycle_step_s(dt_s)
     out = np.empty((b, t1, N_STATE))
     out[:, 0] = init
     for k in range(t1 - 1):
         accel, steer_rate = lqr_control(out[:, k], ref, profiles, k, lqr)
-        out[:, k + 1] = propagate(out[:, k], accel, steer_rate, dt_s, bicycle)
+        out[:, k + 1] = propagate(out[:, k], accel, steer_rate, step_s, bicycle)
     return out
+
+
+def bicycle_step_s(dt_s: float) -> float:
+    """The step NAVSIM's PDMSimulator hands the bicycle model for a proposal interval dt_s.
+
+    The tracker is discretised with dt_s itself, but the bicycle gets the difference of two
+    microsecond time points (interval -> whole microseconds, truncated), read back as
+    ``time_us * 1e-6``: 0.1 s becomes 0.09999999999999999 s, one ulp short, which moves the
+    integrated states in the last bits.
+    """
+    return int(dt_s * 1_000_000) * 1e-6
 
 
 def interpolate_poses(times_s: np.ndarray, poses: np.ndarray, query_s: np.ndarray) -> np.ndarray:

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from cosim.control import LQRConfig, StateIndex as S, fit_reference_profiles, lqr_control, make_state, make_states
+from cosim.control.lqr import jerk_matrix
 from cosim.vehicle import wrap_angle
 
 DT = 0.1
@@ -32,15 +33,43 @@ def test_fit_constant_speed_straight():
     np.testing.assert_allclose(p.curvature_1pm, 0.0, atol=1e-10)
 
 
-def test_fit_constant_acceleration_is_exact():
-    # Euler-consistent poses: displacement j = dt * (v0 + a * j * dt) -> zero-jerk exact fit
+def test_fit_constant_acceleration_exact_with_nuplan_matrix():
+    # Euler-consistent poses: displacement j = dt * (v0 + a * j * dt). nuPlan's intended
+    # regulariser penalises jerk only, so the zero-jerk profile is an exact fit.
+    v0, a = 4.0, 1.5
+    v = v0 + a * DT * np.arange(T)
+    s = np.concatenate([[0.0], np.cumsum(DT * v)])
+    poses = np.stack([s, np.zeros(T + 1), np.zeros(T + 1)], -1)[None]
+    p = fit_reference_profiles(poses, DT, LQRConfig(velocity_fit="nuplan"))
+    np.testing.assert_allclose(p.velocity_mps[0], v, atol=1e-7)
+    np.testing.assert_allclose(p.acceleration_mps2[0], a, atol=1e-6)
+
+
+def test_fit_constant_acceleration_navsim_fact():
+    """NAVSIM's matrix penalises the accelerations themselves, so it is not exact: NAVSIM's own fit
+    (commit 0a380a9, run on these poses) starts at 4.0927 m/s with a_0 = 0.927 and ends 0.084 m/s
+    below the true 9.85 m/s."""
     v0, a = 4.0, 1.5
     v = v0 + a * DT * np.arange(T)
     s = np.concatenate([[0.0], np.cumsum(DT * v)])
     poses = np.stack([s, np.zeros(T + 1), np.zeros(T + 1)], -1)[None]
     p = fit_reference_profiles(poses, DT)
-    np.testing.assert_allclose(p.velocity_mps[0], v, atol=1e-7)
-    np.testing.assert_allclose(p.acceleration_mps2[0], a, atol=1e-6)
+    np.testing.assert_allclose(p.velocity_mps[0, [0, 1, 2, -1]], [4.0927051, 4.1854102, 4.31352549, 9.86400795], atol=1e-8)
+    np.testing.assert_allclose(p.acceleration_mps2[0, :3], [0.92705098, 1.28115295, 1.41640786], atol=1e-8)
+
+
+def test_velocity_fit_option():
+    assert LQRConfig().velocity_fit == "navsim"
+    with pytest.raises(ValueError):
+        LQRConfig(velocity_fit="banded")
+
+
+def test_jerk_matrices():
+    """§2.3 ⚠: with unknowns [v0, a_0..a_4] NAVSIM's R x = (-a_0, -a_1, -a_2, a_4 - a_3), nuPlan's
+    R x = (a_1 - a_0, ..., a_4 - a_3)."""
+    x = np.array([100.0, 1.0, 3.0, 7.0, 15.0, 31.0])
+    np.testing.assert_array_equal(jerk_matrix(6, "navsim") @ x, [-1.0, -3.0, -7.0, 16.0])
+    np.testing.assert_array_equal(jerk_matrix(6, "nuplan") @ x, [2.0, 4.0, 8.0, 16.0])
 
 
 def test_fit_arc_curvature():
@@ -96,8 +125,13 @@ def _explicit_profiles(poses, dt, cfg):
         a[2 * j : 2 * j + 2, 0] = dt * u
         a[2 * j : 2 * j + 2, 1 : j + 1] = dt * dt * u[:, None]
     jerk = np.zeros((m - 2, m))
-    for i in range(m - 2):
-        jerk[i, i + 1], jerk[i, i + 2] = -1.0, 1.0
+    if cfg.velocity_fit == "nuplan":  # every difference a_{i+1} - a_i
+        for i in range(m - 2):
+            jerk[i, i + 1], jerk[i, i + 2] = -1.0, 1.0
+    else:  # NAVSIM as built: -a_i, and one difference in the last row
+        for i in range(m - 2):
+            jerk[i, i + 1] = -1.0
+        jerk[m - 3, m - 1] = 1.0
     x = np.linalg.pinv(a.T @ a + cfg.jerk_penalty * jerk.T @ jerk) @ a.T @ d[:, :2].reshape(-1)
     v = x[0] + np.concatenate([[0.0], dt * np.cumsum(x[1:])])
     c = np.zeros((m, m))  # unknowns [kappa0, kappadot_0..]
@@ -134,9 +168,10 @@ def _explicit_control(state, poses, v_prof, k_prof, k, dt, cfg):
     return acc, -(b_m @ qm @ z) / (b_m @ qm @ b_m + cfg.r_lateral)
 
 
-def test_matches_explicit_matrix_formulation():
+@pytest.mark.parametrize("velocity_fit", ["navsim", "nuplan"])
+def test_matches_explicit_matrix_formulation(velocity_fit):
     rng = np.random.default_rng(7)
-    cfg = LQRConfig()
+    cfg = LQRConfig(velocity_fit=velocity_fit)
     b = 6
     t = DT * np.arange(T + 1)
     v0, acc, kap = rng.uniform(0, 15, b), rng.uniform(-3, 2, b), rng.uniform(-0.05, 0.05, b)
