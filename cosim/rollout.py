@@ -69,6 +69,7 @@ class RolloutLog:
     end_reason: str = ""
     error: str | None = None  # set when bad planner output stopped the run (exit code 2)
     nominal_s: float | None = None  # the duration the run was asked for; scoring judges every frame of it
+    scenario: dict | None = None  # a scripted scenario's type, parameters, place and events (cosim/scenarios)
     route: Route | None = None  # the route as driven (its centre line starts in the ego's lane)
     wall_s: float = 0.0
     stage_s: dict = field(default_factory=dict)  # wall time per loop stage (observation, planner, ...)
@@ -186,7 +187,10 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
         try:
             snap = world.step(state if controlled else None)
         except EgoLost as e:
-            log.end_reason = str(e)
+            # SUMO's own driver (the expert) arrives at the end of its SUMO route, which runs past the
+            # scoring route: that is the route completed, not a failure
+            arrived = not controlled and "end of its SUMO route" in str(e)
+            log.end_reason = "route completed" if arrived and progress >= route.length_m - 30.0 else str(e)
             break
         stage["world"] += time.perf_counter() - t0
         if controlled:
