@@ -28,6 +28,9 @@ def _sim_parser(sub) -> None:
     p.add_argument("--seconds", type=float, default=60.0, help="simulated duration (default: %(default)s)")
     p.add_argument("--seed", type=int, default=0, help="seed for SUMO, generated traffic and the ego route (default: %(default)s)")
     p.add_argument("--out", default=None, help="run folder (default: runs/<net>-<planner>-s<seed>-<time>)")
+    p.add_argument("--scenario", default=None, metavar="TYPE[:p=v,...]",
+                   help="a scripted hard scenario from the catalogue (`cosim scenarios` lists them); its place and ego "
+                        "route are found on --net, its parameters drawn from --seed unless fixed here")
     p.add_argument("--warmup", type=float, default=30.0, help="seconds of background traffic before the ego enters (default: %(default)s)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--no-score", action="store_true", help="skip NAVSIM scoring (scores.json)")
@@ -55,8 +58,13 @@ def cmd_sim(a: argparse.Namespace) -> int:
     m = load_map(a.net)
     net_name = os.path.basename(a.net).removesuffix(".net.xml")
     out = a.out or os.path.join("runs", f"{net_name}-{a.planner.replace(':', '_').replace('/', '_')}-s{a.seed}-{time.strftime('%Y%m%d-%H%M%S')}")
-    spec = ScenarioSpec(a.net, a.routes, a.seconds, a.seed, a.warmup)
-    print(f"cosim sim: {net_name}, planner {a.planner}, seed {a.seed}, {a.seconds:.0f} s", flush=True)
+    spec = ScenarioSpec(a.net, a.routes, a.seconds, a.seed, a.warmup, a.scenario)
+    if a.scenario:
+        from cosim.scenarios import prepare
+
+        prepare(a.scenario, m, a.seed)  # fail fast: an unknown type, a bad parameter, a net with no place
+    print(f"cosim sim: {net_name}, planner {a.planner}, seed {a.seed}, {a.seconds:.0f} s"
+          + (f", scenario {a.scenario}" if a.scenario else ""), flush=True)
     observers = () if a.quiet or not sys.stderr.isatty() else (_progress(a.seconds),)
     # --- recording (issue #5): cosim/recording writes <out>/rollout.mcap while the rollout runs ---
     from cosim.recording import NullRecorder, make_recorder
@@ -67,7 +75,7 @@ def cmd_sim(a: argparse.Namespace) -> int:
     write_json(os.path.join(out, "config.json"), {
         "net": os.path.abspath(a.net), "routes": a.routes and os.path.abspath(a.routes), "planner": a.planner,
         "seconds": a.seconds, "seed": a.seed, "warmup_s": a.warmup, "ego_route": list(scenario.ego_route),
-        "generated_traffic": scenario.generated, "argv": sys.argv})
+        "generated_traffic": scenario.generated, "scenario": log.scenario, "argv": sys.argv})
     rec.end_rollout(log, os.path.join(out, "config.json"))  # recording (issue #5)
     save_rollout(log, os.path.join(out, "rollout.npz"))
     summary = summarize(log, log.route)
@@ -101,6 +109,33 @@ def cmd_sim(a: argparse.Namespace) -> int:
         print(f"cosim sim: warning: the recording is incomplete ({rec.error}); `cosim replay --salvage` can repair it",
               file=sys.stderr)
     print(f"  run folder: {out}")
+    return 0
+
+
+def _scenarios_parser(sub) -> None:
+    p = sub.add_parser("scenarios", help="list the scripted hard scenarios (or describe one)",
+                       description="The catalogue of scripted, reactive scenarios. Without TYPE: the type names, one per "
+                                   "line. With TYPE: what it does, what a net needs for it, its time limit and parameter "
+                                   "ranges. With --net: where on that net it can happen (for --seed).")
+    p.add_argument("type", nargs="?", default=None, help="a scenario type")
+    p.add_argument("--net", default=None, help="show the place and ego route this type gets on this net")
+    p.add_argument("--seed", type=int, default=0)
+
+
+def cmd_scenarios(a: argparse.Namespace) -> int:
+    from cosim.scenarios import CATALOGUE, describe, parse_spec, prepare
+
+    if a.type is None:
+        print("\n".join(CATALOGUE))
+        return 0
+    t, _ = parse_spec(a.type)
+    print(describe(t))
+    if a.net:
+        from cosim.map import load_map
+
+        ps = prepare(a.type, load_map(a.net), a.seed)
+        print(f"  on {a.net} (seed {a.seed}): ego route {' '.join(ps.placement.ego_route)}")
+        print(f"  site: {ps.placement.site}   parameters: {ps.params}")
     return 0
 
 
@@ -145,7 +180,8 @@ def main(argv: list[str] | None = None) -> int:
     sub = parser.add_subparsers(dest="command", required=True)
     _sim_parser(sub)
     _score_plan_parser(sub)
-    commands = {"sim": cmd_sim, "score-plan": cmd_score_plan}
+    _scenarios_parser(sub)
+    commands = {"sim": cmd_sim, "score-plan": cmd_score_plan, "scenarios": cmd_scenarios}
     # --- batch subcommand (issue #6): cosim/batch/cli.py ---
     from cosim.batch.cli import add_parser as _batch_parser, cmd_batch
     _batch_parser(sub)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from cosim.map import MapData, load_map
 from cosim.map.route import build_route, continuation
@@ -20,6 +20,7 @@ class ScenarioSpec:
     seconds: float = 60.0
     seed: int = 0
     warmup_s: float = 30.0
+    scenario: str | None = None  # a scripted scenario, TYPE[:param=value,...] (cosim/scenarios)
 
 
 def run_scenario(spec: ScenarioSpec, planner_spec: str, out_dir: str, m: MapData | None = None,
@@ -33,14 +34,24 @@ def run_scenario(spec: ScenarioSpec, planner_spec: str, out_dir: str, m: MapData
     m = m or load_map(spec.net)
     os.makedirs(out_dir, exist_ok=True)
     scenario = prepare_scenario(m, spec.routes, out_dir, spec.seed, spec.seconds)
+    scripted = None
+    if spec.scenario:
+        from cosim.scenarios import prepare
+
+        scripted = prepare(spec.scenario, m, spec.seed)
+        scenario = replace(scenario, ego_route=scripted.placement.ego_route)
     route = build_route(m, list(scenario.ego_route))
     world = World(WorldConfig(spec.net, scenario.route_files, scenario.additional_files, seed=spec.seed,
                               warmup_s=spec.warmup_s, controlled_ego=planner.controls_ego), m.tls_ids,
                   continuation=lambda e: continuation(m, e))
+    world.script = scripted.script if scripted else None
     world.start()
     try:
         log = run_rollout(world, m, route, planner, spec.seed, RolloutConfig(seconds=spec.seconds if rollout_s is None else rollout_s),
                           observers, frame_hooks, ego_script, perturb)
+        if scripted is not None:
+            names = world.agent_names()
+            log.scenario = {**scripted.record(), "actor_uids": {v: k for k, v in names.items() if v.startswith("scn_")}}
     finally:
         world.close()
     return m, scenario, log

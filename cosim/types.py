@@ -13,6 +13,7 @@ class AgentType(IntEnum):
     TRUCK = 1
     BICYCLE = 2
     PEDESTRIAN = 3
+    STATIC = 4  # a traffic cone or barrier: NAVSIM's static object (an at-fault NC of 0.5, never "moving")
 
 
 _VCLASS_TO_TYPE = {
@@ -52,6 +53,10 @@ class AgentStates:
     def boxes(self) -> np.ndarray:
         """(N, 5) rows (cx, cy, yaw, length, width), the scorer's box layout."""
         return np.column_stack([self.xy_m, self.yaw_rad, self.length_m, self.width_m])
+
+    @staticmethod
+    def concat(a: "AgentStates", b: "AgentStates") -> "AgentStates":
+        return AgentStates(*(np.concatenate([getattr(a, f), getattr(b, f)]) for f in _AGENT_FIELDS))
 
     @staticmethod
     def empty() -> "AgentStates":

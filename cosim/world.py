@@ -110,6 +110,9 @@ class World:
     _last_road: str = ""
     _off_lane: bool = False
     sumo_step_s: float = 0.0  # time spent inside SUMO's own simulationStep (for the benchmark)
+    script: object | None = None  # a cosim.scenarios Script: its commands are executed here after each step
+    _props: dict = field(default_factory=dict)  # pid -> PlaceProp (cones, scripted pedestrians)
+    _pending: list = field(default_factory=list)  # commands waiting for their vehicle to enter
 
     # ---- lifecycle -------------------------------------------------------------------------
     def start(self) -> None:
@@ -137,6 +140,8 @@ class World:
         self._running = True
         self._uids.clear()
         self._static.clear()
+        self._props.clear()
+        self._pending.clear()
         self._teleports = self._collisions = 0
         self._last_road = ""
 
@@ -153,7 +158,10 @@ class World:
         xml = (f'<additional>\n  <vType id="cosim_ego" {common} sigma="0" accel="3.0" '
                f'decel="{EGO_MAX_DECEL_MPS2}" apparentDecel="{EGO_MAX_DECEL_MPS2}"/>\n'
                f'  <vType id="cosim_ego_expert" {common} carFollowModel="IDM" accel="{EXPERT_ACCEL_MPS2}" '
-               f'decel="{EXPERT_DECEL_MPS2}" apparentDecel="{EXPERT_DECEL_MPS2}" tau="1.2"/>\n</additional>\n')
+               f'decel="{EXPERT_DECEL_MPS2}" apparentDecel="{EXPERT_DECEL_MPS2}" tau="1.2"/>\n'
+               '  <vType id="cosim_scenario_car" vClass="passenger" length="4.6" width="1.9" minGap="2.5" accel="2.6" '
+               'decel="4.5" emergencyDecel="9.0" sigma="0" speedFactor="1" speedDev="0" color="255,200,0"/>\n'
+               '</additional>\n')
         path = os.path.join(tempfile.gettempdir(), f"cosim_ego_types_{os.getpid()}.add.xml")
         with open(path, "w") as f:
             f.write(xml)
@@ -202,7 +210,9 @@ class World:
         traci.vehicle.subscribe(EGO_ID, vars_ + [tc.VAR_ROAD_ID, tc.VAR_LANE_ID])
         # persons are read with getters: a second (person) context subscription on the same ego
         # makes libsumo mix persons into the vehicle context results
-        return self._snapshot()
+        snap = self._snapshot()
+        self._run_script(snap)
+        return snap
 
     def step(self, ego_rear_state: np.ndarray | None = None) -> Snapshot:
         """Move the controlled ego to `ego_rear_state` (x, y, yaw, v, ...) for the end of this step and advance 0.1 s."""
@@ -231,6 +241,7 @@ class World:
         if self.cfg.controlled_ego:
             self._keep_route_alive(snap.ego.road_id)
             self._off_lane = not snap.ego.lane_id
+        self._run_script(snap)
         return snap
 
     def _keep_route_alive(self, road: str) -> None:
@@ -246,6 +257,80 @@ class World:
             with contextlib.suppress(traci.TraCIException):
                 traci.vehicle.setRoute(EGO_ID, [road] + ext)
                 self._route_len = 1 + len(ext)
+
+    # ---- scripted scenarios (cosim/scenarios): their commands, executed in SUMO -----------------------
+    def _run_script(self, snap: Snapshot) -> None:
+        if self.script is None:
+            return
+        actors = {}
+        live = set(traci.vehicle.getIDList())
+        for vid in self.script.watch:
+            if vid in live:
+                x, y = traci.vehicle.getPosition(vid)
+                actors[vid] = (x, y, traci.vehicle.getSpeed(vid), traci.vehicle.getLaneID(vid),
+                               traci.vehicle.getLanePosition(vid))
+        from cosim.scenarios.base import View
+
+        view = View(snap.time_s, snap.ego.rear_xy_m, snap.ego.yaw_rad, snap.ego.speed_mps, snap.ego.lane_id,
+                    actors, snap.tls_states)
+        pending, self._pending = self._pending, []
+        for cmd in pending + list(self.script.step(view)):
+            self._execute(cmd, live)
+
+    def _execute(self, cmd, live: set) -> None:
+        from cosim.scenarios import base as sc
+
+        v = traci.vehicle
+        try:
+            if isinstance(cmd, sc.AddVehicle):
+                route_id = f"cosim_route_{cmd.vid}"
+                traci.route.add(route_id, list(cmd.route_edges))
+                limit = traci.lane.getMaxSpeed(f"{cmd.route_edges[0]}_{cmd.lane}")
+                v.add(cmd.vid, route_id, typeID="cosim_scenario_car", depart="now", departLane=str(cmd.lane),
+                      departPos=f"{max(cmd.pos_m, 0.0):.2f}", departSpeed=f"{min(max(cmd.speed_mps, 0.0), limit):.2f}")
+                v.setLength(cmd.vid, cmd.length_m)
+                v.setWidth(cmd.vid, cmd.width_m)
+                if cmd.speed_mode is not None:
+                    v.setSpeedMode(cmd.vid, cmd.speed_mode)
+                if cmd.lane_change_mode is not None:
+                    v.setLaneChangeMode(cmd.vid, cmd.lane_change_mode)
+            elif isinstance(cmd, sc.SetSpeed):
+                if cmd.vid in live:
+                    v.setSpeed(cmd.vid, cmd.speed_mps)
+                    if cmd.speed_mps < 0:
+                        v.setSpeedMode(cmd.vid, 31)
+                        v.setLaneChangeMode(cmd.vid, 1621)
+            elif isinstance(cmd, sc.ChangeLane):
+                if cmd.vid in live:
+                    v.changeLane(cmd.vid, cmd.lane, cmd.duration_s)
+                else:
+                    self._pending.append(cmd)  # it has not entered yet
+            elif isinstance(cmd, sc.CloseLane):
+                traci.lane.setDisallowed(cmd.lane_id, ["passenger", "truck", "trailer", "bus", "coach", "delivery",
+                                                       "motorcycle", "moped", "taxi", "evehicle", "emergency"])
+                if self.cfg.controlled_ego:  # the planner may drive into the work zone: moveToXY must still map it
+                    v.setVehicleClass(EGO_ID, "ignoring")
+            elif isinstance(cmd, sc.PlaceProp):
+                self._props[cmd.pid] = cmd
+            elif isinstance(cmd, sc.RemoveProp):
+                self._props.pop(cmd.pid, None)
+        except traci.TraCIException as e:
+            raise InputError(f"the scenario could not {type(cmd).__name__} ({e})") from None
+
+    def _props_as_agents(self) -> AgentStates | None:
+        if not self._props:
+            return None
+        ps = list(self._props.values())
+        uid = np.array([self._prop_uid(p) for p in ps], int)
+        f = np.array([[p.x_m, p.y_m, p.yaw_rad, p.speed_mps, p.length_m, p.width_m] for p in ps], float)
+        return AgentStates(uid, f[:, :2], f[:, 2], f[:, 3], np.zeros(len(ps)), f[:, 4], f[:, 5],
+                           np.array([p.kind for p in ps], np.int8))
+
+    def _prop_uid(self, p) -> int:
+        key = f"prop:{p.pid}"
+        if key not in self._static:
+            self._static[key] = (len(self._static) + 1, p.length_m, p.width_m, int(p.kind))
+        return self._static[key][0]
 
     # ---- readout -----------------------------------------------------------------------------
     def _advance(self, seconds: float) -> None:
@@ -273,6 +358,9 @@ class World:
         res.pop(EGO_ID, None)
         pres = self._read_all(traci.person) if traci.person.getIDCount() else {}
         agents = self._agents(res, pres)
+        props = self._props_as_agents()
+        if props is not None:
+            agents = AgentStates.concat(agents, props) if len(agents) else props
         eyaw = float(sumo_angle_to_yaw(ego[tc.VAR_ANGLE]))
         rear = front_to_rear_axle(np.array(ego[tc.VAR_POSITION]), np.array(eyaw))
         ego_ro = EgoReadout(rear, eyaw, ego[tc.VAR_SPEED], ego[tc.VAR_ACCELERATION],

@@ -215,6 +215,7 @@ class Report:
                              + [_delta(e, ref_e), _delta(pd, ref_p)])
             L += _table(["variant", "spec", "runs", "failed"] + [m.title for m in abl_cols] + ["Δ EPDMS", "Δ PDMS"], rows_, text_cols=2) + [""]
 
+        L += self.hard_tables()
         if len(self.nets) > 1:
             L += ["## EPDMS per network", ""]
             L += _table(["planner"] + self.nets,
@@ -240,6 +241,42 @@ class Report:
                         [[_esc(k[0]), _esc(k[1]), str(len(v)), f"`{v[0]['id']}`"] for k, v in ends.items()], text_cols=4) + [""]
         L += ["Plots: " + ", ".join(f"`plots/{f}`" for f in self.plot_names()), ""]
         return "\n".join(L)
+
+    def hard_tables(self) -> list[str]:
+        """Per scripted scenario type x planner: runs passed (no at-fault collision, never off the road, no
+        red light, resolved within the type's time limit) and mean EPDMS; then why runs failed."""
+        types = list(dict.fromkeys(r.get("hard_type") for r in self.records if r.get("hard_type")))
+        if not types:
+            return []
+        L = ["## Hard scenarios: passed / runs (mean EPDMS) per type", "",
+             "Passed = no at-fault collision, never off the road, no red light, the run did not fail, and the "
+             "situation resolved within the type's time limit (docs/scenarios.md).", ""]
+        rows = []
+        for t in types + [None]:
+            row = ["**all**" if t is None else t]
+            for p in self.planners:
+                recs = [r for r in self.ok_of(p) if r.get("hard_type") and (t is None or r["hard_type"] == t)]
+                if not recs:
+                    row.append("–")
+                    continue
+                passed = sum(1 for r in recs if ((r.get("metrics") or {}).get("hard_scenario") or {}).get("passed"))
+                row.append(f"{passed}/{len(recs)} ({_fmt(_stat(recs, BY_KEY['epdms']).mean)})")
+            rows.append(row)
+        L += _table(["type"] + [_esc(p.label) for p in self.planners], rows) + [""]
+        why: dict[tuple[str, str], int] = {}
+        for r in self.ok:
+            h = (r.get("metrics") or {}).get("hard_scenario") or {}
+            if r.get("hard_type") and not h.get("passed"):
+                for reason in (h.get("reason") or "no result").split("; "):
+                    key = (r["label"], reason.split(" (")[0])
+                    why[key] = why.get(key, 0) + 1
+        if why:
+            L += ["Why hard-scenario runs failed (a run can fail for several reasons):", ""]
+            L += _table(["planner", "reason", "runs"], [[_esc(k[0]), _esc(k[1]), str(v)] for k, v in
+                                                        sorted(why.items(), key=lambda kv: (kv[0][0], -kv[1]))], text_cols=2) + [""]
+        if self.suite.skipped:
+            L += ["Not placeable (skipped): " + "; ".join(_esc(x) for x in self.suite.skipped), ""]
+        return L
 
     def ablation_groups(self) -> list[tuple[str, list[PlannerEntry], PlannerEntry | None]]:
         base = next((p for p in self.planners if p.spec == "momadv2"), None)

@@ -41,7 +41,7 @@ class Job:
         s = self.scenario
         return {"kind": self.kind, "planner": self.task.planner.make_spec if self.task else EXPERT, "net": s.net,
                 "routes": s.routes, "seed": s.seed, "seconds": s.seconds, "warmup_s": s.warmup_s,
-                "score": self.task is not None}
+                "scenario": s.scenario, "score": self.task is not None}
 
     @property
     def label(self) -> str:
@@ -65,7 +65,8 @@ def compact(scores: dict | None) -> dict | None:
 def make_record(task: Task, res: dict, human: bool) -> dict:
     s = task.scenario
     return {"id": task.id, "scenario": s.id, "net": s.net_name, "routes": s.routes_name, "seed": s.seed,
-            "seconds": s.seconds, "warmup_s": s.warmup_s, "planner": task.planner.spec, "label": task.planner.label,
+            "seconds": s.seconds, "warmup_s": s.warmup_s, "hard": s.scenario, "hard_type": s.scenario_type,
+            "planner": task.planner.spec, "label": task.planner.label,
             "group": task.planner.group, "status": "ok" if res.get("ok") else "failed", "reason": res.get("reason"),
             "end_reason": res.get("end_reason"), "planner_error": res.get("planner_error"), "simulated_s": res.get("simulated_s"),
             "human_reference": human and task.planner.spec != EXPERT, "metrics": compact(res.get("scores")),

@@ -12,6 +12,8 @@
     net = "../networks/junction.net.xml"          # or nets = [...]
     routes = ["../routes/junction.rou.xml", "generated"]   # a .rou.xml, "generated" (default), or a list
 
+    hard = ["cut-in", "dense-merge:headway_s=1.5"]   # scripted scenarios (cosim/scenarios), or "all";
+                            # a type a net has no place for is skipped and listed in the summary
 Relative paths are relative to the suite file. Every run is identified by a readable id
 `<net>-<routes|gen>-s<seed>-<seconds>s/<planner>`; results, resume and the tables use it.
 """
@@ -28,7 +30,7 @@ from cosim.errors import InputError
 
 GENERATED = "generated"
 _TOP_KEYS = {"name", "description", "seconds", "warmup_s", "seeds", "human", "timeout_s", "planners", "scenarios"}
-_BLOCK_KEYS = {"net", "nets", "routes", "seconds", "warmup_s", "seeds", "planners"}
+_BLOCK_KEYS = {"net", "nets", "routes", "seconds", "warmup_s", "seeds", "planners", "hard"}
 _PLANNER_KEYS = {"spec", "label", "group"}
 
 
@@ -61,6 +63,11 @@ class ScenarioKey:
     seed: int
     seconds: float
     warmup_s: float
+    scenario: str | None = None  # a scripted hard scenario, TYPE[:p=v,...]
+
+    @property
+    def scenario_type(self) -> str | None:
+        return self.scenario.partition(":")[0] if self.scenario else None
 
     @property
     def net_name(self) -> str:
@@ -73,7 +80,8 @@ class ScenarioKey:
     @property
     def id(self) -> str:
         w = "" if self.warmup_s == 30.0 else f"-w{self.warmup_s:g}"
-        return f"{self.net_name}-{self.routes_name}-s{self.seed}-{self.seconds:g}s{w}"
+        h = "" if not self.scenario else "-" + _slug(self.scenario)
+        return f"{self.net_name}-{self.routes_name}{h}-s{self.seed}-{self.seconds:g}s{w}"
 
 
 @dataclass(frozen=True)
@@ -97,6 +105,7 @@ class Suite:
     planners: list[PlannerEntry]  # in suite order, unique by spec
     scenarios: list[ScenarioKey]  # in suite order, unique
     text: str = field(repr=False, default="")
+    skipped: list[str] = field(default_factory=list)  # hard scenarios a net has no place for, with why
 
     @property
     def digest(self) -> str:
@@ -179,6 +188,7 @@ def load_suite(path: str) -> Suite:
         return full
 
     tasks: list[Task] = []
+    skipped: list[str] = []
     for i, b in enumerate(blocks):
         where = f"[[scenarios]] #{i + 1}"
         bad = set(b) - _BLOCK_KEYS
@@ -198,12 +208,16 @@ def load_suite(path: str) -> Suite:
             raise _err(path, f"{where}: 'warmup_s' must be a non-negative number")
         if not all(isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in seeds):
             raise _err(path, f"{where}: 'seeds' must be non-negative integers")
+        hard = _hard(b.get("hard"), path, where)
         for net in nets:
-            for r in routes:
-                for secs in seconds:
-                    for seed in seeds:
-                        sk = ScenarioKey(net, r, int(seed), float(secs), float(warmup))
-                        tasks.extend(Task(sk, p) for p in planners)
+            for h in hard:
+                for seed in seeds:
+                    if h is not None and not _placeable(net, h, int(seed), skipped):
+                        continue
+                    for r in routes:
+                        for secs in seconds:
+                            sk = ScenarioKey(net, r, int(seed), float(secs), float(warmup), h)
+                            tasks.extend(Task(sk, p) for p in planners)
 
     # unique, ordered; readable ids must not collide
     seen: dict[str, Task] = {}
@@ -227,4 +241,40 @@ def load_suite(path: str) -> Suite:
     scenarios = list(dict.fromkeys(t.scenario for t in uniq))
     name = d.get("name") or os.path.basename(path).removesuffix(".toml")
     return Suite(os.path.abspath(path), str(name), str(d.get("description", "")), human, float(timeout_s), uniq,
-                 list(planners.values()), scenarios, raw.decode())
+                 list(planners.values()), scenarios, raw.decode(), list(dict.fromkeys(skipped)))
+
+
+def _hard(v, path: str, where: str) -> list:
+    """A block's hard scenarios: [None] (free traffic), every catalogue type for "all", or the list given."""
+    if v is None:
+        return [None]
+    from cosim.scenarios import CATALOGUE, parse_spec
+
+    if v == "all":
+        return list(CATALOGUE)
+    specs = v if isinstance(v, list) else [v]
+    if not specs or not all(isinstance(x, str) for x in specs):
+        raise _err(path, f"{where}: 'hard' must be a scenario type, a list of them, or \"all\"")
+    try:
+        for x in specs:
+            parse_spec(x)
+    except InputError as e:
+        raise _err(path, f"{where}: {e}") from None
+    return specs
+
+
+_MAPS: dict = {}
+
+
+def _placeable(net: str, spec: str, seed: int, skipped: list[str]) -> bool:
+    """Whether the scenario has a place on the net for this seed (else noted in `skipped`)."""
+    from cosim.map import load_map
+    from cosim.scenarios import NoPlace, prepare
+
+    m = _MAPS.get(net) or _MAPS.setdefault(net, load_map(net))
+    try:
+        prepare(spec, m, seed)
+        return True
+    except NoPlace as e:
+        skipped.append(str(e))
+        return False

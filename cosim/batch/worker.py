@@ -92,7 +92,8 @@ def execute(payload: dict, reference: bytes | None = None) -> dict:
     tmp = tempfile.mkdtemp(prefix="cosim-batch-", dir=scratch or None)
     try:
         net, routes = _materialize(payload, tmp)
-        spec = ScenarioSpec(net, routes, float(payload["seconds"]), int(payload["seed"]), float(payload["warmup_s"]))
+        spec = ScenarioSpec(net, routes, float(payload["seconds"]), int(payload["seed"]), float(payload["warmup_s"]),
+                            payload.get("scenario"))
         m = load_map(net)
         is_ref = payload["kind"] == "reference"
         planner = "expert" if is_ref else payload["planner"]

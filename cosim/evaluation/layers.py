@@ -9,7 +9,7 @@ import numpy as np
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
 from cosim.scoring.scene import MapLayer, ScoringAgents, ScoringMap
-from cosim.types import AgentStates, TLState
+from cosim.types import AgentStates, AgentType, TLState
 
 
 @dataclass(frozen=True, eq=False)
@@ -59,17 +59,19 @@ def agents_from_frames(frames: list[AgentStates], red_light: np.ndarray, n_frame
     boxes = np.zeros((n_frames, N, 5))
     valid = np.zeros((n_frames, N), bool)
     speed = np.zeros((n_frames, N))
+    static = np.zeros(N, bool)
     for t, f in enumerate(frames):  # one vectorised scatter per instant
         if len(f):
             j = np.searchsorted(uids, f.uid)
             boxes[t, j] = f.boxes()
             valid[t, j] = True
             speed[t, j] = f.speed_mps
+            static[j] |= f.kind == AgentType.STATIC
     red = red_light[:n_frames]
     if len(red) < n_frames:
         red = np.concatenate([red, np.zeros((n_frames - len(red), red.shape[1]), bool)])
-    # every SUMO agent is dynamic (vehicle, bicycle, pedestrian); the net has no static objects
-    return ScoringAgents.build(boxes, valid, speed, np.ones(N, bool), red, ids=[str(u) for u in uids])
+    # SUMO's agents are dynamic (vehicle, bicycle, pedestrian); a scenario's cones are static objects (NC 0.5)
+    return ScoringAgents.build(boxes, valid, speed, ~static, red, ids=[str(u) for u in uids])
 
 
 def constant_velocity_agents(agents: AgentStates, red_light_now: np.ndarray, n_frames: int = 41,
@@ -83,5 +85,5 @@ def constant_velocity_agents(agents: AgentStates, red_light_now: np.ndarray, n_f
         boxes[:, :, :2] += t[:, None, None] * d[None]
     speed = np.repeat(agents.speed_mps[None], n_frames, axis=0)
     red = np.repeat(np.asarray(red_light_now, bool)[None], n_frames, axis=0)
-    return ScoringAgents.build(boxes, np.ones((n_frames, N), bool), speed, np.ones(N, bool), red,
+    return ScoringAgents.build(boxes, np.ones((n_frames, N), bool), speed, agents.kind != AgentType.STATIC, red,
                                ids=[str(u) for u in agents.uid])

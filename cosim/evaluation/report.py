@@ -13,6 +13,7 @@ from cosim.geometry.boxes import box_corners_and_center
 from cosim.map.netmap import MapData
 from cosim.observation import LaneLights
 from cosim.rollout import RolloutLog, agent_table
+from cosim.scenarios.outcome import scenario_outcome
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.ego_area import compute_ego_area, ego_geometry
 from cosim.summary import collisions, summarize
@@ -161,6 +162,8 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
             ol.update(diversity(to_local(np.stack(cands), ego[steps][:, None])))
     out["open_loop"] = ol
     out["summary"] = summary
+    if log.scenario:
+        out["hard_scenario"] = scenario_outcome(log, out)
     return out
 
 
@@ -205,6 +208,9 @@ def format_table(s: dict) -> str:
     if sc:
         lines.append(f"scenario: at-fault collision {sc['at_fault_collision']}, left drivable area {sc['left_drivable_area']}, "
                      f"red-light violations {sc['red_light_violations']}, route completion {100 * sc['route_completion']:.1f} %")
+    hs = s.get("hard_scenario")
+    if hs:
+        lines.append(f"scenario {hs['type']}: {'PASSED' if hs['passed'] else 'FAILED'} ({hs['reason']})")
     if nu:
         lines.append(f"nuPlan CLS {nu['cls']:.3f}   Bench2Drive DS {b2d['driving_score']:.1f}  success {b2d['success']}")
     return "\n".join(lines)

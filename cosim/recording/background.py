@@ -177,7 +177,8 @@ class BackgroundRecorder:
     def end_rollout(self, log: RolloutLog, config_path: str | None = None) -> None:
         self._ship(log, False)
         self._send("end_rollout", {"end_reason": log.end_reason, "error": log.error, "wall_s": log.wall_s,
-                                   "teleports": log.teleports, "sumo_collisions": log.sumo_collisions}, config_path)
+                                   "teleports": log.teleports, "sumo_collisions": log.sumo_collisions,
+                                   "scenario": log.scenario}, config_path)
 
     def add_expert(self, log: RolloutLog) -> None:
         self._send("add_expert", log)

@@ -32,6 +32,10 @@ def add_replay_parser(sub) -> None:
     p.add_argument("--rrd", metavar="OUT.rrd", help="write a rerun recording (bird's-eye view, plans, subscores over time)")
     p.add_argument("--view", action="store_true", help="open the rerun viewer on the rrd (needs a display)")
     p.add_argument("--png", metavar="OUT.png", help="write a bird's-eye picture with the scores")
+    p.add_argument("--at", type=float, default=None, metavar="T_S",
+                   help="the picture's instant (simulation time, s; default: the last); e.g. a scenario's trigger")
+    p.add_argument("--window", type=float, default=None, metavar="M",
+                   help="the picture shows this many metres around the ego at that instant (default: the whole drive)")
     p.add_argument("--gif", metavar="OUT.gif", help="write a bird's-eye animation with the scores")
     p.add_argument("--gif-stride", type=int, default=5, help="steps per GIF picture (default: %(default)s = 0.5 s)")
     p.add_argument("--salvage", action="store_true", help="rebuild a valid file from a truncated one (a killed run)")
@@ -132,7 +136,11 @@ def cmd_replay(a: argparse.Namespace) -> int:
     if a.png:
         from cosim.recording.render import render_png
 
-        render_png(rec, a.png, scores)
+        import numpy as np
+
+        inst = None if a.at is None else int(np.searchsorted(np.asarray(rec.planner.times_s), a.at))
+        inst = None if inst is None else min(inst, len(rec.planner.times_s) - 1)
+        render_png(rec, a.png, scores, inst, a.window)
         print(f"  picture: {a.png}")
     if a.gif:
         from cosim.recording.render import render_gif

@@ -223,9 +223,10 @@ def frame_transform(t_ns: int, x: float, y: float, yaw: float, parent: str = WOR
 
 
 # ------------------------------------------------------------------------------------------ styling
-# by cosim.types.AgentType: car, truck, bicycle, pedestrian
-AGENT_RGBA = np.array([[0.26, 0.55, 0.96, 0.9], [0.58, 0.40, 0.86, 0.9], [0.98, 0.62, 0.16, 0.9], [0.98, 0.86, 0.22, 0.9]])
-AGENT_HEIGHT_M = np.array([1.6, 3.2, 1.7, 1.8])
+# by cosim.types.AgentType: car, truck, bicycle, pedestrian, static object (cone)
+AGENT_RGBA = np.array([[0.26, 0.55, 0.96, 0.9], [0.58, 0.40, 0.86, 0.9], [0.98, 0.62, 0.16, 0.9], [0.98, 0.86, 0.22, 0.9],
+                       [1.0, 0.45, 0.0, 0.95]])
+AGENT_HEIGHT_M = np.array([1.6, 3.2, 1.7, 1.8, 0.7])
 EGO_RGBA = (0.95, 0.30, 0.22, 1.0)
 EXPERT_RGBA = (1.0, 1.0, 1.0, 0.35)
 PLAN_RGBA = (0.15, 0.90, 0.35, 1.0)

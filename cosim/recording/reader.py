@@ -236,6 +236,7 @@ def _rebuild(path: str, role: str, topics: dict, m):
     if end is not None:
         log.teleports, log.sumo_collisions = end["teleports"], end["sumo_collisions"]
         log.end_reason, log.error, log.wall_s = end["end_reason"], end["error"], end["wall_s"]
+        log.scenario = end.get("scenario")
     else:
         if last is not None:
             log.teleports, log.sumo_collisions = last["tp"], last["sc"]

@@ -8,7 +8,7 @@ import numpy as np
 from cosim.geometry.boxes import box_corners
 from cosim.vehicle import PACIFICA, rear_axle_to_center
 
-_KIND_COLORS = ["#428cf5", "#9466db", "#fa9e29", "#fadb38"]
+_KIND_COLORS = ["#428cf5", "#9466db", "#fa9e29", "#fadb38", "#ff7300"]  # by AgentType (the last: cones)
 EGO_COLOR, PLAN_COLOR, EXPERT_COLOR = "#f24d38", "#26c95a", "#555555"
 
 
@@ -66,7 +66,7 @@ def _boxes(ax, cx, cy, yaw, length, width, colors, zorder, **kw):
     return pc
 
 
-def _figure(rec, scores):
+def _figure(rec, scores, window=None):
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -77,7 +77,7 @@ def _figure(rec, scores):
     ax = fig.add_axes([0.06, 0.07, 0.55, 0.85] if has_series else [0.08, 0.07, 0.8, 0.85])
     ax.set_facecolor("#6b8e5a")
     _draw_map(ax, rec.map)
-    x0, x1, y0, y1 = _extent(rec)
+    x0, x1, y0, y1 = _extent(rec) if window is None else window
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
@@ -112,14 +112,18 @@ def _ego_box(state):
     return c[0], c[1], state[2]
 
 
-def render_png(rec, out: str, scores: dict | None = None, instant: int | None = None) -> str:
-    """Bird's-eye picture: the driven trajectory (by speed), the expert's, the agents and plan at `instant` (last)."""
+def render_png(rec, out: str, scores: dict | None = None, instant: int | None = None,
+               window_m: float | None = None) -> str:
+    """Bird's-eye picture: the driven trajectory (by speed), the expert's, the agents and plan at `instant` (last);
+    window_m: show only that many metres around the ego at that instant."""
     import matplotlib.pyplot as plt
 
-    fig, ax, _ = _figure(rec, scores)
     log = rec.planner
     ego = np.asarray(log.ego)
     i = len(ego) - 1 if instant is None else int(instant)
+    win = None if window_m is None else (ego[i, 0] - window_m / 2, ego[i, 0] + window_m / 2,
+                                         ego[i, 1] - window_m / 2, ego[i, 1] + window_m / 2)
+    fig, ax, _ = _figure(rec, scores, win)
     if rec.expert is not None and len(rec.expert.ego):
         ee = np.asarray(rec.expert.ego)
         ax.plot(ee[:, 0], ee[:, 1], "--", color=EXPERT_COLOR, lw=1.2, zorder=2, label="expert (human reference)")
@@ -129,7 +133,7 @@ def render_png(rec, out: str, scores: dict | None = None, instant: int | None = 
     a = log.agents[i]
     if len(a):
         _boxes(ax, a.xy_m[:, 0], a.xy_m[:, 1], a.yaw_rad, a.length_m, a.width_m,
-               [_KIND_COLORS[min(max(int(k), 0), 3)] for k in a.kind], 4)
+               [_KIND_COLORS[min(max(int(k), 0), 4)] for k in a.kind], 4)
     f = next((f for f in reversed(log.frames) if f.step <= i and f.plan_poses is not None), None)
     if f is not None:
         if f.candidates is not None:
@@ -186,7 +190,7 @@ def render_gif(rec, out: str, scores: dict | None = None, stride: int = 5, fps: 
         canvas.restore_region(background)
         a = log.agents[i]
         agents.set_verts(list(box_corners(a.xy_m[:, 0], a.xy_m[:, 1], a.yaw_rad, a.length_m, a.width_m)) if len(a) else [])
-        agents.set_facecolors([_KIND_COLORS[min(max(int(k), 0), 3)] for k in a.kind] if len(a) else [])
+        agents.set_facecolors([_KIND_COLORS[min(max(int(k), 0), 4)] for k in a.kind] if len(a) else [])
         x, y, yaw = _ego_box(ego[i])
         ego_poly.set_verts(list(box_corners([x], [y], [yaw], PACIFICA.length_m, PACIFICA.width_m)))
         trail.set_data(ego[: i + 1, 0], ego[: i + 1, 1])

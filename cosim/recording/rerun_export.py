@@ -14,7 +14,7 @@ from cosim.vehicle import PACIFICA, rear_axle_to_center
 
 TIMELINE = "sim_time"
 SUBSCORES = ("epdms", "pdms", "nc", "dac", "ddc", "tlc", "ep", "ttc", "lk", "hc", "ec")
-_KIND_RGB = np.array([[66, 140, 245], [148, 102, 219], [250, 158, 41], [250, 219, 56]], np.uint8)
+_KIND_RGB = np.array([[66, 140, 245], [148, 102, 219], [250, 158, 41], [250, 219, 56], [255, 115, 0]], np.uint8)
 
 
 def _flip(xy: np.ndarray) -> np.ndarray:
@@ -80,7 +80,7 @@ def write_rrd(rec, out: str, scores: dict | None = None, recording_id: str | Non
         a = log.agents[i]
         if len(a):
             boxes = _closed(box_corners(a.xy_m[:, 0], a.xy_m[:, 1], a.yaw_rad, a.length_m, a.width_m))
-            k = np.clip(np.asarray(a.kind, int), 0, 3)
+            k = np.clip(np.asarray(a.kind, int), 0, 4)
             stream.log("world/agents", rr.LineStrips2D(_flip(boxes), colors=_KIND_RGB[k], radii=0.15,
                                                        labels=[str(u) for u in a.uid], show_labels=False, draw_order=3.0))
         else:

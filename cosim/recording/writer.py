@@ -388,6 +388,8 @@ class Recorder:
         v = {"event": "end", "end_reason": log.end_reason, "error": log.error, "teleports": int(log.teleports),
              "sumo_collisions": int(log.sumo_collisions), "wall_s": float(log.wall_s),
              "n_instants": len(log.times_s), "n_frames": len(log.frames)}
+        if getattr(log, "scenario", None):  # a scripted scenario: re-scoring judges the same situation
+            v["scenario"] = json.loads(json.dumps(log.scenario, default=json_default))
         self._add(r.channels["rollout"], t_ns, codec.encode(v))
         r.ended = True
 
