@@ -6,7 +6,7 @@ Recording and scoring hang off the loop (observers and the finished RolloutLog),
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
@@ -20,6 +20,7 @@ from cosim.observation import ObservationBuilder
 from cosim.planners.base import Planner
 from cosim.types import Observation, Plan
 from cosim.vehicle import PACIFICA, wrap_angle
+from cosim.rollout_log import FrameRecord, RolloutLog
 from cosim.world import EgoLost, Snapshot, World
 
 
@@ -32,47 +33,6 @@ class RolloutConfig:
     tracking_horizon_s: float = 4.0  # the controller needs at least this much plan
     route_end_margin_m: float = 1.0  # the front bumper this close to the route's end completes it
     off_road_limit_s: float = 1.0  # ego outside every SUMO lane this long ends the rollout
-
-
-@dataclass(frozen=True)
-class FrameRecord:
-    """One planning frame: the observation's ids and command, and the plan (world frame)."""
-
-    frame_id: int
-    prev_frame_id: int
-    step: int
-    time_s: float
-    command: int
-    progress_m: float
-    plan_poses: np.ndarray | None  # (N, 3), None for the expert
-    plan_dt_s: float
-    candidates: np.ndarray | None  # (M, N, 3)
-
-
-@dataclass
-class RolloutLog:
-    """Everything a finished rollout produced. S+1 instants (index 0 = when the ego took over)."""
-
-    planner: str
-    seed: int
-    network: str
-    route_edges: tuple[str, ...]
-    times_s: list = field(default_factory=list)
-    ego: list = field(default_factory=list)  # (11,) rear-axle states
-    agents: list = field(default_factory=list)  # AgentStates per instant
-    tls: list = field(default_factory=list)  # per-TLS state strings per instant
-    progress_m: list = field(default_factory=list)
-    sumo_pose_error_m: list = field(default_factory=list)  # |SUMO ego - controller ego| per step
-    frames: list = field(default_factory=list)
-    teleports: int = 0
-    sumo_collisions: int = 0
-    end_reason: str = ""
-    error: str | None = None  # set when bad planner output stopped the run (exit code 2)
-    nominal_s: float | None = None  # the duration the run was asked for; scoring judges every frame of it
-    scenario: dict | None = None  # a scripted scenario's type, parameters, place and events (cosim/scenarios)
-    route: Route | None = None  # the route as driven (its centre line starts in the ego's lane)
-    wall_s: float = 0.0
-    stage_s: dict = field(default_factory=dict)  # wall time per loop stage (observation, planner, ...)
 
 
 def _expert_state(snap: Snapshot, prev: np.ndarray | None, dt: float) -> np.ndarray:
@@ -217,17 +177,3 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
     stage["frames"] = len(log.frames)
     log.stage_s = dict(stage)
     return log
-
-
-def agent_table(log: RolloutLog) -> tuple[np.ndarray, np.ndarray]:
-    """Pad the per-instant agents to (S+1, N, 5) boxes with a (S+1, N) validity mask and (S+1, N) uids."""
-    n = max((len(a) for a in log.agents), default=0)
-    T = len(log.agents)
-    boxes = np.zeros((T, max(n, 1), 5))
-    uid = np.full((T, max(n, 1)), -1, int)
-    for t, a in enumerate(log.agents):  # one vectorised copy per instant
-        if len(a):
-            boxes[t, : len(a)] = a.boxes()
-            uid[t, : len(a)] = a.uid
-    return boxes, uid
-

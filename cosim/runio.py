@@ -7,7 +7,7 @@ import os
 
 import numpy as np
 
-from cosim.rollout import RolloutLog
+from cosim.rollout_log import RolloutLog
 
 
 def save_rollout(log: RolloutLog, path: str) -> None:

@@ -6,7 +6,7 @@ import numpy as np
 
 from cosim.geometry.collision import boxes_overlap
 from cosim.map.route import Route
-from cosim.rollout import RolloutLog, agent_table
+from cosim.rollout_log import RolloutLog, agent_table
 from cosim.vehicle import PACIFICA, rear_axle_to_center
 
 

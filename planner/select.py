@@ -13,10 +13,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cosim.evaluation.layers import scoring_map
+from cosim.scoring.layers import scoring_map
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
-from cosim.planners.pdm import _selection_score, score_executed
+from cosim.scoring.executed import score_executed, selection_score
 from cosim.scoring.config import ScorerConfig
 from cosim.types import Observation
 
@@ -42,7 +42,7 @@ class RuleSelector:
         """poses_world (N,T,3) plans at plan_dt_s, prob (N,) learned mode probabilities, prev = (time_s,
         (T,3) world poses) of the previous plan -> (N,) final ranking, (N,) rule score (0 = fails a multiplier)."""
         scores = score_executed(obs, poses_world, self.layers, self.m.num_lanes, self.scorer, self.cfg.plan_dt_s)
-        rule = _selection_score(scores, self.scorer)
+        rule = selection_score(scores, self.scorer)
         self.last_scores = scores
         final = rule + self.cfg.learned_weight * prob + self._consistency(obs.time_s, poses_world, prev)
         return np.where(rule > 0, final, 0.0), rule

@@ -27,11 +27,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.control import plan_to_reference, simulate
-from cosim.evaluation.layers import agents_from_frames, scoring_map
+from cosim.scoring.layers import agents_from_frames, scoring_map
 from cosim.map.netmap import MapData
 from cosim.observation import LaneLights, ObservationBuilder
 from cosim.planners.pdm import PDMClosedPlanner
-from cosim.rollout import RolloutLog
+from cosim.rollout_log import RolloutLog
 from cosim.scoring.comfort import extended_comfort
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.progress import ego_progress_v1, ego_progress_v2

@@ -7,12 +7,12 @@ import numpy as np
 
 from cosim.evaluation.closedloop import ClosedLoopConfig, bench2drive, nuplan_cls, segment_comfort, speed_limit_compliance
 from cosim.evaluation.frames import human_plans, run_failed, score_frames
-from cosim.evaluation.layers import scoring_map
+from cosim.scoring.layers import scoring_map
 from cosim.evaluation.openloop import diversity, l2_at, plan_collision_rate, to_local, tpc, tpc_time_aligned
 from cosim.geometry.boxes import box_corners_and_center
 from cosim.map.netmap import MapData
 from cosim.observation import LaneLights
-from cosim.rollout import RolloutLog, agent_table
+from cosim.rollout_log import RolloutLog, agent_table
 from cosim.scenarios.outcome import scenario_outcome
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.ego_area import compute_ego_area, ego_geometry

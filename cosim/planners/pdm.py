@@ -9,14 +9,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from cosim.control import plan_to_reference, simulate
-from cosim.evaluation.layers import constant_velocity_agents, scoring_map
+from cosim.scoring.executed import score_executed, selection_score
+from cosim.scoring.layers import scoring_map
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
 from cosim.planners.idm_policy import IDMConfig, idm_proposals
 from cosim.scoring.config import ScorerConfig
-from cosim.scoring.scene import ScoringScene
-from cosim.scoring.scorer import score_proposals
 from cosim.types import Observation, Plan
 
 LATERAL_OFFSETS_M = (-1.0, 0.0, 1.0)
@@ -24,40 +22,6 @@ SPEED_FRACTIONS = (0.2, 0.4, 0.6, 0.8, 1.0)
 EMERGENCY_DECEL_MPS2 = 4.0  # inside NAVSIM's -4.05 m/s² comfort bound
 PLAN_DT_S = 0.5
 PLAN_STEPS = 60  # 6 s of plan at 0.1 s, the first 4 s scored
-
-
-def _selection_score(scores: dict, cfg: ScorerConfig) -> np.ndarray:
-    """PDM's v2 `pdm_score`, except that a map multiplier (DAC, DDC, TLC) every proposal fails is left
-    out of the ranking.
-
-    Such a multiplier carries no information about which proposal is better (e.g. all 15 clip a
-    tight roundabout kerb by a few centimetres); PDM-Closed would then take proposal 0 blindly and
-    this planner would brake for ever. Deviation from tuplan_garage, documented in docs/scoring.md.
-    """
-    mult = scores["nc"].copy()  # a collision every proposal predicts is never ignored: brake
-    for k in ("dac", "ddc", "tlc"):
-        m = scores[k]
-        if m.max() > 0.0:
-            mult = mult * m
-    weighted = scores["pdm_score_v2"] / np.maximum(scores["multiplicative"], 1e-12)
-    w = (cfg.v2_weight_ep, cfg.v2_weight_ttc, cfg.v2_weight_lk, cfg.v2_weight_hc)
-    plain = (w[0] * scores["ep"] + w[1] * scores["ttc"] + w[2] * scores["lk"] + w[3] * scores["hc"]) / sum(w)
-    weighted = np.where(scores["multiplicative"] > 0, weighted, plain)
-    return mult * weighted
-
-
-def score_executed(obs: Observation, poses: np.ndarray, layers, num_lanes: int, scorer: ScorerConfig,
-                   plan_dt_s: float = PLAN_DT_S) -> dict:
-    """NAVSIM subscores of plans as they would be executed: (N, T, 3) world poses at plan_dt_s, tracked from
-    the real ego state by LQR + bicycle, against constant-velocity agents with red on-route connectors as
-    obstacles. Shared by PDM-Closed and MomADv2's rule selection."""
-    refs = plan_to_reference(obs.ego_state, poses, plan_dt_s, scorer.horizon_steps * 0.1, 0.1)
-    states = simulate(refs, obs.ego_state, 0.1)
-    lane_states = np.zeros((1, num_lanes), np.int8)
-    lane_states[0, obs.map.lane] = obs.map.tl_state
-    red = layers.red_light_mask(lane_states)[0]
-    scene = ScoringScene(layers.smap, constant_velocity_agents(obs.agents, red, scorer.n_samples))
-    return score_proposals(states, scene, scorer)
 
 
 class PDMClosedPlanner:
@@ -81,7 +45,7 @@ class PDMClosedPlanner:
         # score what will be executed: the plan as output (0.5 s poses) tracked from the real ego state,
         # not the 0.1 s proposal, whose 0.5 s chords cut the inside of curves once output
         scores = score_executed(obs, props[:, 5:n:5], self.layers, self.m.num_lanes, self.scorer)
-        rank = _selection_score(scores, self.scorer)
+        rank = selection_score(scores, self.scorer)
         best = int(np.argmax(rank))
         self.last_scores = {k: v[best] for k, v in scores.items()}
         if rank[best] <= 0.0:

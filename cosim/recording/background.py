@@ -24,7 +24,7 @@ import threading
 
 import numpy as np
 
-from cosim.rollout import FrameRecord, RolloutLog
+from cosim.rollout_log import FrameRecord, RolloutLog
 from cosim.types import AgentStates
 
 CLOSE_TIMEOUT_S = 120.0

@@ -14,7 +14,7 @@ import numpy as np
 
 from cosim.errors import InputError
 from cosim.map.netmap import MapData
-from cosim.map.route import Route, build_route
+from cosim.map.route import Route
 
 
 class NoPlace(InputError):

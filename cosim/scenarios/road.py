@@ -11,7 +11,7 @@ from cosim.map.netmap import MapData
 from cosim.scenarios.base import (AddVehicle, CloseLane, Param, Placement, PlaceProp, RemoveProp, ScenarioType, Script,
                                   View, edge_start_s, lane_point, predecessors, route_around,
                                   sumo_lane_index)
-from cosim.scenarios.vehicles import _crosses, long_edges, route_connection
+from cosim.scenarios.vehicles import _crosses, long_edges
 from cosim.types import AgentType
 
 CONE_L_M, CONE_W_M = 0.5, 0.5  # a traffic cone's footprint

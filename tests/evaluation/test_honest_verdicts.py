@@ -12,7 +12,7 @@ from cosim.evaluation.frames import score_frames
 from cosim.evaluation.report import evaluate, format_table
 from cosim.map import load_map
 from cosim.map.route import build_route
-from cosim.rollout import FrameRecord, RolloutLog
+from cosim.rollout_log import FrameRecord, RolloutLog
 from cosim.types import AgentStates
 
 DT = 0.1

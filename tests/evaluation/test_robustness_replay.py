@@ -10,7 +10,7 @@ import pytest
 
 from cosim.evaluation.robustness import RobustnessConfig, replay_difference, two_stage
 from cosim.map import load_map
-from cosim.rollout import RolloutLog
+from cosim.rollout_log import RolloutLog
 from cosim.session import ScenarioSpec, run_scenario
 from cosim.types import AgentStates
 

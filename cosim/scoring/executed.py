@@ -1,0 +1,54 @@
+"""Scoring plans as they would be executed: the one proposal-scoring API of PDM-Closed and of
+MomADv2's rule selection.
+
+Each plan is tracked from the real ego state by LQR + bicycle and scored by NAVSIM's scorer against
+constant-velocity agents, red on-route connectors as obstacles (PDM-Closed's planning view); the
+ranking score leaves out a map multiplier that every proposal fails.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cosim.control import plan_to_reference, simulate
+from cosim.scoring.config import ScorerConfig
+from cosim.scoring.layers import constant_velocity_agents
+from cosim.scoring.scene import ScoringScene
+from cosim.scoring.scorer import score_proposals
+from cosim.types import Observation
+
+__all__ = ["score_executed", "selection_score"]
+
+
+def selection_score(scores: dict, cfg: ScorerConfig) -> np.ndarray:
+    """PDM's v2 `pdm_score`, except that a map multiplier (DAC, DDC, TLC) every proposal fails is left
+    out of the ranking.
+
+    Such a multiplier carries no information about which proposal is better (e.g. all 15 clip a
+    tight roundabout kerb by a few centimetres); PDM-Closed would then take proposal 0 blindly and
+    this planner would brake for ever. Deviation from tuplan_garage, documented in docs/scoring.md.
+    """
+    mult = scores["nc"].copy()  # a collision every proposal predicts is never ignored: brake
+    for k in ("dac", "ddc", "tlc"):
+        m = scores[k]
+        if m.max() > 0.0:
+            mult = mult * m
+    weighted = scores["pdm_score_v2"] / np.maximum(scores["multiplicative"], 1e-12)
+    w = (cfg.v2_weight_ep, cfg.v2_weight_ttc, cfg.v2_weight_lk, cfg.v2_weight_hc)
+    plain = (w[0] * scores["ep"] + w[1] * scores["ttc"] + w[2] * scores["lk"] + w[3] * scores["hc"]) / sum(w)
+    weighted = np.where(scores["multiplicative"] > 0, weighted, plain)
+    return mult * weighted
+
+
+def score_executed(obs: Observation, poses: np.ndarray, layers, num_lanes: int, scorer: ScorerConfig,
+                   plan_dt_s: float = 0.5) -> dict:
+    """NAVSIM subscores of plans as they would be executed: (N, T, 3) world poses at plan_dt_s, tracked from
+    the real ego state by LQR + bicycle, against constant-velocity agents with red on-route connectors as
+    obstacles. Shared by PDM-Closed and MomADv2's rule selection."""
+    refs = plan_to_reference(obs.ego_state, poses, plan_dt_s, scorer.horizon_steps * 0.1, 0.1)
+    states = simulate(refs, obs.ego_state, 0.1)
+    lane_states = np.zeros((1, num_lanes), np.int8)
+    lane_states[0, obs.map.lane] = obs.map.tl_state
+    red = layers.red_light_mask(lane_states)[0]
+    scene = ScoringScene(layers.smap, constant_velocity_agents(obs.agents, red, scorer.n_samples))
+    return score_proposals(states, scene, scorer)
