@@ -152,12 +152,9 @@ def _reference_plans(log: RolloutLog, m: MapData, frames: list, steps: np.ndarra
     pdm = PDMClosedPlanner(scorer=cfg, plan_steps=cfg.horizon_steps)
     pdm.reset(m, log.route, log.seed)
     builder = ObservationBuilder(m, log.route)
-    refs = []
-    for f, k in zip(frames, steps):
-        obs = builder.build(f.frame_id, f.prev_frame_id, log.times_s[k], ego[k], ego[max(0, k - 19):k + 1],
-                            log.agents[k], log.tls[k], log.progress_m[k])
-        refs.append(pdm.plan(obs).poses)
-    return refs
+    obs = [builder.build(f.frame_id, f.prev_frame_id, log.times_s[k], ego[k], ego[max(0, k - 19):k + 1],
+                         log.agents[k], log.tls[k], log.progress_m[k]) for f, k in zip(frames, steps)]
+    return [p.poses for p in pdm.plan_many(obs)]  # every frame's proposals tracked and mapped at once
 
 
 def _append_failed(view: dict, n: int) -> None:

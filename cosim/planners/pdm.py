@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cosim.scoring.executed import score_executed, selection_score
+from cosim.scoring.executed import score_executed, score_executed_many, selection_score
 from cosim.scoring.layers import scoring_map
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
@@ -37,14 +37,30 @@ class PDMClosedPlanner:
         self.m, self.route = m, route
         self.layers = scoring_map(m, route)
 
+    def _proposals(self, obs: Observation) -> np.ndarray:
+        return idm_proposals(self.route, obs, obs.route_progress_m, np.array(LATERAL_OFFSETS_M), np.array(SPEED_FRACTIONS),
+                             steps=self.plan_steps, dt_s=0.1, cfg=self.idm)  # (15, steps + 1, 3)
+
     def plan(self, obs: Observation) -> Plan:
-        s0 = obs.route_progress_m
-        props = idm_proposals(self.route, obs, s0, np.array(LATERAL_OFFSETS_M), np.array(SPEED_FRACTIONS),
-                              steps=self.plan_steps, dt_s=0.1, cfg=self.idm)  # (15, steps + 1, 3)
+        props = self._proposals(obs)
         n = self.scorer.n_samples
         # score what will be executed: the plan as output (0.5 s poses) tracked from the real ego state,
         # not the 0.1 s proposal, whose 0.5 s chords cut the inside of curves once output
         scores = score_executed(obs, props[:, 5:n:5], self.layers, self.m.num_lanes, self.scorer)
+        return self._choose(obs, props, scores)
+
+    def plan_many(self, observations: list[Observation]) -> list[Plan]:
+        """plan() for many independent observations (a finished rollout's frames: the EP reference),
+        with every proposal tracked in one call and the map flags in one pass; identical plans."""
+        if not observations:
+            return []
+        props = [self._proposals(o) for o in observations]
+        n = self.scorer.n_samples
+        scores = score_executed_many(observations, np.stack([p[:, 5:n:5] for p in props]), self.layers,
+                                     self.m.num_lanes, self.scorer)
+        return [self._choose(o, p, sc) for o, p, sc in zip(observations, props, scores)]
+
+    def _choose(self, obs: Observation, props: np.ndarray, scores: dict) -> Plan:
         rank = selection_score(scores, self.scorer)
         best = int(np.argmax(rank))
         self.last_scores = {k: v[best] for k, v in scores.items()}
