@@ -8,6 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.map.netmap import MapData
+from cosim.map.route import build_route
 from cosim.scenarios.base import (AddVehicle, CloseLane, Param, Placement, PlaceProp, RemoveProp, ScenarioType, Script,
                                   View, edge_start_s, lane_point, predecessors, route_around,
                                   sumo_lane_index)
@@ -54,13 +55,23 @@ class ClosureScript(Script):
         return cmds
 
 
+def _closable(m: MapData, route_edges: tuple[str, ...], edge: str) -> bool:
+    """Closing the route's lane on `edge` leaves the route drivable: another lane of it leads on."""
+    i = list(route_edges).index(edge)
+    lane = _route_lane_on(m, build_route(m, list(route_edges)), edge)
+    if i + 1 == len(route_edges):
+        return True
+    nxt = m.edge_index[route_edges[i + 1]]
+    return any(c.from_lane != lane for c in m.edge_connections(m.edge_index[edge], nxt))
+
+
 @dataclass(frozen=True)
 class LaneClosure(ScenarioType):
     def place(self, m, rng, params):
         need = params["start_m"] + params["length_m"] + 30.0
         for e in rng.permutation(long_edges(m, need, 2)) if long_edges(m, need, 2) else []:
             route = route_around(m, [int(e)], before_m=60.0, after_m=80.0, rng=rng)
-            if route is not None:
+            if route is not None and _closable(m, route, m.edge_ids[int(e)]):
                 return Placement(route, {"edge": m.edge_ids[int(e)]})
         raise self.no_place(m)
 
@@ -234,9 +245,9 @@ JAYWALKER = Jaywalker("jaywalking-pedestrian", "a pedestrian crosses the ego's p
                        Param("from_left", 0.0, 1.0, "", ">= 0.5: from the left side of the road")),
                       time_limit_s=30.0, needs="an edge of >= 100 m")
 UNPROTECTED_LEFT = UnprotectedLeft("unprotected-left", "a left turn across a dense oncoming stream",
-                                   (Param("headway_s", 2.0, 3.5, "s", "time between oncoming vehicles"),
+                                   (Param("headway_s", 4.0, 7.0, "s", "time between oncoming vehicles"),
                                     Param("speed_mps", 9.0, 13.0, "m/s", "their insertion speed")),
-                                   time_limit_s=50.0, needs="a left turn with an oncoming straight approach of >= 60 m")
+                                   time_limit_s=45.0, needs="a left turn with an oncoming straight approach of >= 60 m")
 DENSE_MERGE = DenseMerge("dense-merge", "merge from an ending lane into near-capacity traffic",
                          (Param("headway_s", 1.3, 2.0, "s", "time between mainline vehicles in the target lane"),
                           Param("speed_mps", 18.0, 26.0, "m/s", "their insertion speed")),

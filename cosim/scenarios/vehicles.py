@@ -259,8 +259,8 @@ class RedLightScript(Script):
         entry = self.site["junction_entry_s_m"]
         tta = (entry - s) / max(view.ego_speed_mps, 3.0)
         green = view.tls and view.tls[self.site["tls"]][self.site["link"]] in "Gg"
-        if not green or tta > self.params["tta_s"] or entry - s < 5.0:
-            return []
+        if not green or tta > self.params["tta_s"] or entry - s < 0.5:
+            return []  # (an ego waiting at the stop line triggers it when its light turns green)
         self.triggered_at_s = view.time_s
         v = self.params["speed_mps"]
         L = self.m.edge_length_m[self.m.edge_index[self.site["approach"]]]
