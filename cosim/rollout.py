@@ -12,7 +12,8 @@ from typing import Callable
 import numpy as np
 
 from cosim.control import StateIndex as S
-from cosim.control import fit_reference_profiles, lqr_control, make_state, plan_to_reference, propagate
+from cosim.control import fit_reference_profiles, make_state, plan_to_reference
+from cosim.control.single import SingleTracker
 from cosim.errors import InputError
 from cosim.map.netmap import MapData
 from cosim.map.route import Route, build_route
@@ -95,7 +96,7 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
 
     record(snap, state, progress)
     n_steps = int(round(cfg.seconds / cfg.step_s))
-    ref = prof = None
+    ref = tracker = None
     k_in_plan = 0
     off_road_steps = 0
     frame_id = -1
@@ -128,7 +129,7 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
                 dt_plan, cands = plan.dt_s, plan.candidates
                 t2 = time.perf_counter()
                 ref = plan_to_reference(state, poses, dt_plan, cfg.tracking_horizon_s, cfg.step_s)[None]
-                prof = fit_reference_profiles(ref, cfg.step_s)
+                tracker = SingleTracker(ref[0], fit_reference_profiles(ref, cfg.step_s))  # floats: no numpy per step
                 k_in_plan = 0
                 stage["controller"] += time.perf_counter() - t2
             log.frames.append(FrameRecord(frame_id, prev_id, step, snap.time_s, obs.command, progress,
@@ -139,8 +140,7 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
             state = np.array(ego_script[step + 1], dtype=float)
         elif controlled:
             t0 = time.perf_counter()
-            acc, sr = lqr_control(state[None], ref, prof, min(k_in_plan, ref.shape[1] - 2))
-            state = propagate(state[None], acc, sr, cfg.step_s)[0]
+            state = tracker.step(state, min(k_in_plan, ref.shape[1] - 2), cfg.step_s)  # = lqr_control + propagate
             k_in_plan += 1
             stage["controller"] += time.perf_counter() - t0
         t0 = time.perf_counter()
