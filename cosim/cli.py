@@ -7,6 +7,7 @@ import os
 import sys
 import time
 
+from cosim import inputs
 from cosim.errors import InputError
 
 DESCRIPTION = """SUMO co-simulation evaluator for driving planners.
@@ -20,9 +21,29 @@ def _sim_parser(sub) -> None:
     p = sub.add_parser("sim", help="run one closed-loop rollout", description=(
         "Run one closed-loop rollout and write a run folder (config.json, rollout.npz, summary.json).\n"
         "Without --routes, seeded background traffic is generated with SUMO's randomTrips and a seeded\n"
-        "ego route that crosses at least one junction is picked."), formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--net", required=True, help="SUMO network (*.net.xml)")
-    p.add_argument("--routes", default=None, help="SUMO demand (*.rou.xml); a <route id=\"ego\"> in it is the ego's route")
+        "ego route that crosses at least one junction is picked.\n\n"
+        "SUMO inputs: nets and routes may be gzipped (*.net.xml.gz, *.rou.xml.gz). --sumocfg takes the net,\n"
+        "route files, additional files and begin time from a SUMO config (paths relative to the config's\n"
+        "folder, as SUMO reads them); --net/--routes/--additional/--begin given here win. SUMO runs at 0.1 s:\n"
+        "a config with another step-length is refused. --ego-id takes over a vehicle of the demand (its\n"
+        "route from where it is, its departure) instead of inserting an ego."),
+        formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--net", default=None, help="SUMO network (*.net.xml or *.net.xml.gz); optional with --sumocfg")
+    p.add_argument("--routes", action="append", default=None, metavar="FILE[,FILE...]",
+                   help="SUMO demand (*.rou.xml[.gz]; repeatable or a comma list); a <route id=\"ego\"> in it is the "
+                        "ego's route")
+    p.add_argument("--sumocfg", default=None, metavar="CFG",
+                   help="a SUMO config (*.sumocfg): its net-file, route-files, additional-files and begin")
+    p.add_argument("--additional", action="append", nargs="+", default=None, metavar="FILE",
+                   help="SUMO additional files (traffic-light programs, vTypes, detectors, POIs, bus stops; "
+                        "repeatable or a comma list), passed to SUMO")
+    p.add_argument("--begin", type=float, default=None, metavar="T",
+                   help="SUMO begin time in s (default: the config's begin, else 0); the warm-up starts here")
+    p.add_argument("--ego-id", default=None, metavar="VEH",
+                   help="take over this vehicle of the demand as the ego (after the warm-up, once it has departed) "
+                        "instead of inserting one; the ego route is the rest of its route")
+    p.add_argument("--takeover-s", type=float, default=None, metavar="T",
+                   help="with --ego-id: take it over not before SUMO time T (s)")
     p.add_argument("--planner", default="momadv2",
                    help="momadv2[:opt=val,...] | pdm | idm | cv | expert | module:Class | file.py:Class (default: %(default)s)")
     p.add_argument("--seconds", type=float, default=60.0, help="simulated duration (default: %(default)s)")
@@ -54,17 +75,24 @@ def cmd_sim(a: argparse.Namespace) -> int:
 
     if a.seconds <= 0:
         raise InputError("--seconds must be positive")
+    if a.takeover_s is not None and not a.ego_id:
+        raise InputError("--takeover-s needs --ego-id")
+    if a.scenario and a.ego_id:
+        raise InputError("--scenario places its own ego; it cannot be combined with --ego-id")
     planner_controls = make_planner(a.planner).controls_ego  # fail fast on an unknown planner
-    m = load_map(a.net)
-    net_name = os.path.basename(a.net).removesuffix(".net.xml")
+    net, routes, additional, begin = _sumo_inputs(a)
+    m = load_map(net)
+    net_name = inputs.net_name(net)
     out = a.out or os.path.join("runs", f"{net_name}-{a.planner.replace(':', '_').replace('/', '_')}-s{a.seed}-{time.strftime('%Y%m%d-%H%M%S')}")
-    spec = ScenarioSpec(a.net, a.routes, a.seconds, a.seed, a.warmup, a.scenario)
+    spec = ScenarioSpec(net, routes if len(routes) != 1 else routes[0], a.seconds, a.seed, a.warmup, a.scenario,
+                        additional, begin, a.ego_id, a.takeover_s)
     if a.scenario:
         from cosim.scenarios import prepare
 
         prepare(a.scenario, m, a.seed)  # fail fast: an unknown type, a bad parameter, a net with no place
     print(f"cosim sim: {net_name}, planner {a.planner}, seed {a.seed}, {a.seconds:.0f} s"
-          + (f", scenario {a.scenario}" if a.scenario else ""), flush=True)
+          + (f", scenario {a.scenario}" if a.scenario else "") + (f", ego: vehicle {a.ego_id}" if a.ego_id else ""),
+          flush=True)
     observers = () if a.quiet or not sys.stderr.isatty() else (_progress(a.seconds),)
     # --- recording (issue #5): cosim/recording writes <out>/rollout.mcap while the rollout runs ---
     from cosim.recording import NullRecorder, make_recorder
@@ -73,9 +101,12 @@ def cmd_sim(a: argparse.Namespace) -> int:
     # --- end recording ---
     _, scenario, log = run_scenario(spec, a.planner, out, m, observers)
     write_json(os.path.join(out, "config.json"), {
-        "net": os.path.abspath(a.net), "routes": a.routes and os.path.abspath(a.routes), "planner": a.planner,
+        "net": os.path.abspath(net), "routes": os.path.abspath(routes[0]) if len(routes) == 1 else
+        [os.path.abspath(r) for r in routes] or None, "planner": a.planner,
         "seconds": a.seconds, "seed": a.seed, "warmup_s": a.warmup, "ego_route": list(scenario.ego_route),
-        "generated_traffic": scenario.generated, "scenario": log.scenario, "argv": sys.argv})
+        "generated_traffic": scenario.generated, "scenario": log.scenario,
+        "sumocfg": a.sumocfg and os.path.abspath(a.sumocfg), "additional": [os.path.abspath(f) for f in additional],
+        "begin_s": begin, "ego_id": a.ego_id, "takeover_s": a.takeover_s, "argv": sys.argv})
     rec.end_rollout(log, os.path.join(out, "config.json"))  # recording (issue #5)
     save_rollout(log, os.path.join(out, "rollout.npz"))
     summary = summarize(log, log.route)
@@ -110,6 +141,31 @@ def cmd_sim(a: argparse.Namespace) -> int:
               file=sys.stderr)
     print(f"  run folder: {out}")
     return 0
+
+
+def _file_list(values) -> tuple[str, ...]:
+    """Repeated options, each a comma list (SUMO's way), flattened; nested lists from nargs too."""
+    out: list[str] = []
+    for v in values or ():
+        for item in (v if isinstance(v, list) else [v]):
+            out += [x.strip() for x in item.split(",") if x.strip()]
+    return tuple(out)
+
+
+def _sumo_inputs(a: argparse.Namespace) -> tuple[str, tuple[str, ...], tuple[str, ...], float]:
+    """net, route files, additional files and begin: from --sumocfg (if given), each overridden by its option."""
+    given = {o for o, v in (("net-file", a.net), ("route-files", a.routes), ("additional-files", a.additional)) if v}
+    cfg = inputs.read_sumocfg(a.sumocfg, given) if a.sumocfg else None
+    net = a.net or (cfg.net if cfg else None)
+    if not net:
+        raise InputError("--net is required (or a --sumocfg whose config names a net-file)" if not cfg else
+                         f"the SUMO config {a.sumocfg} names no net-file; give --net")
+    routes = _file_list(a.routes) if a.routes else (cfg.routes if cfg else ())
+    additional = _file_list(a.additional) if a.additional else (cfg.additional if cfg else ())
+    begin = a.begin if a.begin is not None else (cfg.begin_s if cfg else 0.0)
+    if cfg and cfg.ignored:
+        print(f"cosim sim: note: options of {a.sumocfg} not used (cosim sets its own): {', '.join(cfg.ignored)}")
+    return net, routes, additional, begin
 
 
 def _scenarios_parser(sub) -> None:

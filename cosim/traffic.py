@@ -8,12 +8,12 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 
 import numpy as np
 
 from cosim.errors import InputError
+from cosim.inputs import parse_xml
 from cosim.map.netmap import MapData
 
 EGO_ROUTE_ID = "ego"
@@ -39,18 +39,10 @@ class Scenario:
     generated: bool
 
 
-def _parse(path: str, what: str) -> ET.Element:
-    if not os.path.isfile(path):
-        raise InputError(f"{what} file not found: {path}")
-    try:
-        return ET.parse(path).getroot()
-    except ET.ParseError as e:
-        raise InputError(f"malformed {what} XML {path}: {e}") from None
-
-
-def read_routes(path: str, m: MapData) -> tuple[str, ...] | None:
-    """Validate a .rou.xml against the net; return the ego route's edges (route id 'ego') if it has one."""
-    root = _parse(path, "routes")
+def read_routes(path: str, m: MapData, vehicle_ids: set | None = None) -> tuple[str, ...] | None:
+    """Validate a .rou.xml (or .rou.xml.gz) against the net; return the ego route's edges (route id 'ego') if it
+    has one. vehicle_ids: filled with the ids of its vehicles and trips, and `flow:ID` for each flow."""
+    root = parse_xml(path, "routes")  # gzipped or plain, detected by content as SUMO does
     if root.tag not in ("routes", "additional"):
         raise InputError(f"{path} is not a SUMO routes file (root element <{root.tag}>)")
     ego = None
@@ -67,7 +59,17 @@ def read_routes(path: str, m: MapData) -> tuple[str, ...] | None:
             raise InputError(f"routes file {path} names edge '{bad[0]}' that the network lacks")
         if el.tag == "route" and el.get("id") == EGO_ROUTE_ID:
             ego = tuple(names)
+        if vehicle_ids is not None and el.get("id") and el.tag in ("vehicle", "trip", "flow"):
+            vehicle_ids.add(f"flow:{el.get('id')}" if el.tag == "flow" else el.get("id"))
     return ego
+
+
+def check_in_demand(vid: str, ids: set, files) -> None:
+    """The vehicle --ego-id names must be one of the demand's vehicles, trips or flow members (flowID.N)."""
+    flow, dot, n = vid.rpartition(".")
+    if vid not in ids and not (dot and n.isdigit() and f"flow:{flow}" in ids):
+        names = ", ".join(os.path.basename(f) for f in files) or "no routes file"
+        raise InputError(f"--ego-id {vid}: no vehicle, trip or flow member of that id in the demand ({names})")
 
 
 def generate_traffic(net_path: str, out_dir: str, seed: int, seconds: float, density_per_km_h: float = 60.0) -> str:
@@ -128,13 +130,26 @@ def pick_ego_route(m: MapData, seed: int, target_length_m: float, tries: int = 6
     return tuple(m.edge_ids[e] for e in best)
 
 
-def prepare_scenario(m: MapData, routes_path: str | None, out_dir: str, seed: int, seconds: float) -> Scenario:
-    if routes_path:
-        ego = read_routes(routes_path, m)
-        if ego is None:
+def prepare_scenario(m: MapData, routes_path: str | tuple[str, ...] | None, out_dir: str, seed: int, seconds: float,
+                     ego_id: str | None = None) -> Scenario:
+    """routes_path: one routes file, several (a SUMO config's route-files; the first <route id="ego"> wins) or None
+    (generated traffic). ego_id: the ego takes over this vehicle of the demand, so its route is the world's to
+    find (the Scenario's ego_route stays empty here)."""
+    files = (routes_path,) if isinstance(routes_path, str) else tuple(routes_path or ())
+    ids: set | None = set() if ego_id else None
+    if files:
+        egos = [read_routes(f, m, ids) for f in files]
+        ego = next((e for e in egos if e is not None), None)
+        if ego_id:
+            check_in_demand(ego_id, ids, files)
+            ego = ()
+        elif ego is None:
             ego = pick_ego_route(m, seed, target_length_m=12.0 * seconds)
-        return Scenario((routes_path,), (), ego, generated=False)
+        return Scenario(files, (), ego, generated=False)
     trips = generate_traffic(m.path, out_dir, seed, seconds)
     vtypes = write_vtypes(out_dir)
-    ego = pick_ego_route(m, seed, target_length_m=12.0 * seconds)
+    if ego_id:
+        read_routes(trips, m, ids)
+        check_in_demand(ego_id, ids, (trips,))
+    ego = () if ego_id else pick_ego_route(m, seed, target_length_m=12.0 * seconds)
     return Scenario((trips,), (vtypes,), ego, generated=True)

@@ -54,6 +54,40 @@ with _quiet_stdout():
     from libsumo import constants as tc  # noqa: E402
 
 
+def _try_start(args: list[str]) -> str | None:
+    """traci.start(args); None when SUMO started, else its first error line (SUMO's own stderr is kept off
+    the terminal, so that the CLI reports one line)."""
+    import tempfile
+
+    with tempfile.TemporaryFile() as log:
+        sys.stderr.flush()
+        try:
+            saved = os.dup(2)
+        except OSError:  # no stderr to keep clean
+            saved = None
+        if saved is None:
+            try:
+                with _quiet_stdout():
+                    traci.start(args)
+                return None
+            except Exception as e:
+                return (str(e).strip().splitlines() or [type(e).__name__])[-1]
+        os.dup2(log.fileno(), 2)
+        try:
+            with _quiet_stdout():
+                traci.start(args)
+            return None
+        except Exception as e:  # libsumo raises TraCIException("Process Error") or a generic error
+            generic = (str(e).strip().splitlines() or [type(e).__name__])[-1]
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+        log.seek(0)
+        lines = [ln.strip() for ln in log.read().decode(errors="replace").splitlines()]
+    errors = [ln.removeprefix("Error: ") for ln in lines if ln.startswith("Error:")]
+    return errors[0] if errors else generic
+
+
 @dataclass(frozen=True)
 class WorldConfig:
     net_path: str
@@ -62,6 +96,7 @@ class WorldConfig:
     seed: int = 0
     step_s: float = 0.1
     warmup_s: float = 30.0  # background traffic fills the network before the ego appears
+    begin_s: float = 0.0  # SUMO's begin time (a config's <begin>); the warm-up starts here
     controlled_ego: bool = True
     lanechange_duration_s: float = 3.0  # smooth background lane changes (platform-notes §1)
     extra_args: tuple[str, ...] = ()
@@ -113,12 +148,14 @@ class World:
     script: object | None = None  # a cosim.scenarios Script: its commands are executed here after each step
     _props: dict = field(default_factory=dict)  # pid -> PlaceProp (cones, scripted pedestrians)
     _pending: list = field(default_factory=list)  # commands waiting for their vehicle to enter
+    ego_id: str = EGO_ID  # the ego's SUMO id: "ego" when inserted, the demand vehicle's id after take_over
+    _taken_over: bool = False
 
     # ---- lifecycle -------------------------------------------------------------------------
     def start(self) -> None:
         import sumolib
 
-        args = [sumolib.checkBinary("sumo"), "-n", self.cfg.net_path,
+        args = [sumolib.checkBinary("sumo"), "-n", self.cfg.net_path, "--begin", repr(float(self.cfg.begin_s)),
                 "--step-length", str(self.cfg.step_s), "--seed", str(self.cfg.seed),
                 "--time-to-teleport", "-1", "--collision.action", "warn", "--collision.check-junctions", "false",
                 "--lanechange.duration", str(self.cfg.lanechange_duration_s),
@@ -127,17 +164,23 @@ class World:
         if self.cfg.route_files:
             args += ["-r", ",".join(self.cfg.route_files)]
         args += list(self.cfg.extra_args)
-        args += ["-a", ",".join([*self.cfg.additional_files, self._ego_types_file()])]
+        ego_types = self._ego_types_file()
+        args += ["-a", ",".join([*self.cfg.additional_files, ego_types])]
         if self._running:
             self.close()
-        try:
-            with _quiet_stdout():
-                traci.start(args)
-        except traci.TraCIException as e:
-            raise InputError(f"SUMO refused the scenario: {e}") from None
-        except Exception as e:  # libsumo raises a generic error for bad route files
-            raise InputError(f"SUMO refused the scenario: {str(e).strip().splitlines()[-1]}") from None
+        err = _try_start(args)
+        if err is not None:
+            # name the additional file (traffic-light programs, vTypes, detectors, ...) SUMO rejects: the one
+            # without which it starts
+            for f in self.cfg.additional_files:
+                rest = [a for a in self.cfg.additional_files if a != f]
+                if _try_start(args[:-1] + [",".join([*rest, ego_types])]) is None:
+                    traci.close()
+                    raise InputError(f"SUMO rejects the additional file {f}: {err}")
+            raise InputError(f"SUMO refused the scenario: {err}")
         self._running = True
+        self._taken_over = False
+        self.ego_id = EGO_ID
         self._uids.clear()
         self._static.clear()
         self._props.clear()
@@ -175,7 +218,54 @@ class World:
 
     # ---- ego ---------------------------------------------------------------------------------
     def insert_ego(self, route_edges: tuple[str, ...], max_wait_s: float = 60.0) -> Snapshot:
-        """Run the warm-up, insert the ego on its route and step until it is in the network."""
+        """Run the warm-up, insert the ego on its route and step until it is in the network (after take_over: take
+        control of that vehicle where it is now)."""
+        if not self._taken_over:
+            self._add_ego(route_edges, max_wait_s)
+        self._control_ego()
+        snap = self._snapshot()
+        self._run_script(snap)
+        return snap
+
+    def take_over(self, vid: str, not_before_s: float | None = None, max_wait_s: float = 600.0) -> tuple[str, ...]:
+        """Run the warm-up, then wait until vehicle `vid` of the demand has departed (and the time is
+        `not_before_s`, SUMO time, if given) and is on a normal edge; it becomes the ego. Returns its remaining
+        route (the ego route). A vehicle that has not appeared within max_wait_s after that, or that has already
+        left, is an InputError."""
+        self._advance(self.cfg.warmup_s)
+        v = traci.vehicle
+        t_from = max(traci.simulation.getTime(), not_before_s if not_before_s is not None else -np.inf)
+        seen = False
+        while True:
+            t = traci.simulation.getTime()
+            present = vid in v.getIDList()
+            seen = seen or present
+            if present and t >= t_from - 1e-6 and not v.getRoadID(vid).startswith(":"):
+                break
+            if seen and not present:
+                raise InputError(f"--ego-id {vid}: the vehicle left the simulation at {t:.1f} s, before the takeover "
+                                 f"(at {t_from:.1f} s; take it over earlier: --warmup, --takeover-s)")
+            if t > t_from + max_wait_s:
+                raise InputError(f"--ego-id {vid}: the vehicle never departed (not in the simulation by {t:.1f} s, "
+                                 f"{max_wait_s:.0f} s after the takeover time {t_from:.1f} s)")
+            traci.simulationStep()
+            self._teleports += traci.simulation.getStartingTeleportNumber()
+        route = v.getRoute(vid)
+        remaining = tuple(route[v.getRouteIndex(vid):])
+        self.ego_id, self._taken_over = vid, True
+        p = PACIFICA  # the scored ego box; SUMO's front bumper stays where it is
+        if self.cfg.controlled_ego:
+            v.setType(vid, "cosim_ego")  # the inserted ego's type: a Pacifica, its braking as followers expect
+            ext = self.continuation(remaining[-1]) if self.continuation else []
+            with contextlib.suppress(traci.TraCIException):
+                v.setRoute(vid, list(remaining) + list(ext))  # the ego's SUMO route must not run out (as inserted)
+        else:  # SUMO's driver keeps driving it along its own route; only its box becomes the ego's
+            v.setLength(vid, p.length_m)
+            v.setWidth(vid, p.width_m)
+        self._route_len = len(v.getRoute(vid))
+        return remaining
+
+    def _add_ego(self, route_edges: tuple[str, ...], max_wait_s: float) -> None:
         self._advance(self.cfg.warmup_s)
         ego_type = "cosim_ego" if self.cfg.controlled_ego else "cosim_ego_expert"
         route_edges = list(route_edges) + (self.continuation(route_edges[-1]) if self.continuation else [])
@@ -199,35 +289,34 @@ class World:
             # the expert changes lanes only where its route needs it: no speed-gain or keep-right
             # changes, which NAVSIM's lane keeping (a centre line that does not follow them) penalises
             traci.vehicle.setLaneChangeMode(EGO_ID, EXPERT_LANE_CHANGE_MODE)
+
+    def _control_ego(self) -> None:
         if self.cfg.controlled_ego:
-            traci.vehicle.setSpeedMode(EGO_ID, 0)
-            traci.vehicle.setLaneChangeMode(EGO_ID, 0)
-            traci.vehicle.setSpeedFactor(EGO_ID, 2.0)  # SUMO must not clamp the reported speed
-            traci.vehicle.setMaxSpeed(EGO_ID, 70.0)
+            traci.vehicle.setSpeedMode(self.ego_id, 0)
+            traci.vehicle.setLaneChangeMode(self.ego_id, 0)
+            traci.vehicle.setSpeedFactor(self.ego_id, 2.0)  # SUMO must not clamp the reported speed
+            traci.vehicle.setMaxSpeed(self.ego_id, 70.0)
         vars_ = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION]
-        traci.vehicle.subscribeContext(EGO_ID, tc.CMD_GET_VEHICLE_VARIABLE, self.READOUT_RADIUS_M, vars_)
+        traci.vehicle.subscribeContext(self.ego_id, tc.CMD_GET_VEHICLE_VARIABLE, self.READOUT_RADIUS_M, vars_)
         # the ego's own readout in one call per step
-        traci.vehicle.subscribe(EGO_ID, vars_ + [tc.VAR_ROAD_ID, tc.VAR_LANE_ID])
+        traci.vehicle.subscribe(self.ego_id, vars_ + [tc.VAR_ROAD_ID, tc.VAR_LANE_ID])
         # persons are read with getters: a second (person) context subscription on the same ego
         # makes libsumo mix persons into the vehicle context results
-        snap = self._snapshot()
-        self._run_script(snap)
-        return snap
 
     def step(self, ego_rear_state: np.ndarray | None = None) -> Snapshot:
         """Move the controlled ego to `ego_rear_state` (x, y, yaw, v, ...) for the end of this step and advance 0.1 s."""
         if self.cfg.controlled_ego:
             if ego_rear_state is None:
                 raise ValueError("a controlled ego needs its next state every step")
-            if self._off_lane and traci.vehicle.getRouteIndex(EGO_ID) >= len(traci.vehicle.getRoute(EGO_ID)) - 1:
+            if self._off_lane and traci.vehicle.getRouteIndex(self.ego_id) >= len(traci.vehicle.getRoute(self.ego_id)) - 1:
                 # SUMO 1.28 segfaults stepping an off-lane (moveToXY keepRoute=2) vehicle on its route's last
                 # edge (measured: arterial, generated traffic, seed 2000); end the rollout before that step
                 raise EgoLost("ego left the road network (off every lane at the end of its SUMO route)")
             x, y, yaw, v = (float(ego_rear_state[i]) for i in range(4))
             fx, fy = rear_axle_to_front(np.array([x, y]), np.array(yaw))
             try:
-                traci.vehicle.setPreviousSpeed(EGO_ID, max(v, 0.0))
-                traci.vehicle.moveToXY(EGO_ID, "", -1, float(fx), float(fy), float(yaw_to_sumo_angle(yaw)), keepRoute=2)
+                traci.vehicle.setPreviousSpeed(self.ego_id, max(v, 0.0))
+                traci.vehicle.moveToXY(self.ego_id, "", -1, float(fx), float(fy), float(yaw_to_sumo_angle(yaw)), keepRoute=2)
             except traci.TraCIException as e:
                 raise EgoLost(f"ego left the road network ({e})") from None
         t0 = time.perf_counter()
@@ -235,7 +324,7 @@ class World:
         self.sumo_step_s += time.perf_counter() - t0
         self._teleports += traci.simulation.getStartingTeleportNumber()
         self._collisions += traci.simulation.getCollidingVehiclesNumber()
-        if EGO_ID in traci.simulation.getArrivedIDList():
+        if self.ego_id in traci.simulation.getArrivedIDList():
             raise EgoLost("SUMO removed the ego (it reached the end of its SUMO route)")
         snap = self._snapshot()
         if self.cfg.controlled_ego:
@@ -250,12 +339,12 @@ class World:
         if not road or road.startswith(":") or self.continuation is None or road == self._last_road:
             return
         self._last_road = road
-        if traci.vehicle.getRouteIndex(EGO_ID) < self._route_len - 1:
+        if traci.vehicle.getRouteIndex(self.ego_id) < self._route_len - 1:
             return
         ext = self.continuation(road)
         if ext:
             with contextlib.suppress(traci.TraCIException):
-                traci.vehicle.setRoute(EGO_ID, [road] + ext)
+                traci.vehicle.setRoute(self.ego_id, [road] + ext)
                 self._route_len = 1 + len(ext)
 
     # ---- scripted scenarios (cosim/scenarios): their commands, executed in SUMO -----------------------
@@ -309,7 +398,7 @@ class World:
                 traci.lane.setDisallowed(cmd.lane_id, ["passenger", "truck", "trailer", "bus", "coach", "delivery",
                                                        "motorcycle", "moped", "taxi", "evehicle", "emergency"])
                 if self.cfg.controlled_ego:  # the planner may drive into the work zone: moveToXY must still map it
-                    v.setVehicleClass(EGO_ID, "ignoring")
+                    v.setVehicleClass(self.ego_id, "ignoring")
             elif isinstance(cmd, sc.PlaceProp):
                 self._props[cmd.pid] = cmd
             elif isinstance(cmd, sc.RemoveProp):
@@ -349,13 +438,13 @@ class World:
 
     def _snapshot(self) -> Snapshot:
         v = traci.vehicle
-        ego = v.getSubscriptionResults(EGO_ID)
+        ego = v.getSubscriptionResults(self.ego_id)
         if not ego:
             raise EgoLost("the ego is no longer in the simulation")
-        res = v.getContextSubscriptionResults(EGO_ID)
-        if EGO_ID not in res:  # SUMO occasionally skips a context update (ego on some internal lanes)
+        res = v.getContextSubscriptionResults(self.ego_id)
+        if self.ego_id not in res:  # SUMO occasionally skips a context update (ego on some internal lanes)
             res = self._read_all(v)
-        res.pop(EGO_ID, None)
+        res.pop(self.ego_id, None)
         pres = self._read_all(traci.person) if traci.person.getIDCount() else {}
         agents = self._agents(res, pres)
         props = self._props_as_agents()
@@ -368,9 +457,8 @@ class World:
         tls = tuple(traci.trafficlight.getRedYellowGreenState(t) for t in self.tls_ids)
         return Snapshot(traci.simulation.getTime(), ego_ro, agents, tls, self._teleports, self._collisions)
 
-    @staticmethod
-    def _read_all(dom) -> dict:
-        ego = np.array(traci.vehicle.getPosition(EGO_ID))
+    def _read_all(self, dom) -> dict:
+        ego = np.array(traci.vehicle.getPosition(self.ego_id))
         out = {}
         for i in dom.getIDList():
             p = dom.getPosition(i)

@@ -99,8 +99,11 @@ class RayBackend:
 
     def submit(self, key, payload: dict, reference: bytes | None, timeout_s: float, reference_key=None) -> None:
         files = {"net": (os.path.basename(payload["net"]), self._put_file(payload["net"]))}
-        if payload.get("routes"):
-            files["routes"] = (os.path.basename(payload["routes"]), self._put_file(payload["routes"]))
+        routes = payload.get("routes")
+        for i, r in enumerate([routes] if isinstance(routes, str) else routes or ()):  # several: a SUMO config's
+            files[f"routes{i}"] = (os.path.basename(r), self._put_file(r))
+        for i, f in enumerate(payload.get("additional") or ()):
+            files[f"additional{i}"] = (os.path.basename(f), self._put_file(f))
         ref = None
         if reference is not None:
             ref = self._refs.get(reference_key) if reference_key is not None else None

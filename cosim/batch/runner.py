@@ -41,7 +41,8 @@ class Job:
         s = self.scenario
         return {"kind": self.kind, "planner": self.task.planner.make_spec if self.task else EXPERT, "net": s.net,
                 "routes": s.routes, "seed": s.seed, "seconds": s.seconds, "warmup_s": s.warmup_s,
-                "scenario": s.scenario, "score": self.task is not None}
+                "scenario": s.scenario, "score": self.task is not None, "additional": list(s.additional),
+                "begin_s": s.begin_s}
 
     @property
     def label(self) -> str:

@@ -14,8 +14,13 @@
 
     hard = ["cut-in", "dense-merge:headway_s=1.5"]   # scripted scenarios (cosim/scenarios), or "all";
                             # a type a net has no place for is skipped and listed in the summary
-Relative paths are relative to the suite file. Every run is identified by a readable id
-`<net>-<routes|gen>-s<seed>-<seconds>s/<planner>`; results, resume and the tables use it.
+
+    [[scenarios]]           # instead of net/routes: a SUMO config (or a list of them), read as SUMO reads it
+    sumocfg = "../scenarios/ingolstadt.sumocfg"   # its net-file, route-files, additional-files, begin
+
+Relative paths are relative to the suite file (a config's own paths to the config). Nets and routes may be
+gzipped. Every run is identified by a readable id `<net>-<routes|gen|config>-s<seed>-<seconds>s/<planner>`;
+results, resume and the tables use it.
 """
 
 from __future__ import annotations
@@ -26,11 +31,12 @@ import re
 import tomllib
 from dataclasses import dataclass, field
 
+from cosim import inputs
 from cosim.errors import InputError
 
 GENERATED = "generated"
 _TOP_KEYS = {"name", "description", "seconds", "warmup_s", "seeds", "human", "timeout_s", "planners", "scenarios"}
-_BLOCK_KEYS = {"net", "nets", "routes", "seconds", "warmup_s", "seeds", "planners", "hard"}
+_BLOCK_KEYS = {"net", "nets", "routes", "sumocfg", "seconds", "warmup_s", "seeds", "planners", "hard"}
 _PLANNER_KEYS = {"spec", "label", "group"}
 
 
@@ -59,11 +65,14 @@ class ScenarioKey:
     """One scenario: everything the rollout depends on except the planner."""
 
     net: str  # absolute path
-    routes: str | None  # absolute path, None = generated traffic
+    routes: str | tuple[str, ...] | None  # absolute path(s) (several: a SUMO config's), None = generated traffic
     seed: int
     seconds: float
     warmup_s: float
     scenario: str | None = None  # a scripted hard scenario, TYPE[:p=v,...]
+    sumocfg: str | None = None  # the SUMO config the net, routes, additional files and begin come from
+    additional: tuple[str, ...] = ()  # absolute paths
+    begin_s: float = 0.0
 
     @property
     def scenario_type(self) -> str | None:
@@ -71,11 +80,13 @@ class ScenarioKey:
 
     @property
     def net_name(self) -> str:
-        return os.path.basename(self.net).removesuffix(".net.xml")
+        return inputs.net_name(self.net)
 
     @property
     def routes_name(self) -> str:
-        return "gen" if self.routes is None else os.path.basename(self.routes).removesuffix(".xml").removesuffix(".rou")
+        if self.sumocfg:
+            return inputs.config_name(self.sumocfg)
+        return "gen" if self.routes is None else inputs.routes_name(self.routes)
 
     @property
     def id(self) -> str:
@@ -194,9 +205,19 @@ def load_suite(path: str) -> Suite:
         bad = set(b) - _BLOCK_KEYS
         if bad:
             raise _err(path, f"{where}: unknown key(s) {', '.join(sorted(bad))} (allowed: {', '.join(sorted(_BLOCK_KEYS))})")
-        if ("net" in b) == ("nets" in b):
-            raise _err(path, f"{where}: give exactly one of 'net' or 'nets'")
-        nets = [resolve(n, "network") for n in _list(b.get("net", b.get("nets")), "nets", path)]
+        cfgs = []
+        if "sumocfg" in b:
+            if {"net", "nets", "routes"} & set(b):
+                raise _err(path, f"{where}: give 'sumocfg' or 'net'/'nets' (with 'routes'), not both")
+            try:
+                cfgs = [inputs.read_sumocfg(resolve(c, "SUMO config")) for c in _list(b["sumocfg"], "sumocfg", path)]
+            except InputError as e:
+                raise _err(path, f"{where}: {e}") from None
+            if missing := [c.path for c in cfgs if not c.net]:
+                raise _err(path, f"{where}: the SUMO config {missing[0]} names no net-file")
+        elif ("net" in b) == ("nets" in b):
+            raise _err(path, f"{where}: give exactly one of 'net', 'nets' or 'sumocfg'")
+        nets = [resolve(n, "network") for n in _list(b.get("net", b.get("nets")), "nets", path)] if not cfgs else []
         routes = [None if r == GENERATED else resolve(r, "routes") for r in _list(b.get("routes", GENERATED), "routes", path)]
         seconds = _list(b.get("seconds", d.get("seconds", 60)), "seconds", path)
         warmup = b.get("warmup_s", d.get("warmup_s", 30.0))
@@ -209,14 +230,19 @@ def load_suite(path: str) -> Suite:
         if not all(isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in seeds):
             raise _err(path, f"{where}: 'seeds' must be non-negative integers")
         hard = _hard(b.get("hard"), path, where)
-        for net in nets:
+        # (net, routes, sumocfg, additional, begin) per scenario source
+        sources = [(c.net, (c.routes[0] if len(c.routes) == 1 else c.routes) or None, c.path, c.additional, c.begin_s)
+                   for c in cfgs] or [(n, r, None, (), 0.0) for n in nets for r in routes]
+        for net in dict.fromkeys(src[0] for src in sources):
             for h in hard:
                 for seed in seeds:
                     if h is not None and not _placeable(net, h, int(seed), skipped):
                         continue
-                    for r in routes:
+                    for n, r, cfg, add, begin in sources:
+                        if n != net:
+                            continue
                         for secs in seconds:
-                            sk = ScenarioKey(net, r, int(seed), float(secs), float(warmup), h)
+                            sk = ScenarioKey(net, r, int(seed), float(secs), float(warmup), h, cfg, add, begin)
                             tasks.extend(Task(sk, p) for p in planners)
 
     # unique, ordered; readable ids must not collide

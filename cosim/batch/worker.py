@@ -18,6 +18,7 @@ import time
 import traceback
 
 from cosim.errors import InputError
+from cosim.inputs import net_name
 
 # imported here so that a forked worker finds them loaded (the local pool preloads this module)
 from cosim.evaluation.report import evaluate  # noqa: E402
@@ -48,18 +49,21 @@ def _close_leftover_simulation() -> None:
         pass
 
 
-def _materialize(payload: dict, tmp: str) -> tuple[str, str | None]:
+def _materialize(payload: dict, tmp: str) -> tuple[str, str | tuple[str, ...] | None, tuple[str, ...]]:
+    """net, routes (one path, several, or None) and additional files, on this machine."""
     files = payload.get("files")
     if not files:
-        return payload["net"], payload["routes"]
+        return payload["net"], payload["routes"], tuple(payload.get("additional") or ())
     os.makedirs(os.path.join(tmp, "inputs"), exist_ok=True)
     paths = {}
-    for key, (name, data) in files.items():
-        p = os.path.join(tmp, "inputs", name)
+    for i, (key, (name, data)) in enumerate(files.items()):
+        p = os.path.join(tmp, "inputs", name if key == "net" else f"{i}_{name}")  # same names from different folders
         with open(p, "wb") as f:
             f.write(data)
         paths[key] = p
-    return paths["net"], paths.get("routes")
+    routes = tuple(v for k, v in paths.items() if k.startswith("routes"))
+    additional = tuple(v for k, v in paths.items() if k.startswith("additional"))
+    return paths["net"], (routes[0] if len(routes) == 1 and isinstance(payload["routes"], str) else routes or None), additional
 
 
 def _normalize(scores: dict, net_name: str, timing: dict) -> dict:
@@ -91,9 +95,9 @@ def execute(payload: dict, reference: bytes | None = None) -> dict:
         os.makedirs(scratch, exist_ok=True)
     tmp = tempfile.mkdtemp(prefix="cosim-batch-", dir=scratch or None)
     try:
-        net, routes = _materialize(payload, tmp)
+        net, routes, additional = _materialize(payload, tmp)
         spec = ScenarioSpec(net, routes, float(payload["seconds"]), int(payload["seed"]), float(payload["warmup_s"]),
-                            payload.get("scenario"))
+                            payload.get("scenario"), additional, float(payload.get("begin_s") or 0.0))
         m = load_map(net)
         is_ref = payload["kind"] == "reference"
         planner = "expert" if is_ref else payload["planner"]
@@ -113,7 +117,7 @@ def execute(payload: dict, reference: bytes | None = None) -> dict:
         if not is_ref or payload.get("score"):
             scores = evaluate(log, m, expert)
             timing["scoring_s"] = round(time.perf_counter() - t2, 3)
-            out["scores"] = _normalize(scores, os.path.basename(payload["net"]).removesuffix(".net.xml"), timing)
+            out["scores"] = _normalize(scores, net_name(payload["net"]), timing)
         out["ok"] = True
     except InputError as e:
         out["reason"] = str(e)

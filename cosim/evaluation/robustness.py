@@ -13,7 +13,7 @@ they all vanish; the reported score is stage 1 × weighted stage 2.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -137,7 +137,8 @@ def two_stage(spec: ScenarioSpec, planner_spec: str, log: RolloutLog, m: MapData
     stage1 = _mean_epdms(log, m, 0, k1 - 40)
     seconds = (k1 / 10.0) + cfg.stage2_s
     seed = spec.seed if restart_seed is None else restart_seed
-    s2_spec = ScenarioSpec(spec.net, spec.routes, spec.seconds, seed, spec.warmup_s)
+    # the same world (SUMO inputs, begin, a taken-over ego), reseeded; without a scripted scenario as before
+    s2_spec = replace(spec, seed=seed, scenario=None)
     runs = []
     for lat, lon, dyaw, vf in cfg.perturbations:
         _, _, rl = run_scenario(s2_spec, planner_spec, out_dir, m, rollout_s=seconds, ego_script=ego[: k1 + 1],

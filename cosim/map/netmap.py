@@ -9,12 +9,12 @@ junction lane, INTERSECTION = a junction shape.
 from __future__ import annotations
 
 import os
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from cosim.errors import InputError
+from cosim.inputs import parse_xml
 from cosim.map.polyline import Polyline
 
 POLYLINE_POINTS = 20  # resampled points per lane polyline in observations
@@ -103,18 +103,13 @@ def _ring(left: np.ndarray, right: np.ndarray) -> np.ndarray:
 
 
 def _check_xml(path: str) -> None:
-    if not os.path.isfile(path):
-        raise InputError(f"network file not found: {path}")
-    try:
-        root = ET.parse(path).getroot()
-    except ET.ParseError as e:
-        raise InputError(f"malformed network XML {path}: {e}") from None
+    root = parse_xml(path, "network")  # gzipped (.net.xml.gz) or plain, detected by content as SUMO does
     if root.tag != "net":
         raise InputError(f"{path} is not a SUMO network (root element <{root.tag}>, expected <net>)")
 
 
 def load_map(path: str) -> MapData:
-    """Read a SUMO .net.xml into MapData. Raises InputError on a missing/malformed/undrivable net."""
+    """Read a SUMO .net.xml (or .net.xml.gz) into MapData. Raises InputError on a missing/malformed/undrivable net."""
     import sumolib  # sumolib is pure Python; libsumo stays confined to cosim.world
 
     _check_xml(path)

@@ -144,12 +144,19 @@ class Recorder:
         self._w.add_metadata("cosim.recording", {
             "format_version": str(FORMAT_VERSION), "writer": LIBRARY, "created_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
             "versions": json.dumps(_versions()), "platform": platform.platform()})
+        routes = (routes,) if isinstance(routes, str) else tuple(routes or ())  # several: a SUMO config's route-files
+        # the sha256 of each file's bytes as stored (a .net.xml.gz is hashed compressed)
         run = {"planner": planner_spec, "net": os.path.abspath(net), "net_sha256": sha256_file(net),
-               "routes": os.path.abspath(routes) if routes else "", "argv": json.dumps(sys.argv)}
+               "routes": ",".join(os.path.abspath(r) for r in routes), "argv": json.dumps(sys.argv)}
         if spec is not None:
             run.update(seed=str(spec.seed), seconds=repr(float(spec.seconds)), warmup_s=repr(float(spec.warmup_s)))
-        if routes and os.path.isfile(routes):
-            run["routes_sha256"] = sha256_file(routes)
+            for k in ("begin_s", "ego_id", "takeover_s"):
+                if getattr(spec, k, None):
+                    run[k] = str(getattr(spec, k))
+            if getattr(spec, "additional", ()):
+                run["additional"] = ",".join(os.path.abspath(f) for f in spec.additional)
+        if routes and all(os.path.isfile(r) for r in routes):
+            run["routes_sha256"] = ",".join(sha256_file(r) for r in routes)
         run.update({k: str(v) for k, v in (meta or {}).items()})
         self._w.add_metadata("cosim.run", run)
         self._schemas: dict[str, int] = {}
