@@ -17,35 +17,65 @@ import time
 
 import numpy as np
 
-TARGETS = {"stepping_overhead_ratio": 2.0, "rtf_momadv2": 50.0, "score_subscores_ms": 2.0, "momadv2_network_p50_ms": 8.0,
-           "score_all_ms": 5.0, "recording_share": 0.10, "peak_rss_mb": 1536.0}
+# (key, what, where in the results, op, target): every figure the performance issue names; a figure that
+# could not be measured (its planner failed, a step was skipped) is reported as MISSED, never dropped
+TARGET_SPECS = (
+    ("stepping_ms_pdm", "stepping per 0.1 s step, PDM (ms)", ("planners", "pdm", "stepping_ms"), "<=", 0.25),
+    ("stepping_overhead_ratio_pdm", "evaluator stepping / bare libsumo, PDM", ("planners", "pdm", "stepping_overhead_ratio"), "<=", 3.0),
+    ("controller_ms_pdm", "LQR + bicycle for one ego per step (ms)", ("planners", "pdm", "controller_ms"), "<=", 0.03),
+    ("score_all_ms", "scoring everything per frame (ms)", ("scoring", "score_all_ms"), "<=", 3.0),
+    ("score_subscores_ms", "NAVSIM subscores per frame (ms)", ("scoring", "score_subscores_ms"), "<=", 1.0),
+    ("momadv2_plan_p50_ms", "MomADv2 whole plan p50 (ms)", ("momadv2_latency", "p50_ms"), "<=", 10.0),
+    ("momadv2_network_p50_ms", "MomADv2 network p50, 32 agents / 64 polylines (ms)",
+     ("momadv2_latency", "synthetic_32_agents_64_polylines", "network_p50_ms"), "<=", 8.0),
+    ("sim_marginal_rtf_momadv2", "cosim sim per simulated s beyond 10 s, MomADv2 (x real time)",
+     ("whole_command", "momadv2", "marginal_rtf"), ">=", 40.0),
+    ("sim_startup_s_momadv2", "cosim sim fixed start-up, MomADv2 (s)", ("whole_command", "momadv2", "startup_s"), "<=", 2.5),
+    ("sim_startup_s_idm", "cosim sim fixed start-up, IDM (s)", ("whole_command", "idm", "startup_s"), "<=", 1.0),
+    ("recording_share", "recording share of the cheapest rollout", ("recording_share_max",), "<=", 0.05),
+    ("peak_rss_mb", "peak worker memory (MB)", ("peak_rss_mb",), "<=", 1536.0),
+)
 
 
 def _bare_sumo(net: str, routes: list[str], additional: list[str], seed: int, warmup_s: float, seconds: float) -> dict:
-    """The same scenario stepped by bare libsumo: no ego, no readout."""
-    from cosim.world import traci  # the one libsumo import
-    import sumolib
+    """The same scenario stepped by bare libsumo: no ego, no readout (the world runs it)."""
+    from cosim.world import bare_stepping
 
-    args = [sumolib.checkBinary("sumo"), "-n", net, "--step-length", "0.1", "--seed", str(seed),
-            "--time-to-teleport", "-1", "--collision.action", "warn", "--collision.check-junctions", "false",
-            "--lanechange.duration", "3", "--no-step-log", "true", "--no-warnings", "true",
-            "--default.action-step-length", "0.1"]
-    if routes:
-        args += ["-r", ",".join(routes)]
-    if additional:
-        args += ["-a", ",".join(additional)]
-    traci.start(args)
-    for _ in range(int(warmup_s * 10)):
-        traci.simulationStep()
-    n = int(seconds * 10)
-    counts = []
-    t0 = time.perf_counter()
-    for _ in range(n):
-        traci.simulationStep()
-    dt = time.perf_counter() - t0
-    counts.append(traci.vehicle.getIDCount())
-    traci.close()
-    return {"step_ms": 1000 * dt / n, "vehicles_at_end": counts[-1]}
+    return bare_stepping(net, routes, additional, seed, warmup_s, seconds)
+
+
+def _median_spread(runs: list[dict]) -> dict:
+    """Per numeric figure of repeated measurements: the median, and [min, max] under `<key>_spread`."""
+    out = dict(runs[-1])
+    for k, v in runs[0].items():
+        if isinstance(v, (int, float)) and not isinstance(v, bool):
+            vals = [float(r[k]) for r in runs]
+            out[k] = float(np.median(vals))
+            if len(vals) > 1:
+                out[f"{k}_spread"] = [min(vals), max(vals)]
+    out["repeats"] = len(runs)
+    return out
+
+
+def _whole_command(net: str, routes: str, planner: str, durations: tuple[float, float], repeat: int, tmp: str) -> dict:
+    """`cosim sim` as a user runs it (expert reference, scoring, recording): wall time of a short and a long
+    run; the difference is what each further simulated second costs, the rest is the fixed start-up."""
+    walls = {d: [] for d in durations}
+    for i in range(repeat):
+        for d in durations:
+            out = os.path.join(tmp, f"sim-{planner.replace(':', '_')}-{d:g}-{i}")
+            t0 = time.perf_counter()
+            r = subprocess.run([sys.executable, "-m", "cosim", "sim", "--net", net, "--routes", routes, "--planner", planner,
+                                "--seconds", f"{d:g}", "--seed", "0", "--out", out, "--quiet"], capture_output=True, text=True)
+            if r.returncode != 0:
+                return {"error": (r.stderr.strip().splitlines() or ["cosim sim failed"])[-1]}
+            walls[d].append(time.perf_counter() - t0)
+    short, long_ = durations
+    ws, wl = float(np.median(walls[short])), float(np.median(walls[long_]))
+    per_s = max(wl - ws, 1e-9) / (long_ - short)
+    return {"short_s": short, "long_s": long_, "wall_short_s": ws, "wall_long_s": wl,
+            "wall_short_spread": [min(walls[short]), max(walls[short])], "wall_long_spread": [min(walls[long_]), max(walls[long_])],
+            "whole_rtf_long": long_ / wl, "marginal_rtf": 1.0 / per_s, "startup_s": ws - short * per_s, "repeats": repeat}
 
 
 def _stage_table(log) -> dict:
@@ -72,7 +102,7 @@ def _stage_table(log) -> dict:
 
 def _score_costs(log, m, expert) -> dict:
     from cosim.evaluation.frames import score_frames
-    from cosim.evaluation.layers import agents_from_frames, scoring_map
+    from cosim.scoring.layers import agents_from_frames, scoring_map
     from cosim.evaluation.report import evaluate
     from cosim.observation import LaneLights
     from cosim.scoring.scene import ScoringScene
@@ -213,13 +243,16 @@ def main(argv=None) -> int:
     ap.add_argument("--seconds", type=float, default=60.0)
     ap.add_argument("--planners", default="expert,idm,pdm,momadv2")
     ap.add_argument("--out", default="runs/bench/bench.json")
-    ap.add_argument("--no-scaling", action="store_true")
+    ap.add_argument("--no-scaling", action="store_true", help="skip the traffic-scaling and batch-throughput parts")
+    ap.add_argument("--repeat", type=int, default=3, help="measurements per figure; the median is reported (default 3)")
+    ap.add_argument("--whole-seconds", default="10,60",
+                    help="the short and long `cosim sim` durations of the whole-command figures (default 10,60)")
     a = ap.parse_args(argv)
     # torch is imported by the momadv2 planner when its turn comes (one thread: MomADv2Planner sets it), not
     # here: as in `cosim sim --planner expert`, the recorder's fork is cheaper in a process without it
     from cosim.errors import InputError
     from cosim.map import load_map
-    from cosim.session import ScenarioSpec, run_scenario
+    from cosim.session import ScenarioSpec
 
     res: dict = {"scenario": {"net": a.net, "routes": a.routes, "seconds": a.seconds, "seed": 0},
                  "machine": {"cpus": os.cpu_count()}, "planners": {}}
@@ -227,7 +260,7 @@ def main(argv=None) -> int:
     m = load_map(a.net)
     spec = ScenarioSpec(a.net, a.routes, a.seconds, 0, 30.0)
     res["bare_libsumo"] = _bare_sumo(a.net, [a.routes], [], 0, 30.0, a.seconds)
-    from cosim.recording import Recorder, make_recorder
+    from cosim.recording import Recorder
 
     t0 = time.perf_counter()  # one-time cost per process: trimesh import and the road mesh of this map
     Recorder(os.path.join(tmp, "warm.mcap"), m, spec, "warm").close()
@@ -240,37 +273,35 @@ def main(argv=None) -> int:
         except InputError as e:
             res["planners"][p] = {"error": str(e)}
             continue
-        t0 = time.perf_counter()
-        rec = make_recorder(os.path.join(tmp, f"{p}.mcap"), m, spec, p)  # recording on, as in `cosim sim`
-        t_open = time.perf_counter() - t0
-        _, _, log = run_scenario(spec, p, tmp, m, observers=(rec,))
-        t0 = time.perf_counter()
-        rec.end_rollout(log)
-        t_end = time.perf_counter() - t0
-        # the child's backlog when the rollout ends (its start-up: hashing the net, the road mesh; then
-        # encoding lag) overlaps with the expert run and the scoring that follow in `cosim sim`
-        backlog = rec.sync() if hasattr(rec, "sync") else 0.0
-        t0 = time.perf_counter()
-        rec.close()
-        # recording = what the rollout's process spends on it: starting the recorder, the per-step observer
-        # (packing and shipping each second to the child), the end record, closing the file
-        log.stage_s["recording_total"] = t_open + log.stage_s["observers"] + t_end + time.perf_counter() - t0
-        log.stage_s["recording_backlog_s"] = backlog
-        log.stage_s["recording_child_s"] = getattr(rec, "flush_s", 0.0)
+        tables = []
+        try:
+            for i in range(max(a.repeat, 1)):
+                log = _recorded_rollout(spec, p, tmp, m, i)
+                tables.append(_stage_table(log))
+        except Exception as e:  # noqa: BLE001 - a planner that fails shows its targets as MISSED
+            res["planners"][p] = {"error": f"{type(e).__name__}: {e}"}
+            continue
         logs[p] = log
-        res["planners"][p] = _stage_table(log)
+        res["planners"][p] = _median_spread(tables)
+    res["bare_libsumo"] = _median_spread([res["bare_libsumo"]] + [_bare_sumo(a.net, [a.routes], [], 0, 30.0, a.seconds)
+                                                                    for _ in range(max(a.repeat, 1) - 1)])
     bare = res["bare_libsumo"]["step_ms"]
     for p, r in res["planners"].items():
         if "stepping_ms" in r:
             r["stepping_overhead_ratio"] = r["stepping_ms"] / bare
+    shares = [r["recording_share"] for r in res["planners"].values() if "recording_share" in r]
+    res["recording_share_max"] = max(shares) if shares else None
     if "pdm" in logs:
-        res["scoring"] = _score_costs(logs["pdm"], m, logs.get("expert"))
+        res["scoring"] = _median_spread([_score_costs(logs["pdm"], m, logs.get("expert")) for _ in range(max(a.repeat, 1))])
     if "momadv2" in logs:
         res["momadv2_latency"] = _latency(logs["momadv2"], m)
         from planner.bench import measure
 
         res["momadv2_latency"]["synthetic_32_agents_64_polylines"] = measure("", 200)
     res["peak_rss_mb"] = _peak_rss_child(a.net, a.routes, "momadv2" if "momadv2" in logs else "pdm", a.seconds)
+    short, long_ = (float(x) for x in a.whole_seconds.split(","))
+    res["whole_command"] = {p: _whole_command(a.net, a.routes, p, (short, long_), max(a.repeat, 1), tmp)
+                            for p in ("momadv2", "idm") if p in a.planners.split(",")}
     if not a.no_scaling:
         res["scaling"] = _scaling(tmp)
         try:
@@ -284,6 +315,34 @@ def main(argv=None) -> int:
     print(format_bench(res))
     print(f"written: {a.out}")
     return 0
+
+
+def _recorded_rollout(spec, p: str, tmp: str, m, i: int):
+    """One rollout with recording on, as in `cosim sim`; the recording's cost in the rollout's process."""
+    from cosim.recording import make_recorder
+    from cosim.session import run_scenario
+
+    t0 = time.perf_counter()
+    rec = make_recorder(os.path.join(tmp, f"{p.replace(':', '_')}-{i}.mcap"), m, spec, p)
+    t_open = time.perf_counter() - t0
+    _, _, log = run_scenario(spec, p, tmp, m, observers=(rec,))
+    if log.error:
+        rec.close()
+        raise RuntimeError(log.error)
+    t0 = time.perf_counter()
+    rec.end_rollout(log)
+    t_end = time.perf_counter() - t0
+    # the child's backlog when the rollout ends (its start-up: hashing the net, the road mesh; then
+    # encoding lag) overlaps with the expert run and the scoring that follow in `cosim sim`
+    backlog = rec.sync() if hasattr(rec, "sync") else 0.0
+    t0 = time.perf_counter()
+    rec.close()
+    # recording = what the rollout's process spends on it: starting the recorder, the per-step observer
+    # (packing and shipping each second to the child), the end record, closing the file
+    log.stage_s["recording_total"] = t_open + log.stage_s["observers"] + t_end + time.perf_counter() - t0
+    log.stage_s["recording_backlog_s"] = backlog
+    log.stage_s["recording_child_s"] = getattr(rec, "flush_s", 0.0)
+    return log
 
 
 def _latency(log, m) -> dict:
@@ -310,25 +369,34 @@ def _latency(log, m) -> dict:
             "mean_agents": float(np.mean([len(a) for a in log.agents]))}
 
 
+def _lookup(res: dict, path: tuple):
+    v = res
+    for k in path:
+        if not isinstance(v, dict) or k not in v:
+            return None
+        v = v[k]
+    return v if isinstance(v, (int, float)) and not isinstance(v, bool) and np.isfinite(v) else None
+
+
 def _check(res: dict) -> dict:
+    """Every target with its value (None: not measured) and met / MISSED."""
     out = {}
-    pl = res["planners"]
-    if "momadv2" in pl and "real_time_factor" in pl["momadv2"]:
-        out["rtf_momadv2"] = (pl["momadv2"]["real_time_factor"], ">=", TARGETS["rtf_momadv2"])
-    ratios = [r["stepping_overhead_ratio"] for r in pl.values() if "stepping_overhead_ratio" in r]
-    if ratios:
-        out["stepping_overhead_ratio"] = (max(ratios), "<=", TARGETS["stepping_overhead_ratio"])
-    if "scoring" in res:
-        out["score_subscores_ms"] = (res["scoring"]["score_subscores_ms"], "<=", TARGETS["score_subscores_ms"])
-        out["score_all_ms"] = (res["scoring"]["score_all_ms"], "<=", TARGETS["score_all_ms"])
-    out["peak_rss_mb"] = (res["peak_rss_mb"], "<=", TARGETS["peak_rss_mb"])
-    syn = res.get("momadv2_latency", {}).get("synthetic_32_agents_64_polylines")
-    if syn:
-        out["momadv2_network_p50_ms"] = (syn["network_p50_ms"], "<=", TARGETS["momadv2_network_p50_ms"])
-    rec = [r["recording_share"] for r in pl.values() if "recording_share" in r]
-    if rec:
-        out["recording_share"] = (max(rec), "<=", TARGETS["recording_share"])
-    return {k: {"value": v, "target": f"{op} {t}", "met": bool(v <= t if op == "<=" else v >= t)} for k, (v, op, t) in out.items()}
+    for key, what, path, op, target in TARGET_SPECS:
+        v = _lookup(res, path)
+        met = v is not None and (v <= target if op == "<=" else v >= target)
+        why = None
+        if v is None:
+            owner = res.get(path[0], {}).get(path[1]) if path[0] in ("planners", "whole_command") and len(path) > 1 else None
+            why = (owner or {}).get("error") if isinstance(owner, dict) else None
+            why = why or "not measured"
+        spread = None
+        parent = res
+        for k in path[:-1]:
+            parent = parent.get(k, {}) if isinstance(parent, dict) else {}
+        if isinstance(parent, dict):
+            spread = parent.get(f"{path[-1]}_spread")
+        out[key] = {"what": what, "value": v, "spread": spread, "target": f"{op} {target}", "met": bool(met), "why": why}
+    return out
 
 
 def format_bench(res: dict) -> str:
@@ -369,9 +437,20 @@ def format_bench(res: dict) -> str:
     if b and "speedup" in b:
         L.append(f"  batch of {b['runs']} runs: 1 worker {b['workers_1_s']:.1f} s, 2 workers {b['workers_2_s']:.1f} s "
                  f"(x{b['speedup']:.2f}), identical results: {b['identical']}")
-    L.append("  targets:")
+    for p, w in res.get("whole_command", {}).items():
+        if "error" in w:
+            L.append(f"  cosim sim, {p}: {w['error']}")
+            continue
+        L.append(f"  cosim sim, {p} (whole command: expert reference, scoring, recording): {w['short_s']:g} s in "
+                 f"{w['wall_short_s']:.2f} s, {w['long_s']:g} s in {w['wall_long_s']:.2f} s ({w['whole_rtf_long']:.1f}x real time); "
+                 f"each further simulated second {w['marginal_rtf']:.1f}x real time; fixed start-up {w['startup_s']:.2f} s")
+    L.append(f"  targets (median of {max(r.get('repeats', 1) for r in res['planners'].values() if isinstance(r, dict)) if res['planners'] else 1}"
+             " measurements; [min, max]):")
     for k, v in res["targets"].items():
-        L.append(f"    {k:<26} {v['value']:9.3f}  {v['target']:<8} {'met' if v['met'] else 'MISSED'}")
+        val = "        –" if v["value"] is None else f"{v['value']:9.3f}"
+        spr = f"[{v['spread'][0]:.3f}, {v['spread'][1]:.3f}]" if v.get("spread") else ""
+        verdict = "met" if v["met"] else ("MISSED" + (f" ({v['why']})" if v.get("why") else ""))
+        L.append(f"    {v['what']:<58} {val} {spr:<18} {v['target']:<8} {verdict}")
     return "\n".join(L)
 
 

@@ -10,7 +10,8 @@ from cosim.inputs import check_files
 from cosim.map import MapData, load_map
 from cosim.map.route import build_route, continuation
 from cosim.planners import make_planner
-from cosim.rollout import RolloutConfig, RolloutLog, run_rollout
+from cosim.rollout import RolloutConfig, run_rollout
+from cosim.rollout_log import RolloutLog
 from cosim.traffic import Scenario, prepare_scenario
 from cosim.world import World, WorldConfig
 

@@ -26,6 +26,7 @@ EGO_ID = "ego"
 EXPERT_ACCEL_MPS2 = 1.8
 EXPERT_DECEL_MPS2 = 3.0
 EXPERT_LANE_CHANGE_MODE = 0b011000000101  # strategic + cooperative only (SUMO's default is 1621)
+EXPERT_PROP_DECEL_MPS2 = 4.5  # the expert's braking for objects SUMO does not know (scenario props)
 EGO_MAX_DECEL_MPS2 = 4.05  # NAVSIM comfort bound; followers keep their gap for this braking (platform-notes §1)
 
 
@@ -365,6 +366,32 @@ class World:
         pending, self._pending = self._pending, []
         for cmd in pending + list(self.script.step(view)):
             self._execute(cmd, live)
+        if not self.cfg.controlled_ego:
+            self._expert_sees_props(snap)
+
+    def _expert_sees_props(self, snap: Snapshot) -> None:
+        """SUMO's driver cannot see what SUMO does not know (cones, a scripted pedestrian): the expert
+        brakes (up to 4.5 m/s²) for one in its corridor within its stopping distance, like a human."""
+        e = snap.ego
+        u = np.array([np.cos(e.yaw_rad), np.sin(e.yaw_rad)])
+        near = False
+        reach = e.speed_mps ** 2 / (2 * EXPERT_PROP_DECEL_MPS2) + PACIFICA.front_length_m + 6.0
+        for p in self._props.values():
+            # where it is and where it walks to in the next 2 s: a human sees a pedestrian heading for the road
+            heading = np.array([np.cos(p.yaw_rad), np.sin(p.yaw_rad)]) * p.speed_mps
+            for t in (0.0, 0.5, 1.0, 1.5, 2.0):
+                d = np.array([p.x_m, p.y_m]) + t * heading - e.rear_xy_m
+                ahead, lat = float(d @ u), float(-d[0] * u[1] + d[1] * u[0])
+                if 0.0 < ahead < reach + t * e.speed_mps and abs(lat) < 0.5 * (PACIFICA.width_m + p.width_m) + 0.6:
+                    near = True
+            if near:
+                break
+        if near:
+            traci.vehicle.setSpeed(self.ego_id, max(e.speed_mps - EXPERT_PROP_DECEL_MPS2 * self.cfg.step_s, 0.0))
+            self._braking_for_prop = True
+        elif getattr(self, "_braking_for_prop", False):
+            traci.vehicle.setSpeed(self.ego_id, -1.0)
+            self._braking_for_prop = False
 
     def _execute(self, cmd, live: set) -> None:
         from cosim.scenarios import base as sc
@@ -486,3 +513,37 @@ class World:
 
     def agent_names(self) -> dict[int, str]:
         return {v[0]: k for k, v in self._static.items()}
+
+
+# ---- what the bench and the batch ask of SUMO (the libsumo handle never leaves this module) ----------
+def close_leftover_simulation() -> None:
+    """A reused worker (Ray) must not inherit a simulation an earlier run left loaded."""
+    with contextlib.suppress(Exception):
+        if traci.simulation.isLoaded():
+            traci.close()
+
+
+def bare_stepping(net: str, routes: list[str], additional: list[str], seed: int, warmup_s: float, seconds: float) -> dict:
+    """The bench's baseline: the same scenario stepped by bare libsumo (no ego, no readout); ms per step."""
+    import sumolib
+
+    args = [sumolib.checkBinary("sumo"), "-n", net, "--step-length", "0.1", "--seed", str(seed),
+            "--time-to-teleport", "-1", "--collision.action", "warn", "--collision.check-junctions", "false",
+            "--lanechange.duration", "3", "--no-step-log", "true", "--no-warnings", "true",
+            "--default.action-step-length", "0.1"]
+    if routes:
+        args += ["-r", ",".join(routes)]
+    if additional:
+        args += ["-a", ",".join(additional)]
+    traci.start(args)
+    for _ in range(int(warmup_s * 10)):
+        traci.simulationStep()
+    n = int(seconds * 10)
+    counts = []
+    t0 = time.perf_counter()
+    for _ in range(n):
+        traci.simulationStep()
+    dt = time.perf_counter() - t0
+    counts.append(traci.vehicle.getIDCount())
+    traci.close()
+    return {"step_ms": 1000 * dt / n, "vehicles_at_end": counts[-1]}

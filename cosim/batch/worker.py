@@ -40,13 +40,9 @@ def _single_thread() -> None:
 
 def _close_leftover_simulation() -> None:
     """A reused worker (Ray) must not inherit a simulation that an earlier run left loaded."""
-    try:
-        from cosim.world import traci
+    from cosim.world import close_leftover_simulation
 
-        if traci.simulation.isLoaded():
-            traci.close()
-    except Exception:
-        pass
+    close_leftover_simulation()
 
 
 def _materialize(payload: dict, tmp: str) -> tuple[str, str | tuple[str, ...] | None, tuple[str, ...]]:

@@ -19,7 +19,7 @@ import numpy as np
 
 from cosim.evaluation.frames import score_frames
 from cosim.map.netmap import MapData
-from cosim.rollout import RolloutLog
+from cosim.rollout_log import RolloutLog
 from cosim.session import ScenarioSpec, run_scenario
 
 
@@ -137,8 +137,9 @@ def two_stage(spec: ScenarioSpec, planner_spec: str, log: RolloutLog, m: MapData
     stage1 = _mean_epdms(log, m, 0, k1 - 40)
     seconds = (k1 / 10.0) + cfg.stage2_s
     seed = spec.seed if restart_seed is None else restart_seed
-    # the same world (SUMO inputs, begin, a taken-over ego), reseeded; without a scripted scenario as before
-    s2_spec = replace(spec, seed=seed, scenario=None)
+    # the same world (SUMO inputs, begin, a taken-over ego, a scripted scenario: it triggers again on the
+    # replayed ego), reseeded only when a test asks for another seed
+    s2_spec = replace(spec, seed=seed)
     runs = []
     for lat, lon, dyaw, vf in cfg.perturbations:
         _, _, rl = run_scenario(s2_spec, planner_spec, out_dir, m, rollout_s=seconds, ego_script=ego[: k1 + 1],

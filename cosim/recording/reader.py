@@ -187,7 +187,7 @@ def _load_net(path: str, run: dict, net: str | None):
 
 def _rebuild(path: str, role: str, topics: dict, m):
     from cosim.map.route import build_route
-    from cosim.rollout import FrameRecord, RolloutLog
+    from cosim.rollout_log import FrameRecord, RolloutLog
     from cosim.types import AgentStates
 
     def decoded(name):

@@ -1,0 +1,33 @@
+"""`make bench` on a few seconds: every target of the performance issue is reported with a value and a
+verdict, and the targets of a planner that fails to run are MISSED rather than silently dropped."""
+
+import json
+import os
+import subprocess
+import sys
+
+from cosim.bench import TARGET_SPECS
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def test_bench_reports_every_target_and_a_failing_planner_as_missed(tmp_path):
+    out = tmp_path / "bench.json"
+    r = subprocess.run([sys.executable, "-m", "cosim.bench", "--seconds", "6", "--planners", "pdm,idm,momadv2:ckpt=absent.pt",
+                        "--no-scaling", "--repeat", "2", "--whole-seconds", "3,5", "--out", str(out)],
+                       cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert r.returncode == 0, r.stderr[-2000:]
+    res = json.loads(out.read_text())
+    targets = res["targets"]
+    assert set(targets) == {k for k, *_ in TARGET_SPECS}
+    for key in ("stepping_ms_pdm", "stepping_overhead_ratio_pdm", "controller_ms_pdm", "score_subscores_ms",
+                "sim_startup_s_idm", "recording_share", "peak_rss_mb"):
+        assert targets[key]["value"] is not None and targets[key]["value"] > 0, key
+    # medians of repeated measurements come with their spread
+    assert targets["stepping_ms_pdm"]["spread"] is not None and res["planners"]["pdm"]["repeats"] == 2
+    # the MomADv2 planner could not run: its figures are MISSED, with the reason, not left out
+    assert "error" in res["planners"]["momadv2:ckpt=absent.pt"]
+    for key in ("momadv2_plan_p50_ms", "sim_marginal_rtf_momadv2", "sim_startup_s_momadv2"):
+        assert targets[key]["value"] is None and targets[key]["met"] is False
+    text = r.stdout
+    assert text.count("MISSED") >= 3 and "cosim sim, idm" in text
