@@ -71,109 +71,147 @@ def run_rollout(world: World, m: MapData, route: Route, planner: Planner, seed: 
     observers(log, step) run after every step (progress bars, recorders); frame_hooks(obs, plan) run
     at every planning frame (data collection), with plan None for the expert.
     """
-    t_wall = time.perf_counter()
-    log = RolloutLog(planner.name, seed, m.path, route.edge_ids, nominal_s=float(cfg.seconds))
-    stage = dict.fromkeys(("observation", "planner", "controller", "world", "observers"), 0.0)
-    builder = ObservationBuilder(m, route)
-    controlled = planner.controls_ego
-    snap = world.insert_ego(route.edge_ids)
-    state = _expert_state(snap, None, cfg.step_s)
-    start_lane = m.lane_index.get(snap.ego.lane_id)
-    if start_lane is not None and start_lane != route.lane_sequence[0] and m.lane_edge[start_lane] == route.edges[0]:
-        route = build_route(m, list(route.edge_ids), start_lane)  # the centre line starts in the ego's lane
-    log.route = route
-    planner.reset(m, route, seed)
-    progress = float(route.centerline.project(state[:2])[0])
-    history: list[np.ndarray] = [state]
+    loop = _Loop(world, m, planner, cfg, observers, frame_hooks, ego_script, perturb)
+    loop.start(route, seed)
+    n_script = loop.n_script
+    for step in range(int(round(cfg.seconds / cfg.step_s))):
+        if n_script and step == n_script and perturb is not None:
+            loop.state = perturb(loop.state)
+        if step % cfg.plan_every_steps == 0 and not loop.plan_frame(step):
+            break
+        loop.control(step)
+        if not loop.advance(step):
+            break
+    return loop.finish()
 
-    def record(snap: Snapshot, st: np.ndarray, prog: float) -> None:
+
+class _Loop:
+    """One rollout's moving parts; run_rollout drives its steps: plan_frame -> control -> advance."""
+
+    def __init__(self, world, m, planner, cfg, observers, frame_hooks, ego_script, perturb):
+        self.world, self.m, self.planner, self.cfg = world, m, planner, cfg
+        self.observers, self.frame_hooks, self.ego_script = observers, frame_hooks, ego_script
+        self.n_script = 0 if ego_script is None else len(ego_script) - 1
+        self.controlled = planner.controls_ego
+        self.stage = dict.fromkeys(("observation", "planner", "controller", "world", "observers"), 0.0)
+        self.t_wall = time.perf_counter()
+        self.ref = self.tracker = None
+        self.k_in_plan = self.off_road_steps = 0
+        self.frame_id = -1
+
+    def start(self, route: Route, seed: int) -> None:
+        """Insert the ego, rebuild the route from the lane it entered, reset the planner, record instant 0."""
+        m, cfg = self.m, self.cfg
+        self.log = RolloutLog(self.planner.name, seed, m.path, route.edge_ids, nominal_s=float(cfg.seconds))
+        self.builder = ObservationBuilder(m, route)
+        self.snap = self.world.insert_ego(route.edge_ids)
+        self.state = _expert_state(self.snap, None, cfg.step_s)
+        start_lane = m.lane_index.get(self.snap.ego.lane_id)
+        if start_lane is not None and start_lane != route.lane_sequence[0] and m.lane_edge[start_lane] == route.edges[0]:
+            route = build_route(m, list(route.edge_ids), start_lane)  # the centre line starts in the ego's lane
+        self.route = self.log.route = route
+        self.planner.reset(m, route, seed)
+        self.progress = float(route.centerline.project(self.state[:2])[0])
+        self.history: list[np.ndarray] = [self.state]
+        self.log.end_reason = "time limit reached"
+        self._record()
+
+    def _record(self) -> None:
+        log, snap = self.log, self.snap
         log.times_s.append(snap.time_s)
-        log.ego.append(st)
+        log.ego.append(self.state)
         log.agents.append(snap.agents)
         log.tls.append(snap.tls_states)
-        log.progress_m.append(prog)
+        log.progress_m.append(self.progress)
         log.teleports, log.sumo_collisions = snap.teleports, snap.sumo_collisions
 
-    record(snap, state, progress)
-    n_steps = int(round(cfg.seconds / cfg.step_s))
-    ref = tracker = None
-    k_in_plan = 0
-    off_road_steps = 0
-    frame_id = -1
-    log.end_reason = "time limit reached"
-    n_script = 0 if ego_script is None else len(ego_script) - 1
-    for step in range(n_steps):
-        if n_script and step == n_script and perturb is not None:
-            state = perturb(state)
+    def plan_frame(self, step: int) -> bool:
+        """A 2 Hz planning frame: observation, plan, its tracker. False when the planner failed."""
+        cfg, snap = self.cfg, self.snap
         # while a script replays, only the last 2 s of frames are planned: enough to warm a memory
-        warm = not n_script or step >= n_script - 4 * cfg.plan_every_steps
-        if step % cfg.plan_every_steps == 0 and not warm:
-            frame_id += 1
-        elif step % cfg.plan_every_steps == 0:
-            prev_id, frame_id = frame_id, frame_id + 1
-            t0 = time.perf_counter()
-            obs = builder.build(frame_id, prev_id, snap.time_s, state, np.array(history[-cfg.history_steps:]),
-                                snap.agents, snap.tls_states, progress)
-            t1 = time.perf_counter()
-            stage["observation"] += t1 - t0
-            poses, cands, dt_plan, plan = None, None, 0.5, None
-            if controlled:
-                try:
-                    plan = planner.plan(obs)
-                    stage["planner"] += time.perf_counter() - t1
-                    poses = _check_plan(plan, planner.name, frame_id, cfg.tracking_horizon_s)
-                except InputError as e:
-                    log.error = str(e)
-                    log.end_reason = "planner error"
-                    break
-                dt_plan, cands = plan.dt_s, plan.candidates
-                t2 = time.perf_counter()
-                ref = plan_to_reference(state, poses, dt_plan, cfg.tracking_horizon_s, cfg.step_s)[None]
-                tracker = SingleTracker(ref[0], fit_reference_profiles(ref, cfg.step_s))  # floats: no numpy per step
-                k_in_plan = 0
-                stage["controller"] += time.perf_counter() - t2
-            log.frames.append(FrameRecord(frame_id, prev_id, step, snap.time_s, obs.command, progress,
-                                          poses, dt_plan, cands))
-            for hook in frame_hooks:
-                hook(obs, plan)
-        if controlled and step < n_script:
-            state = np.array(ego_script[step + 1], dtype=float)
-        elif controlled:
-            t0 = time.perf_counter()
-            state = tracker.step(state, min(k_in_plan, ref.shape[1] - 2), cfg.step_s)  # = lqr_control + propagate
-            k_in_plan += 1
-            stage["controller"] += time.perf_counter() - t0
+        if self.n_script and step < self.n_script - 4 * cfg.plan_every_steps:
+            self.frame_id += 1
+            return True
+        prev_id, self.frame_id = self.frame_id, self.frame_id + 1
+        t0 = time.perf_counter()
+        obs = self.builder.build(self.frame_id, prev_id, snap.time_s, self.state,
+                                 np.array(self.history[-cfg.history_steps:]), snap.agents, snap.tls_states, self.progress)
+        t1 = time.perf_counter()
+        self.stage["observation"] += t1 - t0
+        poses, cands, dt_plan, plan = None, None, 0.5, None
+        if self.controlled:
+            try:
+                plan = self.planner.plan(obs)
+                self.stage["planner"] += time.perf_counter() - t1
+                poses = _check_plan(plan, self.planner.name, self.frame_id, cfg.tracking_horizon_s)
+            except InputError as e:
+                self.log.error = str(e)
+                self.log.end_reason = "planner error"
+                return False
+            dt_plan, cands = plan.dt_s, plan.candidates
+            t2 = time.perf_counter()
+            self.ref = plan_to_reference(self.state, poses, dt_plan, cfg.tracking_horizon_s, cfg.step_s)[None]
+            self.tracker = SingleTracker(self.ref[0], fit_reference_profiles(self.ref, cfg.step_s))  # floats per step
+            self.k_in_plan = 0
+            self.stage["controller"] += time.perf_counter() - t2
+        self.log.frames.append(FrameRecord(self.frame_id, prev_id, step, snap.time_s, obs.command, self.progress,
+                                           poses, dt_plan, cands))
+        for hook in self.frame_hooks:
+            hook(obs, plan)
+        return True
+
+    def control(self, step: int) -> None:
+        """The ego's next state: the replayed script, or LQR + bicycle along the latest plan."""
+        if not self.controlled:
+            return
+        if step < self.n_script:
+            self.state = np.array(self.ego_script[step + 1], dtype=float)
+            return
+        t0 = time.perf_counter()
+        self.state = self.tracker.step(self.state, min(self.k_in_plan, self.ref.shape[1] - 2), self.cfg.step_s)
+        self.k_in_plan += 1
+        self.stage["controller"] += time.perf_counter() - t0
+
+    def advance(self, step: int) -> bool:
+        """SUMO steps with the ego there; progress, the record, the observers. False when the rollout ends."""
+        cfg, log, route = self.cfg, self.log, self.route
         t0 = time.perf_counter()
         try:
-            snap = world.step(state if controlled else None)
+            self.snap = self.world.step(self.state if self.controlled else None)
         except EgoLost as e:
             # SUMO's own driver (the expert) arrives at the end of its SUMO route, which runs past the
             # scoring route: that is the route completed, not a failure
-            arrived = not controlled and "end of its SUMO route" in str(e)
-            log.end_reason = "route completed" if arrived and progress >= route.length_m - 30.0 else str(e)
-            break
-        stage["world"] += time.perf_counter() - t0
-        if controlled:
-            log.sumo_pose_error_m.append(float(np.linalg.norm(snap.ego.rear_xy_m - state[:2])))
+            arrived = not self.controlled and "end of its SUMO route" in str(e)
+            log.end_reason = "route completed" if arrived and self.progress >= route.length_m - 30.0 else str(e)
+            return False
+        self.stage["world"] += time.perf_counter() - t0
+        snap = self.snap
+        if self.controlled:
+            log.sumo_pose_error_m.append(float(np.linalg.norm(snap.ego.rear_xy_m - self.state[:2])))
         else:
-            state = _expert_state(snap, state, cfg.step_s)
-        progress = max(progress, float(route.centerline.project(state[:2], (progress - 5.0, progress + 60.0))[0]))
-        history.append(state)
-        record(snap, state, progress)
+            self.state = _expert_state(snap, self.state, cfg.step_s)
+        self.progress = max(self.progress, float(route.centerline.project(
+            self.state[:2], (self.progress - 5.0, self.progress + 60.0))[0]))
+        self.history.append(self.state)
+        self._record()
         t0 = time.perf_counter()
-        for ob in observers:
+        for ob in self.observers:
             ob(log, step)
-        stage["observers"] += time.perf_counter() - t0
-        off_road_steps = off_road_steps + 1 if not snap.ego.lane_id else 0
-        if off_road_steps * cfg.step_s >= cfg.off_road_limit_s:
+        self.stage["observers"] += time.perf_counter() - t0
+        self.off_road_steps = self.off_road_steps + 1 if not snap.ego.lane_id else 0
+        if self.off_road_steps * cfg.step_s >= cfg.off_road_limit_s:
             log.end_reason = "ego left the road network"
-            break
-        if progress + PACIFICA.front_length_m >= route.length_m - cfg.route_end_margin_m:
+            return False
+        if self.progress + PACIFICA.front_length_m >= route.length_m - cfg.route_end_margin_m:
             log.end_reason = "route completed"
-            break
-    log.wall_s = time.perf_counter() - t_wall
-    stage["sumo_step"] = world.sumo_step_s
-    stage["steps"] = len(log.ego) - 1
-    stage["frames"] = len(log.frames)
-    log.stage_s = dict(stage)
-    return log
+            return False
+        return True
+
+    def finish(self) -> RolloutLog:
+        log, stage = self.log, self.stage
+        log.wall_s = time.perf_counter() - self.t_wall
+        stage["sumo_step"] = self.world.sumo_step_s
+        stage["steps"] = len(log.ego) - 1
+        stage["frames"] = len(log.frames)
+        log.stage_s = dict(stage)
+        return log

@@ -117,7 +117,48 @@ def load_map(path: str) -> MapData:
         net = sumolib.net.readNet(path, withInternal=True, withPrograms=False)
     except Exception as e:  # sumolib raises assorted errors on inconsistent nets
         raise InputError(f"cannot read network {path}: {e}") from None
+    lanes = _drivable_lanes(net, path)
+    lane_index = {ln.getID(): i for i, ln in enumerate(lanes)}
+    edges = []
+    for ln in lanes:
+        e = ln.getEdge()
+        if e.getFunction() != "internal" and (not edges or edges[-1] is not e):
+            edges.append(e)
+    edge_index = {e.getID(): i for i, e in enumerate(edges)}
+    geometry = _lane_geometry(lanes)
+    lane_edge = np.array([edge_index.get(ln.getEdge().getID(), -1) for ln in lanes], int)
+    edge_lanes = tuple(np.array(sorted((lane_index[ln.getID()] for ln in e.getLanes() if ln.getID() in lane_index),
+                                       key=lambda i: lanes[i].getIndex()), int) for e in edges)
+    links = _connections(lanes, lane_index, lane_edge)
+    jids, jpolys = _junctions(net, edge_index)
+    return MapData(
+        path=os.path.abspath(path),
+        lane_ids=tuple(ln.getID() for ln in lanes),
+        lane_edge=lane_edge,
+        lane_is_connector=lane_edge < 0,
+        lane_speed_mps=np.array([ln.getSpeed() for ln in lanes], float),
+        lane_width_m=np.array([ln.getWidth() for ln in lanes], float),
+        **geometry,
+        lane_tls=links["lane_tls"],
+        lane_link=links["lane_link"],
+        edge_ids=tuple(e.getID() for e in edges),
+        edge_lanes=edge_lanes,
+        edge_polygons=_edge_polygons(lanes, edge_lanes),
+        edge_length_m=np.array([e.getLength() for e in edges], float),
+        junction_ids=jids,
+        junction_polygons=jpolys,
+        tls_ids=links["tls_ids"],
+        all_edge_ids=frozenset(e.getID() for e in net.getEdges(withInternal=False)),
+        connections=links["connections"],
+        lane_index=lane_index,
+        edge_index=edge_index,
+        out_connections=links["out_connections"],
+        edge_successors=links["edge_successors"],
+    )
 
+
+def _drivable_lanes(net, path: str) -> list:
+    """Every lane (normal and internal) passenger cars may use; sidewalks, crossings, walking areas left out."""
     lanes = []
     for edge in net.getEdges(withInternal=True):
         if edge.getFunction() in ("walkingarea", "crossing"):
@@ -127,15 +168,11 @@ def load_map(path: str) -> MapData:
                 lanes.append(lane)
     if not any(ln.getEdge().getFunction() != "internal" for ln in lanes):
         raise InputError(f"network {path} has no lane that passenger cars may drive on")
+    return lanes
 
-    lane_index = {ln.getID(): i for i, ln in enumerate(lanes)}
-    edges = []
-    for ln in lanes:
-        e = ln.getEdge()
-        if e.getFunction() != "internal" and (not edges or edges[-1] is not e):
-            edges.append(e)
-    edge_index = {e.getID(): i for i, e in enumerate(edges)}
 
+def _lane_geometry(lanes: list) -> dict:
+    """Centre lines, polygons, resampled centre/border points and bounding boxes of every lane."""
     centers, polys, c_pts, l_pts, r_pts, bbox = [], [], [], [], [], []
     for ln in lanes:
         c = Polyline.from_points(np.array(ln.getShape(), float)[:, :2])
@@ -148,21 +185,27 @@ def load_map(path: str) -> MapData:
         l_pts.append(left.resample(POLYLINE_POINTS))
         r_pts.append(right.resample(POLYLINE_POINTS))
         bbox.append([*ring.min(0), *ring.max(0)])
+    return {"lane_centers": tuple(centers), "lane_polygons": tuple(polys), "lane_center_pts": np.array(c_pts),
+            "lane_left_pts": np.array(l_pts), "lane_right_pts": np.array(r_pts), "lane_bbox": np.array(bbox, float)}
 
-    L = len(lanes)
-    lane_edge = np.array([edge_index.get(ln.getEdge().getID(), -1) for ln in lanes], int)
-    edge_lanes = tuple(np.array(sorted((lane_index[ln.getID()] for ln in e.getLanes() if ln.getID() in lane_index),
-                                       key=lambda i: lanes[i].getIndex()), int) for e in edges)
-    edge_polys = []
-    for e, idx in zip(edges, edge_lanes):
+
+def _edge_polygons(lanes: list, edge_lanes: tuple) -> tuple:
+    """One roadblock polygon per edge, from its rightmost lane's right border to its leftmost's left border."""
+    out = []
+    for idx in edge_lanes:
         # roadblocks reach EDGE_SEAM_OVERLAP_M past the lane ends: SUMO's junction shapes meet the lane
         # ends along slightly different lines, which would leave slivers of "off-road" at every seam
         r_line = _extended(np.array(lanes[idx[0]].getShape(), float)[:, :2], EDGE_SEAM_OVERLAP_M)
         l_line = _extended(np.array(lanes[idx[-1]].getShape(), float)[:, :2], EDGE_SEAM_OVERLAP_M)
         right = Polyline.from_points(r_line).offset(-lanes[idx[0]].getWidth() / 2)
         left = Polyline.from_points(l_line).offset(lanes[idx[-1]].getWidth() / 2)
-        edge_polys.append(_ring(left.points, right.points))
+        out.append(_ring(left.points, right.points))
+    return tuple(out)
 
+
+def _connections(lanes: list, lane_index: dict, lane_edge: np.ndarray) -> dict:
+    """Lane-to-lane links with their internal-lane chains, traffic-light indices and edge successors."""
+    L = len(lanes)
     tls_ids: list[str] = []
     tls_index: dict[str, int] = {}
     lane_tls = np.full(L, -1, int)
@@ -195,7 +238,13 @@ def load_map(path: str) -> MapData:
             conns.append(conn)
             out.setdefault(a, []).append(conn)
             succ.setdefault(int(lane_edge[a]), set()).add(int(lane_edge[b]))
+    return {"tls_ids": tuple(tls_ids), "lane_tls": lane_tls, "lane_link": lane_link, "connections": tuple(conns),
+            "out_connections": {k: tuple(v) for k, v in out.items()},
+            "edge_successors": {k: tuple(sorted(v)) for k, v in succ.items()}}
 
+
+def _junctions(net, edge_index: dict) -> tuple[tuple, tuple]:
+    """Ids and shapes of the junctions that touch a drivable edge."""
     jids, jpolys = [], []
     for node in net.getNodes():
         shape = np.array([p[:2] for p in node.getShape()], float).reshape(-1, 2)
@@ -203,33 +252,4 @@ def load_map(path: str) -> MapData:
         if touches and len(shape) >= 3:
             jids.append(node.getID())
             jpolys.append(shape)
-
-    return MapData(
-        path=os.path.abspath(path),
-        lane_ids=tuple(ln.getID() for ln in lanes),
-        lane_edge=lane_edge,
-        lane_is_connector=lane_edge < 0,
-        lane_speed_mps=np.array([ln.getSpeed() for ln in lanes], float),
-        lane_width_m=np.array([ln.getWidth() for ln in lanes], float),
-        lane_centers=tuple(centers),
-        lane_polygons=tuple(polys),
-        lane_center_pts=np.array(c_pts),
-        lane_left_pts=np.array(l_pts),
-        lane_right_pts=np.array(r_pts),
-        lane_bbox=np.array(bbox, float),
-        lane_tls=lane_tls,
-        lane_link=lane_link,
-        edge_ids=tuple(e.getID() for e in edges),
-        edge_lanes=edge_lanes,
-        edge_polygons=tuple(edge_polys),
-        edge_length_m=np.array([e.getLength() for e in edges], float),
-        junction_ids=tuple(jids),
-        junction_polygons=tuple(jpolys),
-        tls_ids=tuple(tls_ids),
-        all_edge_ids=frozenset(e.getID() for e in net.getEdges(withInternal=False)),
-        connections=tuple(conns),
-        lane_index=lane_index,
-        edge_index=edge_index,
-        out_connections={k: tuple(v) for k, v in out.items()},
-        edge_successors={k: tuple(sorted(v)) for k, v in succ.items()},
-    )
+    return tuple(jids), tuple(jpolys)
