@@ -195,6 +195,40 @@ def _lock(out: str):
 
 def _run_batch(suite: Suite, out: str, backend, resume: bool, retry_failed: bool, progress: bool, tty, stream) -> dict:
     results = os.path.join(out, RESULTS)
+    done = _done_runs(suite, out, results, resume, retry_failed)
+    jobs, cached = plan_jobs(suite, out, done)
+    n_runs = sum(1 for t in suite.tasks if t.id not in done)
+    _write_session(out, suite, backend, resume, n_runs, len(jobs), stream)
+    drv = _Driver(suite, out, backend, jobs, cached, ResultsWriter(results),
+                  Progress(len(jobs) + sum(len(j.dependents) for j in jobs), stream, tty) if progress else None,
+                  {"ok": 0, "failed": 0, "skipped": len(done & {t.id for t in suite.tasks}), "runs": n_runs})
+    old = signal.getsignal(signal.SIGTERM)
+
+    def on_term(signum, frame):
+        raise KeyboardInterrupt
+
+    in_main = _in_main_thread()
+    if in_main:
+        signal.signal(signal.SIGTERM, on_term)
+    try:
+        while drv.ready or drv.running:
+            drv.submit_ready()
+            for key, res in backend.poll(0.5):
+                drv.collect(key, res)
+    except BaseException:
+        backend.shutdown()  # no run outlives the batch (Ctrl-C, SIGTERM, or a bug here)
+        raise
+    finally:
+        if in_main:
+            signal.signal(signal.SIGTERM, old)
+        drv.close()
+    drv.counts["wall_s"] = round(time.monotonic() - drv.t_start, 2)
+    _finish_session(out, drv.counts)
+    return drv.counts
+
+
+def _done_runs(suite: Suite, out: str, results: str, resume: bool, retry_failed: bool) -> set[str]:
+    """The run ids already in results.jsonl (after dropping failed ones with retry_failed)."""
     records = read_records(results)
     if records and not resume:
         raise InputError(f"{out} already holds results ({len(records)} runs); pass --resume to continue it "
@@ -206,22 +240,31 @@ def _run_batch(suite: Suite, out: str, backend, resume: bool, retry_failed: bool
         if len(kept) != len(records):
             rewrite(results, kept)
         records = kept
-    done = set(latest(records))
-    jobs, cached = plan_jobs(suite, out, done)
-    n_runs = sum(1 for t in suite.tasks if t.id not in done)
-    _write_session(out, suite, backend, resume, n_runs, len(jobs), stream)
-    scratch = os.path.join(out, ".scratch")  # runs' scratch files; a killed run's are removed here
-    shutil.rmtree(scratch, ignore_errors=True)
-    writer = ResultsWriter(results)
-    prog = Progress(len(jobs) + sum(len(j.dependents) for j in jobs), stream, tty) if progress else None
-    counts = {"ok": 0, "failed": 0, "skipped": len(done & {t.id for t in suite.tasks}), "runs": n_runs}
-    t_start = time.monotonic()
+    return set(latest(records))
 
-    def record(task: Task, res: dict, used_ref: bool, secs: float | None) -> None:
+
+class _Driver:
+    """Submits ready jobs as the backend has room, records results as they come, and releases each
+    expert reference to the runs that wait for it."""
+
+    def __init__(self, suite: Suite, out: str, backend, jobs: list, cached: set, writer, prog, counts: dict):
+        self.suite, self.out, self.backend, self.writer, self.prog, self.counts = suite, out, backend, writer, prog, counts
+        self.scratch = os.path.join(out, ".scratch")  # runs' scratch files; a killed run's are removed here
+        shutil.rmtree(self.scratch, ignore_errors=True)
+        self.t_start = time.monotonic()
+        # expert references live in the cache folder, read when a run that needs one is submitted
+        self.ready = deque(j for j in jobs if not j.needs_reference or j.scenario.id in cached)
+        self.pending_refs: dict[str, int] = {}  # scenario id -> runs still to be submitted with its reference
+        for j in self.ready:
+            if j.needs_reference:
+                self.pending_refs[j.scenario.id] = self.pending_refs.get(j.scenario.id, 0) + 1
+        self.running: dict[str, tuple[Job, float]] = {}
+
+    def record(self, task: Task, res: dict, used_ref: bool, secs: float | None) -> None:
         rec = make_record(task, res, used_ref)
         if secs is not None:
             rec["timing"]["job_s"] = round(secs, 3)  # as the driver saw it: process start to result
-        d = _run_dir(out, task)
+        d = _run_dir(self.out, task)
         if res.get("scores") is not None or res.get("traceback"):
             os.makedirs(d, exist_ok=True)
         if res.get("scores") is not None:
@@ -229,89 +272,65 @@ def _run_batch(suite: Suite, out: str, backend, resume: bool, retry_failed: bool
         if res.get("traceback"):
             with open(os.path.join(d, "error.txt"), "w") as f:
                 f.write(res["traceback"])
-        writer.append(rec)
-        counts["ok" if rec["status"] == "ok" else "failed"] += 1
-        if prog:
-            prog.update(task.id, rec["status"] == "ok", rec["reason"], secs)
+        self.writer.append(rec)
+        self.counts["ok" if rec["status"] == "ok" else "failed"] += 1
+        if self.prog:
+            self.prog.update(task.id, rec["status"] == "ok", rec["reason"], secs)
 
-    # expert references live in the cache folder, read when a run that needs one is submitted
-    ready = deque(j for j in jobs if not j.needs_reference or j.scenario.id in cached)
-    del cached
-    pending_refs: dict[str, int] = {}  # scenario id -> runs still to be submitted with its reference
-    for j in ready:
-        if j.needs_reference:
-            pending_refs[j.scenario.id] = pending_refs.get(j.scenario.id, 0) + 1
-    running: dict[str, tuple[Job, float]] = {}
+    def submit_ready(self) -> None:
+        while self.ready and self.backend.capacity > 0:
+            # runs whose reference is there first (results stream early, few references in flight), then
+            # the next scenario's reference; the order changes no number
+            j = next((x for x in self.ready if x.kind == "run"), None) or self.ready[0]
+            self.ready.remove(j)
+            ref = None
+            if j.needs_reference:
+                ref = _load_reference(_ref_path(self.out, j.scenario))
+                if ref is None:
+                    self.record(j.task, {"ok": False, "reason": "the cached expert reference of this scenario is "
+                                         "missing or unreadable (rerun with --resume)"}, True, None)
+                    continue
+            self.backend.submit(j.key, dict(j.payload(), scratch=self.scratch), ref, self.suite.timeout_s,
+                                reference_key=j.scenario.id if ref else None)
+            self.running[j.key] = (j, time.monotonic())
+            if j.needs_reference:
+                self.pending_refs[j.scenario.id] -= 1
+                if self.pending_refs[j.scenario.id] == 0:
+                    self.backend.release_reference(j.scenario.id)
 
-    old = signal.getsignal(signal.SIGTERM)
+    def collect(self, key: str, res: dict) -> None:
+        j, t0 = self.running.pop(key)
+        secs = time.monotonic() - t0
+        if j.kind != "reference":
+            self.record(j.task, res, j.needs_reference, secs)
+            return
+        if res.get("ok") and res.get("reference") is not None:
+            p = _ref_path(self.out, j.scenario)
+            os.makedirs(os.path.dirname(p), exist_ok=True)
+            with open(p + ".tmp", "wb") as f:
+                f.write(res["reference"])
+            os.replace(p + ".tmp", p)
+            if j.dependents:
+                self.pending_refs[j.scenario.id] = len(j.dependents)
+                self.ready.extend(Job(t.id, "run", j.scenario, t, needs_reference=True) for t in j.dependents)
+            if j.task is not None:
+                self.record(j.task, res, False, secs)
+            elif self.prog:
+                self.prog.update(j.label, True, None, secs)
+            return
+        why = res.get("reason") or "no reference produced"
+        if j.task is not None:
+            self.record(j.task, res, False, secs)
+        elif self.prog:
+            self.prog.update(j.label, False, why, secs)
+        for t in j.dependents:
+            self.record(t, {"ok": False, "reason": f"the expert reference run of this scenario failed: {why}"}, True, None)
 
-    def on_term(signum, frame):
-        raise KeyboardInterrupt
-
-    in_main = _in_main_thread()
-    if in_main:
-        signal.signal(signal.SIGTERM, on_term)
-    try:
-        while ready or running:
-            while ready and backend.capacity > 0:
-                # runs whose reference is there first (results stream early, few references in flight), then
-                # the next scenario's reference; the order changes no number
-                j = next((x for x in ready if x.kind == "run"), None) or ready[0]
-                ready.remove(j)
-                ref = None
-                if j.needs_reference:
-                    ref = _load_reference(_ref_path(out, j.scenario))
-                    if ref is None:
-                        record(j.task, {"ok": False, "reason": "the cached expert reference of this scenario is "
-                                        "missing or unreadable (rerun with --resume)"}, True, None)
-                        continue
-                backend.submit(j.key, dict(j.payload(), scratch=scratch), ref, suite.timeout_s, reference_key=j.scenario.id if ref else None)
-                running[j.key] = (j, time.monotonic())
-                if j.needs_reference:
-                    pending_refs[j.scenario.id] -= 1
-                    if pending_refs[j.scenario.id] == 0:
-                        backend.release_reference(j.scenario.id)
-            for key, res in backend.poll(0.5):
-                j, t0 = running.pop(key)
-                secs = time.monotonic() - t0
-                if j.kind == "reference":
-                    if res.get("ok") and res.get("reference") is not None:
-                        p = _ref_path(out, j.scenario)
-                        os.makedirs(os.path.dirname(p), exist_ok=True)
-                        with open(p + ".tmp", "wb") as f:
-                            f.write(res["reference"])
-                        os.replace(p + ".tmp", p)
-                        if j.dependents:
-                            pending_refs[j.scenario.id] = len(j.dependents)
-                            ready.extend(Job(t.id, "run", j.scenario, t, needs_reference=True) for t in j.dependents)
-                        if j.task is not None:
-                            record(j.task, res, False, secs)
-                        elif prog:
-                            prog.update(j.label, True, None, secs)
-                    else:
-                        why = res.get("reason") or "no reference produced"
-                        if j.task is not None:
-                            record(j.task, res, False, secs)
-                        elif prog:
-                            prog.update(j.label, False, why, secs)
-                        for t in j.dependents:
-                            record(t, {"ok": False, "reason": f"the expert reference run of this scenario failed: {why}"},
-                                   True, None)
-                else:
-                    record(j.task, res, j.needs_reference, secs)
-    except BaseException:
-        backend.shutdown()  # no run outlives the batch (Ctrl-C, SIGTERM, or a bug here)
-        raise
-    finally:
-        if in_main:
-            signal.signal(signal.SIGTERM, old)
-        writer.close()
-        if prog:
-            prog.close()
-        shutil.rmtree(scratch, ignore_errors=True)
-    counts["wall_s"] = round(time.monotonic() - t_start, 2)
-    _finish_session(out, counts)
-    return counts
+    def close(self) -> None:
+        self.writer.close()
+        if self.prog:
+            self.prog.close()
+        shutil.rmtree(self.scratch, ignore_errors=True)
 
 
 def _in_main_thread() -> bool:
