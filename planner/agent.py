@@ -9,7 +9,8 @@ Options:
   fmref=on|off         FM-Ref flow residual refinement of the modes
   memory=none|naive|command|continuity|alignment|full   memory strategy (paper Table: memory strategy)
   temporal=ssm|vssm|mlp|gru|lstm|transformer            temporal model (trained variants in the checkpoint)
-  K=1..8               memory length;  solver=euler|heun;  S=steps (default 2)
+  K=1..8               memory length (temporal=mlp|transformer: K <= 4, their trained window);
+                       solver=euler|heun;  S=steps (default 2)
   retime=on|off        re-time each mode from the ego's speed (planner.postprocess; off: the modes as predicted)
   snap=center|lanes|off  pull re-timed waypoints onto the route centre line / the nearest on-route lane
   select=rules|learned choose with the NAVSIM rules + 0.3 p + a consistency bonus (PLUTO-style,
@@ -191,6 +192,11 @@ class MomADv2Planner:
             self.model.ssmq.eval()
         if memory:
             self.model.ssmq.cfg.strategy = memory
+        # concat+MLP and the transformer have a fixed window of K_max + 1 tokens (their trained input size /
+        # positions): a longer memory would crash the transformer and be silently cut to K_max by the MLP
+        if (K or 0) > self.model.ssmq.K_max and self.model.ssmq.cfg.temporal in ("mlp", "transformer"):
+            raise InputError(f"temporal={self.model.ssmq.cfg.temporal} was trained with K <= {self.model.ssmq.K_max} "
+                             f"(a fixed window); K={K} needs the selective SSM, vssm, gru or lstm")
         # a stage-I file (baseline planner only) plans with the baseline heads
         self.baseline_only = self.meta.get("stage") == "I"
         self.use_ssmq = ssmq and self.model.ssmq.cfg.strategy != "none" and not self.baseline_only
@@ -203,6 +209,8 @@ class MomADv2Planner:
         self.memory = PlanningMemory(self.K, cfg.ssmq.dt_frame, check_continuity=strategy in ("continuity", "alignment", "full"))
         self.model.freeze_queries()
         self.last_info: dict = {}
+        self.trace = False  # True: plan_local keeps its intermediates in last_trace (planner.diagnose)
+        self.last_trace: dict = {}
         self.timings_ms: list[float] = []  # whole plan() per frame
         self.network_ms: list[float] = []  # features + network (encoder to FM-Ref), before post-processing
 
@@ -244,6 +252,10 @@ class MomADv2Planner:
         else:
             cands = cumsum(Ys)[0].numpy()
         self.network_ms.append((time.perf_counter() - t_start) * 1e3)
+        if self.trace:  # the command's modes before (f_ref) and after FM-Ref, SSM-Q's masks and gates
+            self.last_trace = {"cmd": int(cmd[0]), "Q": Qc[0].clone(), "hist": hist, "info": info,
+                               "logits": cls_s[0].numpy().copy(), "unrefined": cumsum(Ys)[0].numpy().copy(),
+                               "network": cands.copy()}
         logits = cls_s[0].numpy().astype(float)
         prob = np.exp(logits - logits.max())
         prob /= prob.sum()
@@ -273,6 +285,9 @@ class MomADv2Planner:
         if self.use_ssmq:  # write the pre-enhancement query and baseline trajectories only
             self.memory.write(MemoryEntry(frame_id, prev_id, time_s, int(cmd[0]), Q[0].clone(), cumsum(Yb[0]).clone(),
                                           np.asarray(feats["pose"], float)))
+        if self.trace:
+            self.last_trace.update(final=np.array(cands, copy=True), score=np.asarray(score, float).copy(), choice=j,
+                                   plan=np.array(plan, copy=True))
         self.last_info = {"n_valid": float(info.get("n_valid", torch.zeros(1))[0]) if info else 0.0, "choice": j}
         return plan, cands
 
