@@ -234,7 +234,7 @@ def set_trainable(model, stage, temporal_only=False):
             p.requires_grad = n.startswith(("ssmq.", "ref_heads.", "traj_res.", "fmref."))
 
 
-def main(argv=None) -> int:
+def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--data", default="data")
     ap.add_argument("--out", default="planner/checkpoints")
@@ -253,79 +253,75 @@ def main(argv=None) -> int:
                     help="speed-perturbation recovery targets and no speed dropout (an experiment; not the shipped recipe)")
     ap.add_argument("--max-minutes", type=float, default=0,
                     help="stage I time budget in minutes, across resumes; the LR schedule follows it (0: no limit)")
-    a = ap.parse_args(argv)
-    from tqdm import tqdm
+    return ap
 
-    torch.set_num_threads(a.threads)
-    torch.manual_seed(a.seed)
-    np.random.seed(a.seed)
-    os.makedirs(a.out, exist_ok=True)
-    last = os.path.join(a.out, "last.pt")
-    t_start = time.time()
 
-    tr, va = load_split(a.data, "train"), load_split(a.data, "val")
-    if not tr or not va:
-        print(f"planner.train: no data in {a.data}/train or {a.data}/val (run `make data` first)", file=sys.stderr)
-        return 2
-    ds, dv = Dataset(tr), Dataset(va)
-    del tr, va
-    print(f"train frames {ds.n}, val frames {dv.n}", flush=True)
-    vidx = torch.arange(0, dv.n, 3)  # validation subset
-    cfg = ModelConfig(d=a.d)
-    state = None
-    if os.path.isfile(last):
-        state = torch.load(last, weights_only=True)
-        cfg = ModelConfig.from_dict(json.loads(state["config"]))
-        anchors = state["model"]["anchors"].view(3, cfg.M_c, cfg.T, 2)
-        print(f"resuming from {last}: stage {state['stage']} step {state['step']}", flush=True)
-    else:
-        anchors = torch.from_numpy(fit_anchors(ds.future.numpy(), ds.a["command"].numpy(), cfg.M_c, seed=a.seed))
-    model = MomADv2Model(cfg, anchors)
-    hist, stage, step = [], "I", 0
-    variants = {}
-    if state:
-        model.load_state_dict(state["model"])
-        hist, stage, step = json.loads(state["hist"]), state["stage"], int(state["step"])
-        variants = state.get("variants", {})
-    gen = torch.Generator().manual_seed(a.seed + step)
+def lr_at(s, total, base, warm=300, frac_time=0.0):
+    """Linear warm-up, then cosine to 2 %; progress is the larger of step and time fractions."""
+    if s < warm:
+        return base * (s + 1) / warm
+    prog = max((s - warm) / max(1, total - warm), frac_time)
+    return base * (0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * min(1.0, prog))))
 
-    def make_opt(stage, lr, temporal_only=False):
-        set_trainable(model, stage, temporal_only)
-        params = [p for p in model.parameters() if p.requires_grad]
+
+class Trainer:
+    """Stage I (the anchor planner), stage II (SSM-Q and FM-Ref), then the temporal-model ablations;
+    resumable from out/last.pt (model, optimiser, stage, step, history, elapsed time budget)."""
+
+    def __init__(self, a, ds: "Dataset", dv: "Dataset"):
+        self.a, self.ds, self.dv = a, ds, dv
+        self.last = os.path.join(a.out, "last.pt")
+        self.vidx = torch.arange(0, dv.n, 3)  # validation subset
+        cfg = ModelConfig(d=a.d)
+        state = None
+        if os.path.isfile(self.last):
+            state = torch.load(self.last, weights_only=True)
+            cfg = ModelConfig.from_dict(json.loads(state["config"]))
+            anchors = state["model"]["anchors"].view(3, cfg.M_c, cfg.T, 2)
+            print(f"resuming from {self.last}: stage {state['stage']} step {state['step']}", flush=True)
+        else:
+            anchors = torch.from_numpy(fit_anchors(ds.future.numpy(), ds.a["command"].numpy(), cfg.M_c, seed=a.seed))
+        self.cfg, self.state = cfg, state
+        self.model = MomADv2Model(cfg, anchors)
+        self.hist, self.stage, self.step, self.variants = [], "I", 0, {}
+        if state:
+            self.model.load_state_dict(state["model"])
+            self.hist, self.stage, self.step = json.loads(state["hist"]), state["stage"], int(state["step"])
+            self.variants = state.get("variants", {})
+        self.gen = torch.Generator().manual_seed(a.seed + self.step)
+        self.elapsed1 = float(state.get("elapsed1", 0.0)) if state else 0.0
+        self.t_resume = time.time()
+        self.best = min([r["L2avg"] for r in self.hist if r["stage"] == self.stage] or [float("inf")])
+
+    def make_opt(self, stage, lr, temporal_only=False):
+        set_trainable(self.model, stage, temporal_only)
+        params = [p for p in self.model.parameters() if p.requires_grad]
         return torch.optim.AdamW(params, lr=lr, weight_decay=1e-4)
 
-    def lr_at(s, total, base, warm=300, frac_time=0.0):
-        """Linear warm-up, then cosine to 2 %; progress is the larger of step and time fractions."""
-        if s < warm:
-            return base * (s + 1) / warm
-        prog = max((s - warm) / max(1, total - warm), frac_time)
-        return base * (0.02 + 0.98 * 0.5 * (1 + math.cos(math.pi * min(1.0, prog))))
+    def checkpoint(self, opt, stage, step):
+        obj = {"elapsed1": self.elapsed1 + (time.time() - self.t_resume if stage == "I" else 0.0),
+               "config": json.dumps(self.cfg.to_dict()), "model": self.model.state_dict(), "opt": opt.state_dict(),
+               "stage": stage, "step": step, "hist": json.dumps(self.hist), "variants": self.variants}
+        torch.save(obj, self.last + ".tmp")
+        os.replace(self.last + ".tmp", self.last)
 
-    elapsed1 = float(state.get("elapsed1", 0.0)) if state else 0.0
-    t_resume = time.time()
+    def stage1(self) -> None:
+        from tqdm import tqdm
 
-    def checkpoint(opt, stage, step):
-        obj = {"elapsed1": elapsed1 + (time.time() - t_resume if stage == "I" else 0.0),"config": json.dumps(cfg.to_dict()), "model": model.state_dict(), "opt": opt.state_dict(),
-               "stage": stage, "step": step, "hist": json.dumps(hist), "variants": variants}
-        torch.save(obj, last + ".tmp")
-        os.replace(last + ".tmp", last)
-
-    best = min([r["L2avg"] for r in hist if r["stage"] == stage] or [float("inf")])
-    # ---------------------------------------------------------------- stage I
-    if stage == "I":
-        opt = make_opt("I", a.lr)
-        if state and state["stage"] == "I":
-            opt.load_state_dict(state["opt"])
+        a, model, ds = self.a, self.model, self.ds
+        opt = self.make_opt("I", a.lr)
+        if self.state and self.state["stage"] == "I":
+            opt.load_state_dict(self.state["opt"])
         t_ck = time.time()
         run_loss = []
-        bar = tqdm(range(step, a.steps1), initial=step, total=a.steps1, desc="stage I")
+        bar = tqdm(range(self.step, a.steps1), initial=self.step, total=a.steps1, desc="stage I")
         for step in bar:
-            el = elapsed1 + time.time() - t_resume
+            el = self.elapsed1 + time.time() - self.t_resume
             for g in opt.param_groups:
                 g["lr"] = lr_at(step, a.steps1, a.lr, frac_time=el / (a.max_minutes * 60) if a.max_minutes else 0.0)
-            idx = torch.randint(0, ds.n, (a.bs,), generator=gen)
+            idx = torch.randint(0, ds.n, (a.bs,), generator=self.gen)
             b, fut = ds.batch(idx)
-            b, fut, keep, ego_true = augment(b, fut, gen, speed_recovery=a.speed_recovery)
+            b, fut, keep, ego_true = augment(b, fut, self.gen, speed_recovery=a.speed_recovery)
             Q, cls, Y, st = model.base(b, keep)
             cmd = b["command"]
             loss, _, parts = planning_loss(model.cmd_slice(cls, cmd), model.cmd_slice(Y, cmd), st, disp(fut), ego_true)
@@ -337,43 +333,47 @@ def main(argv=None) -> int:
             bar.set_postfix(loss=f"{np.mean(run_loss[-50:]):.3f}", reg=f"{parts['reg']:.2f}")
             done = step + 1
             if done % a.eval_every == 0 or done == a.steps1:
-                m = evaluate_stage1(model, dv, vidx)
-                hist.append(dict(stage="I", step=done, train_loss=float(np.mean(run_loss[-a.eval_every:])), **m))
+                m = evaluate_stage1(model, self.dv, self.vidx)
+                self.hist.append(dict(stage="I", step=done, train_loss=float(np.mean(run_loss[-a.eval_every:])), **m))
                 bar.write(f"[stage I {done}] " + " ".join(f"{k}={v:.3f}" for k, v in m.items()))
-                if m["L2avg"] < best:
-                    best = m["L2avg"]
+                if m["L2avg"] < self.best:
+                    self.best = m["L2avg"]
                     save_planner(model, os.path.join(a.out, "best_stage1.pt"), meta=dict(stage="I", step=done, **m))
-                plot_curves(hist, os.path.join(a.out, "curves.png"))
+                plot_curves(self.hist, os.path.join(a.out, "curves.png"))
             if time.time() - t_ck > a.ckpt_minutes * 60 or done == a.steps1:
-                checkpoint(opt, "I", done)
+                self.checkpoint(opt, "I", done)
                 t_ck = time.time()
-            if a.max_minutes and elapsed1 + time.time() - t_resume > a.max_minutes * 60:
+            if a.max_minutes and self.elapsed1 + time.time() - self.t_resume > a.max_minutes * 60:
                 bar.write("stage I: time budget reached")
-                checkpoint(opt, "I", done)
+                self.checkpoint(opt, "I", done)
                 break
-        stage, step = "II", 0
+        self.stage, self.step = "II", 0
         best_path = os.path.join(a.out, "best_stage1.pt")
         if os.path.isfile(best_path):  # stage II starts from the best baseline
-            sd = torch.load(best_path, weights_only=True)["state_dict"]
-            model.load_state_dict(sd)
+            model.load_state_dict(torch.load(best_path, weights_only=True)["state_dict"])
         model.ref_heads.load_state_dict(model.heads.state_dict())  # f_ref initialised from the baseline heads
-        best = float("inf")
-        checkpoint(make_opt("II", a.lr2), "II", 0)
-    # ---------------------------------------------------------------- stage II
-    K = cfg.ssmq.K
-    cache_tr, cache_va = cache_base(model, ds), cache_base(model, dv)
-    if step < a.steps2:
-        opt = make_opt("II", a.lr2)
-        if state and state["stage"] == "II" and step > 0:
-            opt.load_state_dict(state["opt"])
+        self.best = float("inf")
+        self.checkpoint(self.make_opt("II", a.lr2), "II", 0)
+
+    def stage2(self) -> None:
+        from tqdm import tqdm
+
+        a, model, ds = self.a, self.model, self.ds
+        K = self.cfg.ssmq.K
+        self.cache_tr, self.cache_va = cache_base(model, ds), cache_base(model, self.dv)
+        if self.step >= a.steps2:
+            return
+        opt = self.make_opt("II", a.lr2)
+        if self.state and self.state["stage"] == "II" and self.step > 0:
+            opt.load_state_dict(self.state["opt"])
         t_ck = time.time()
         run_loss = []
-        bar = tqdm(range(step, a.steps2), initial=step, total=a.steps2, desc="stage II")
+        bar = tqdm(range(self.step, a.steps2), initial=self.step, total=a.steps2, desc="stage II")
         for step in bar:
             for g in opt.param_groups:
                 g["lr"] = lr_at(step, a.steps2, a.lr2, warm=100)
-            idx = torch.randint(0, ds.n, (a.bs,), generator=gen)
-            loss, parts, _ = stage2_forward(model, ds, cache_tr, idx, gen, K)
+            idx = torch.randint(0, ds.n, (a.bs,), generator=self.gen)
+            loss, parts, _ = stage2_forward(model, ds, self.cache_tr, idx, self.gen, K)
             opt.zero_grad()
             loss.backward()
             torch.nn.utils.clip_grad_norm_([p for p in model.parameters() if p.requires_grad], 10.0)
@@ -382,48 +382,79 @@ def main(argv=None) -> int:
             bar.set_postfix(loss=f"{np.mean(run_loss[-50:]):.3f}", fm=f"{parts['fm']:.3f}")
             done = step + 1
             if done % a.eval_every == 0 or done == a.steps2:
-                m = evaluate_stage2(model, dv, cache_va, vidx, K)
-                hist.append(dict(stage="II", step=done, train_loss=float(np.mean(run_loss[-a.eval_every:])), **m))
+                m = evaluate_stage2(model, self.dv, self.cache_va, self.vidx, K)
+                self.hist.append(dict(stage="II", step=done, train_loss=float(np.mean(run_loss[-a.eval_every:])), **m))
                 bar.write(f"[stage II {done}] " + " ".join(f"{k}={v:.3f}" for k, v in m.items()))
-                plot_curves(hist, os.path.join(a.out, "curves.png"))
-                if m["L2avg"] < best:
-                    best = m["L2avg"]
-                    save_planner(model, os.path.join(a.out, "momadv2.pt"), variants, meta=dict(stage="II", step=done, **m))
+                plot_curves(self.hist, os.path.join(a.out, "curves.png"))
+                if m["L2avg"] < self.best:
+                    self.best = m["L2avg"]
+                    save_planner(model, os.path.join(a.out, "momadv2.pt"), self.variants,
+                                 meta=dict(stage="II", step=done, **m))
             if time.time() - t_ck > a.ckpt_minutes * 60 or done == a.steps2:
-                checkpoint(opt, "II", done)
+                self.checkpoint(opt, "II", done)
                 t_ck = time.time()
-        step = a.steps2
-    # ---------------------------------------------------------------- temporal-model ablations
-    best_sd = torch.load(os.path.join(a.out, "momadv2.pt"), weights_only=True)["state_dict"]
-    model.load_state_dict(best_sd)
-    main_ssmq = {k: v.clone() for k, v in model.ssmq.state_dict().items()}
-    from planner.ssmq import SSMQ
+        self.step = a.steps2
 
-    for kind in TEMPORAL_MODELS:
-        if kind == cfg.ssmq.temporal or kind in variants or a.variant_steps <= 0:
-            continue
-        vcfg = ModelConfig.from_dict(cfg.to_dict()).ssmq
-        vcfg.temporal = kind
-        model.ssmq = SSMQ(cfg.d, vcfg, K_max=cfg.ssmq.K)
-        opt = make_opt("II", a.lr2, temporal_only=True)
-        for s in tqdm(range(a.variant_steps), desc=f"temporal={kind}"):
-            for g in opt.param_groups:
-                g["lr"] = lr_at(s, a.variant_steps, a.lr2, warm=50)
-            idx = torch.randint(0, ds.n, (a.bs,), generator=gen)
-            loss, _, _ = stage2_forward(model, ds, cache_tr, idx, gen, K)
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-        m = evaluate_stage2(model, dv, cache_va, vidx, K)
-        print(f"[temporal={kind}] " + " ".join(f"{k}={v:.3f}" for k, v in m.items()), flush=True)
-        variants[kind] = {k: v.detach().clone() for k, v in model.ssmq.state_dict().items()}
-        model.ssmq = SSMQ(cfg.d, cfg.ssmq, K_max=cfg.ssmq.K)
-        model.ssmq.load_state_dict(main_ssmq)
-        checkpoint(opt, "II", step)
-    meta = torch.load(os.path.join(a.out, "momadv2.pt"), weights_only=True)["meta"]
-    save_planner(model, os.path.join(a.out, "momadv2.pt"), variants, meta=json.loads(meta))
-    with open(os.path.join(a.out, "history.json"), "w") as f:
-        json.dump(hist, f, indent=1)
+    def temporal_variants(self) -> None:
+        """Each other temporal model of SSM-Q trained on the best stage-II weights (the paper's ablation)."""
+        from tqdm import tqdm
+
+        from planner.ssmq import SSMQ
+
+        a, model, cfg = self.a, self.model, self.cfg
+        K = cfg.ssmq.K
+        model.load_state_dict(torch.load(os.path.join(a.out, "momadv2.pt"), weights_only=True)["state_dict"])
+        main_ssmq = {k: v.clone() for k, v in model.ssmq.state_dict().items()}
+        for kind in TEMPORAL_MODELS:
+            if kind == cfg.ssmq.temporal or kind in self.variants or a.variant_steps <= 0:
+                continue
+            vcfg = ModelConfig.from_dict(cfg.to_dict()).ssmq
+            vcfg.temporal = kind
+            model.ssmq = SSMQ(cfg.d, vcfg, K_max=cfg.ssmq.K)
+            opt = self.make_opt("II", a.lr2, temporal_only=True)
+            for s in tqdm(range(a.variant_steps), desc=f"temporal={kind}"):
+                for g in opt.param_groups:
+                    g["lr"] = lr_at(s, a.variant_steps, a.lr2, warm=50)
+                idx = torch.randint(0, self.ds.n, (a.bs,), generator=self.gen)
+                loss, _, _ = stage2_forward(model, self.ds, self.cache_tr, idx, self.gen, K)
+                opt.zero_grad()
+                loss.backward()
+                opt.step()
+            m = evaluate_stage2(model, self.dv, self.cache_va, self.vidx, K)
+            print(f"[temporal={kind}] " + " ".join(f"{k}={v:.3f}" for k, v in m.items()), flush=True)
+            self.variants[kind] = {k: v.detach().clone() for k, v in model.ssmq.state_dict().items()}
+            model.ssmq = SSMQ(cfg.d, cfg.ssmq, K_max=cfg.ssmq.K)
+            model.ssmq.load_state_dict(main_ssmq)
+            self.checkpoint(opt, "II", self.step)
+
+    def finish(self) -> None:
+        out = self.a.out
+        meta = torch.load(os.path.join(out, "momadv2.pt"), weights_only=True)["meta"]
+        save_planner(self.model, os.path.join(out, "momadv2.pt"), self.variants, meta=json.loads(meta))
+        with open(os.path.join(out, "history.json"), "w") as f:
+            json.dump(self.hist, f, indent=1)
+
+
+def main(argv=None) -> int:
+    a = _parser().parse_args(argv)
+    torch.set_num_threads(a.threads)
+    torch.manual_seed(a.seed)
+    np.random.seed(a.seed)
+    os.makedirs(a.out, exist_ok=True)
+    t_start = time.time()
+    tr, va = load_split(a.data, "train"), load_split(a.data, "val")
+    if not tr or not va:
+        print(f"planner.train: no data in {a.data}/train or {a.data}/val (run `make data` first)", file=sys.stderr)
+        return 2
+    ds, dv = Dataset(tr), Dataset(va)
+    del tr, va
+    print(f"train frames {ds.n}, val frames {dv.n}", flush=True)
+    t = Trainer(a, ds, dv)
+    if t.stage == "I":
+        t.stage1()
+    t.stage2()
+    t.temporal_variants()
+    t.finish()
     print(f"done in {(time.time() - t_start) / 60:.1f} min; planner file {os.path.join(a.out, 'momadv2.pt')}")
     return 0
 
