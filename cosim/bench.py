@@ -88,13 +88,14 @@ def _stage_table(log) -> dict:
         "world_io_ms": 1000 * world_io / steps,
         "observation_ms_per_frame": 1000 * st["observation"] / frames,
         "planner_ms_per_plan": 1000 * st["planner"] / frames,
-        "controller_ms": 1000 * st["controller"] / steps,
+        "controller_ms": 1000 * st["controller"] / steps,  # LQR + bicycle per step
+        "fit_ms_per_plan": 1000 * st.get("fit", 0.0) / frames,  # the new plan's reference profiles, per frame
         "observers_ms": 1000 * st["observers"] / steps,
         # share of the rollout's wall time without recording
         "recording_share": st.get("recording_total", st["observers"]) / max(log.wall_s - st["observers"], 1e-9),
         "recording_child_s": st.get("recording_child_s", 0.0),
         "recording_backlog_s": st.get("recording_backlog_s", 0.0),
-        "stepping_ms": 1000 * (st["world"] + st["observation"] + st["controller"] + st["observers"]) / steps,
+        "stepping_ms": 1000 * (st["world"] + st["observation"] + st["controller"] + st.get("fit", 0.0) + st["observers"]) / steps,
         "wall_s": log.wall_s, "real_time_factor": sim_s / log.wall_s, "steps": steps, "frames": frames,
         "mean_agents": float(np.mean([len(a) for a in log.agents])),
     }
@@ -411,6 +412,10 @@ def format_bench(res: dict) -> str:
                  f"{r['planner_ms_per_plan']:8.2f}{r['controller_ms']:7.3f}{r['observers_ms']:7.3f}"
                  f"{r['stepping_ms']:7.3f}{r['stepping_overhead_ratio']:8.2f}{r['real_time_factor']:8.1f}")
     L.append("  (ms per 0.1 s step; obs/plan per 2 Hz frame; step = world + observation + control + recording)")
+    fits = {p: r["fit_ms_per_plan"] for p, r in res["planners"].items() if "fit_ms_per_plan" in r and r["fit_ms_per_plan"] > 0}
+    if fits:
+        L.append("  fitting each new plan's reference profiles (once per frame, in 'step'): "
+                 + ", ".join(f"{p} {v:.3f} ms" for p, v in fits.items()))
     if "scoring" in res:
         s = res["scoring"]
         L.append(f"  scoring per frame: subscores {s['score_subscores_ms']:.2f} ms, both views + PDM reference "

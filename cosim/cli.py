@@ -10,6 +10,8 @@ import time
 from cosim import inputs
 from cosim.errors import InputError
 
+_T_IMPORT = time.perf_counter()
+
 DESCRIPTION = """SUMO co-simulation evaluator for driving planners.
 
 The ego is a real SUMO vehicle moved every 0.1 s to the pose of a kinematic controller (LQR +
@@ -99,7 +101,10 @@ def cmd_sim(a: argparse.Namespace) -> int:
     rec = NullRecorder() if a.no_record else make_recorder(os.path.join(out, "rollout.mcap"), m, spec, a.planner)
     observers += (rec,)
     # --- end recording ---
+    phase = {"start-up": _process_age_s()}  # imports, the map, the recorder: everything before the rollout
+    t0 = time.perf_counter()
     _, scenario, log = run_scenario(spec, a.planner, out, m, observers)
+    phase["rollout"] = time.perf_counter() - t0
     write_json(os.path.join(out, "config.json"), {
         "net": os.path.abspath(net), "routes": os.path.abspath(routes[0]) if len(routes) == 1 else
         [os.path.abspath(r) for r in routes] or None, "planner": a.planner,
@@ -115,10 +120,14 @@ def cmd_sim(a: argparse.Namespace) -> int:
     if not a.no_score and len(log.ego) > 1:  # a failed run is scored too: its missing frames count as failed
         expert = None
         if a.planner != "expert" and not a.no_human:
+            t0 = time.perf_counter()
             _, _, expert = run_scenario(spec, "expert", out, m)  # the human reference of the same scenario
+            phase["expert reference"] = time.perf_counter() - t0
             rec.add_expert(expert)  # recording (issue #5)
         artefacts: dict = {}
+        t0 = time.perf_counter()
         scores = evaluate(log, m, expert, artefacts=artefacts, human=a.human)
+        phase["scoring"] = time.perf_counter() - t0
         rec.add_references(artefacts.get("reference_plans"))  # recording (issue #5): re-scoring reuses them
         if a.robust and planner_controls and not log.error:
             from cosim.evaluation.robustness import two_stage
@@ -133,7 +142,10 @@ def cmd_sim(a: argparse.Namespace) -> int:
         write_json(os.path.join(out, "scores.json"), scores)
         rec.add_scores(scores)  # recording (issue #5)
         print(format_table(scores))
+    t0 = time.perf_counter()
     rec.close()  # recording (issue #5)
+    phase["recording (close)"] = time.perf_counter() - t0
+    _print_timing(phase, log, out)
     if log.error:
         raise InputError(log.error + f" (the rollout so far is saved and scored in {out})")
     if getattr(rec, "error", None):
@@ -166,6 +178,31 @@ def _sumo_inputs(a: argparse.Namespace) -> tuple[str, tuple[str, ...], tuple[str
     if cfg and cfg.ignored:
         print(f"cosim sim: note: options of {a.sumocfg} not used (cosim sets its own): {', '.join(cfg.ignored)}")
     return net, routes, additional, begin
+
+
+def _process_age_s() -> float:
+    """Seconds since this process started (Linux /proc; else since cosim.cli was imported)."""
+    try:
+        with open("/proc/self/stat") as f:
+            start_ticks = float(f.read().rsplit(")", 1)[1].split()[19])
+        with open("/proc/uptime") as f:
+            uptime = float(f.read().split()[0])
+        return max(uptime - start_ticks / os.sysconf("SC_CLK_TCK"), 0.0)
+    except (OSError, ValueError, IndexError):
+        return time.perf_counter() - _T_IMPORT
+
+
+def _print_timing(phase: dict, log, out: str) -> None:
+    """The whole command's wall time and real-time factor, phase by phase (also in the run's timing.json)."""
+    from cosim.runio import write_json
+
+    total = _process_age_s()
+    sim_s = float(log.times_s[-1] - log.times_s[0]) if log.times_s else 0.0
+    phase["other (writing files, summaries)"] = max(total - sum(phase.values()), 0.0)
+    cells = ", ".join(f"{k} {v:.2f} s" for k, v in phase.items())
+    print(f"  whole command {total:.2f} s for {sim_s:.1f} s simulated ({sim_s / max(total, 1e-9):.1f}x real time): {cells}")
+    write_json(os.path.join(out, "timing.json"), {"whole_command_s": total, "simulated_s": sim_s,
+                                                  "phases_s": phase, "recording_in_rollout_s": log.stage_s.get("observers")})
 
 
 def _scenarios_parser(sub) -> None:

@@ -93,7 +93,8 @@ class _Loop:
         self.observers, self.frame_hooks, self.ego_script = observers, frame_hooks, ego_script
         self.n_script = 0 if ego_script is None else len(ego_script) - 1
         self.controlled = planner.controls_ego
-        self.stage = dict.fromkeys(("observation", "planner", "controller", "world", "observers"), 0.0)
+        # controller: the per-step tracking; fit: fitting each new plan's reference profiles (once per frame)
+        self.stage = dict.fromkeys(("observation", "planner", "fit", "controller", "world", "observers"), 0.0)
         self.t_wall = time.perf_counter()
         self.ref = self.tracker = None
         self.k_in_plan = self.off_road_steps = 0
@@ -153,7 +154,7 @@ class _Loop:
             self.ref = plan_to_reference(self.state, poses, dt_plan, cfg.tracking_horizon_s, cfg.step_s)[None]
             self.tracker = SingleTracker(self.ref[0], fit_reference_profiles(self.ref, cfg.step_s))  # floats per step
             self.k_in_plan = 0
-            self.stage["controller"] += time.perf_counter() - t2
+            self.stage["fit"] += time.perf_counter() - t2
         self.log.frames.append(FrameRecord(self.frame_id, prev_id, step, snap.time_s, obs.command, self.progress,
                                            poses, dt_plan, cands))
         for hook in self.frame_hooks:

@@ -9,8 +9,9 @@ import sys
 import pytest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-PURE = ("cosim.scoring", "cosim.evaluation.frames", "cosim.evaluation.report", "cosim.recording.reader",
-        "cosim.batch.report", "planner.agent", "cosim.scenarios")
+PURE = ("cosim.scoring", "cosim.evaluation", "cosim.evaluation.frames", "cosim.evaluation.report",
+        "cosim.evaluation.openloop", "cosim.evaluation.closedloop", "cosim.recording.reader", "cosim.recording.cli",
+        "cosim.recording.render", "cosim.batch.report", "planner.agent", "cosim.scenarios", "cosim.rollout_log")
 
 
 def _loaded_after_import(module: str) -> set[str]:
