@@ -19,6 +19,7 @@ CONE_L_M, CONE_W_M = 0.5, 0.5  # a traffic cone's footprint
 PED_L_M, PED_W_M = 0.6, 0.6
 CONE_PID0, PED_PID = 1000, 2000
 STREAM_START_M = 150.0  # stream vehicles enter this far before the end of their approach
+STREAM_TRIGGER_M = 120.0  # the oncoming stream starts when the ego is this far from its junction
 
 
 def _route_lane_on(m: MapData, route, edge: str) -> int:
@@ -148,6 +149,8 @@ class StreamScript(Script):
 
     def step(self, view: View) -> list:
         if self.triggered_at_s is None:
+            if self.progress_m(view) < self.site.get("trigger_s_m", -1.0):
+                return []  # the stream meets the ego at the conflict: it starts as the ego approaches
             self.triggered_at_s = view.time_s
             self.next_s = view.time_s
             self.event(view, "stream starts", approach=self.site["approach"], headway_s=self.params["headway_s"])
@@ -193,6 +196,7 @@ class UnprotectedLeft(ScenarioType):
         site = dict(placement.site)
         k = list(route.edge_ids).index(site["junction_from"])
         site["goal_s_m"] = round(float(route.junction_s_m[k, 1]) + 5.0, 2)
+        site["trigger_s_m"] = round(max(float(route.junction_s_m[k, 0]) - STREAM_TRIGGER_M, 0.0), 2)
         return StreamScript(m, route, params, site)
 
 
@@ -247,7 +251,7 @@ JAYWALKER = Jaywalker("jaywalking-pedestrian", "a pedestrian crosses the ego's p
 UNPROTECTED_LEFT = UnprotectedLeft("unprotected-left", "a left turn across a dense oncoming stream",
                                    (Param("headway_s", 4.0, 7.0, "s", "time between oncoming vehicles"),
                                     Param("speed_mps", 9.0, 13.0, "m/s", "their insertion speed")),
-                                   time_limit_s=45.0, needs="a left turn with an oncoming straight approach of >= 60 m")
+                                   time_limit_s=35.0, needs="a left turn with an oncoming straight approach of >= 60 m")
 DENSE_MERGE = DenseMerge("dense-merge", "merge from an ending lane into near-capacity traffic",
                          (Param("headway_s", 1.3, 2.0, "s", "time between mainline vehicles in the target lane"),
                           Param("speed_mps", 18.0, 26.0, "m/s", "their insertion speed")),
