@@ -7,8 +7,9 @@ heading). Boxes are closed sets: boxes that merely touch overlap (this is what f
 shapely ``intersects``, used by NAVSIM's STR-tree collision query, reports).
 
 Broad phase (numpy, all pairs): the two bounding circles (radius ½·hypot(length, width)) must
-intersect. Narrow phase: ``fcl.collide`` on 3D boxes of height 1 at z = 0 for the surviving pairs
-only; fcl objects are cached per box size and moved with ``setTranslation`` + ``setQuatRotation``
+intersect. A vectorised separating-axis margin then settles the pairs that are apart or overlapping by
+more than 1e-6 m (exact geometry either way). Narrow phase: ``fcl.collide`` on 3D boxes of height 1 at
+z = 0 for the near-contacts that remain; fcl objects are cached per box size and moved with ``setTranslation`` + ``setQuatRotation``
 (quaternion order ``(w, x, y, z)``). fcl is used for the boolean answer only: its box-box distance
 is unreliable (platform-notes §5). A pure-numpy separating-axis narrow phase (``narrow_phase="sat"``)
 gives the same answers and serves as a cross-check.
@@ -28,6 +29,7 @@ __all__ = ["boxes_overlap", "boxes_overlap_batch", "pairwise_overlap"]
 NarrowPhase = Literal["fcl", "sat"]
 
 _BOX_HEIGHT_M = 1.0
+_SETTLE_M = 1e-6  # pairs this close to touching go to fcl
 _MAX_CACHED_SIZES = 1024
 
 
@@ -96,6 +98,24 @@ def _narrow_fcl(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def _narrow_sat(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """``(K, 5)`` × ``(K, 5)`` -> ``(K,)`` bool, separating-axis test on the 4 box axes (closed boxes)."""
+    return _sat_margin(a, b) <= 0.0
+
+
+def _narrow_fcl_settled(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """fcl's answer, asked only where it matters: the separating-axis margin settles every pair that is
+    clearly apart or clearly overlapping (by more than _SETTLE_M, exact geometry either way); fcl decides
+    the near-contacts. Same answers as fcl on every pair, at a fraction of its per-pair cost."""
+    margin = _sat_margin(a, b)
+    out = margin < -_SETTLE_M
+    near = np.flatnonzero(np.abs(margin) <= _SETTLE_M)
+    if near.shape[0]:
+        out[near] = _narrow_fcl(a[near], b[near])
+    return out
+
+
+def _sat_margin(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``(K,)`` the largest separation of the two boxes' projections over the 4 box axes (m): > 0 apart,
+    <= 0 overlapping (closed boxes)."""
     ca, sa = np.cos(a[:, 2]), np.sin(a[:, 2])
     cb, sb = np.cos(b[:, 2]), np.sin(b[:, 2])
     # Axes (K, 4, 2): a's heading, a's left, b's heading, b's left.
@@ -112,8 +132,7 @@ def _narrow_sat(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
     ha = half_extent(axes[:, 0], axes[:, 1], 0.5 * a[:, 3], 0.5 * a[:, 4])
     hb = half_extent(axes[:, 2], axes[:, 3], 0.5 * b[:, 3], 0.5 * b[:, 4])
-    sep = np.abs(np.sum(d * axes, axis=-1)) > ha + hb
-    return ~sep.any(axis=1)
+    return (np.abs(np.sum(d * axes, axis=-1)) - (ha + hb)).max(axis=1)
 
 
 def _usable(rows: np.ndarray) -> np.ndarray:
@@ -149,7 +168,7 @@ def pairwise_overlap(a: np.ndarray, b: np.ndarray, narrow_phase: NarrowPhase = "
     out = np.zeros(a2.shape[0], dtype=bool)
     if idx.shape[0]:
         if narrow_phase == "fcl":
-            out[idx] = _narrow_fcl(a2[idx], b2[idx])
+            out[idx] = _narrow_fcl_settled(a2[idx], b2[idx])
         elif narrow_phase == "sat":
             out[idx] = _narrow_sat(a2[idx], b2[idx])
         else:
@@ -223,7 +242,7 @@ def boxes_overlap_batch(
     bi, ti, ni = bi[usable], ti[usable], ni[usable]
     a_rows, b_rows = ego[bi, ti], agents[ti, ni]
     if narrow_phase == "fcl":
-        hit = _narrow_fcl(a_rows, b_rows)
+        hit = _narrow_fcl_settled(a_rows, b_rows)
     elif narrow_phase == "sat":
         hit = _narrow_sat(a_rows, b_rows)
     else:
