@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.control import plan_to_reference, simulate
-from cosim.scoring.layers import agents_from_frames, scoring_map
+from cosim.scoring.layers import RolloutAgents, scoring_map
 from cosim.map.netmap import MapData
 from cosim.observation import LaneLights, ObservationBuilder
 from cosim.planners.pdm import PDMClosedPlanner
@@ -112,11 +112,12 @@ def expert_verdicts(log: RolloutLog, expert: RolloutLog, m: MapData, steps: np.n
         return hum, has
     layers = scoring_map(m, expert.route)
     red = red_mask(expert, m, layers)
+    table = RolloutAgents(expert.agents)
     cache: dict[int, dict] = {}
     for i in np.flatnonzero(has):
         k = int(j[i])
         if k not in cache:  # the ego often waits where the expert passed once: score each instant once
-            scene = ScoringScene(layers.smap, agents_from_frames(expert.agents[k:k + T], red[k:k + T], T))
+            scene = ScoringScene(layers.smap, table.window(k, red[k:k + T], T))
             out = score_proposals(ee[k:k + T][None], scene, cfg, None)
             cache[k] = {key: float(out[key][0]) for key in EPDMS_KEYS}
         for key in EPDMS_KEYS:
@@ -211,8 +212,9 @@ def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
         init = np.concatenate([ego[steps]] * len(groups))
         ref_poses = np.stack([plan_to_reference(ego[k], p, 0.5, horizon, cfg.dt_s) for g in groups for k, p in zip(steps, g)])
         sim = simulate(ref_poses, init, cfg.dt_s).reshape(len(groups), len(frames), T, -1)
+        table = RolloutAgents(log.agents)  # one scatter per instant; each window is a slice
         for i, k in enumerate(steps):
-            scene = ScoringScene(layers.smap, agents_from_frames(log.agents[k:k + T], red[k:k + T], T))
+            scene = ScoringScene(layers.smap, table.window(k, red[k:k + T], T))
             hist = ego[max(0, k - HISTORY_STEPS):max(0, k - 1)] if k >= HISTORY_STEPS else None
             # one scorer call for [reference, tracked plan, executed, (rebased human)]: only EP couples
             # proposals, so it is re-normalised per pair (reference, candidate) as NAVSIM scores two at a time

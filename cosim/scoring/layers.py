@@ -74,6 +74,40 @@ def agents_from_frames(frames: list[AgentStates], red_light: np.ndarray, n_frame
     return ScoringAgents.build(boxes, valid, speed, ~static, red, ids=[str(u) for u in uids])
 
 
+class RolloutAgents:
+    """A whole rollout's agents in one table (S instants × U uids), built with one scatter per instant, so
+    that each 4 s scoring window is a slice: window(k) equals agents_from_frames(frames[k:k + n], ...)."""
+
+    def __init__(self, frames: list[AgentStates]):
+        self.uids = np.unique(np.concatenate([f.uid for f in frames])) if frames else np.zeros(0, int)
+        S, U = len(frames), len(self.uids)
+        self.boxes = np.zeros((S, U, 5))
+        self.valid = np.zeros((S, U), bool)
+        self.speed = np.zeros((S, U))
+        self.static = np.zeros(U, bool)
+        for t, f in enumerate(frames):
+            if len(f):
+                j = np.searchsorted(self.uids, f.uid)
+                self.boxes[t, j] = f.boxes()
+                self.valid[t, j] = True
+                self.speed[t, j] = f.speed_mps
+                self.static[j] |= f.kind == AgentType.STATIC
+
+    def window(self, k: int, red_light: np.ndarray, n_frames: int = 41) -> ScoringAgents:
+        """Instants k .. k + n_frames - 1 (past the end: no agents); red_light (T_r, P) from instant k."""
+        sl = slice(k, k + n_frames)
+        cols = np.flatnonzero(self.valid[sl].any(axis=0))
+        m = self.valid[sl].shape[0]
+        boxes = np.zeros((n_frames, len(cols), 5))
+        valid = np.zeros((n_frames, len(cols)), bool)
+        speed = np.zeros((n_frames, len(cols)))
+        boxes[:m], valid[:m], speed[:m] = self.boxes[sl][:, cols], self.valid[sl][:, cols], self.speed[sl][:, cols]
+        red = red_light[:n_frames]
+        if len(red) < n_frames:
+            red = np.concatenate([red, np.zeros((n_frames - len(red), red.shape[1]), bool)])
+        return ScoringAgents.build(boxes, valid, speed, ~self.static[cols], red, ids=[str(u) for u in self.uids[cols]])
+
+
 def constant_velocity_agents(agents: AgentStates, red_light_now: np.ndarray, n_frames: int = 41,
                              dt_s: float = 0.1) -> ScoringAgents:
     """PDM-Closed's planning observation: current agents moved at constant velocity; lights held."""

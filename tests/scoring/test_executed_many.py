@@ -1,8 +1,10 @@
-"""PDM-Closed over a whole rollout at once (the EP reference of every frame) equals planning frame by frame."""
+"""Whole-rollout scoring paths equal the frame-by-frame ones: PDM-Closed over every frame at once (the EP
+reference), and the rollout's agent table sliced per 4 s window."""
 
 import os
 
 import numpy as np
+import pytest
 
 from cosim.map import load_map
 from cosim.planners.pdm import PDMClosedPlanner
@@ -12,12 +14,32 @@ from cosim.session import ScenarioSpec, run_scenario
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def test_plan_many_equals_plan_frame_by_frame(tmp_path):
+@pytest.fixture(scope="module")
+def junction_run(tmp_path_factory):
     net = os.path.join(ROOT, "networks", "junction.net.xml")
     m = load_map(net)
     seen = []
     spec = ScenarioSpec(net, os.path.join(ROOT, "routes", "junction.rou.xml"), 25.0, 2, 20.0)
-    log = run_scenario(spec, "idm", str(tmp_path), m, frame_hooks=(lambda obs, plan: seen.append(obs),))[2]
+    log = run_scenario(spec, "idm", str(tmp_path_factory.mktemp("j")), m,
+                       frame_hooks=(lambda obs, plan: seen.append(obs),))[2]
+    return m, log, seen
+
+
+def test_rollout_agent_table_windows_equal_agents_from_frames(junction_run):
+    from cosim.scoring.layers import RolloutAgents, agents_from_frames
+
+    _, log, _ = junction_run
+    table = RolloutAgents(log.agents)
+    red = np.random.default_rng(0).random((len(log.agents), 7)) < 0.1
+    for k in list(range(0, len(log.agents), 7)) + [len(log.agents) - 12]:
+        a, b = agents_from_frames(log.agents[k:k + 41], red[k:k + 41]), table.window(k, red[k:k + 41])
+        assert a.ids == b.ids and a.n_objects > 0
+        for f in ("boxes", "valid", "speed_mps", "is_agent", "first_speed_mps", "red_light", "radius_m", "track_bbox"):
+            np.testing.assert_array_equal(getattr(b, f), getattr(a, f), err_msg=f)
+
+
+def test_plan_many_equals_plan_frame_by_frame(junction_run):
+    m, log, seen = junction_run
     assert len(seen) >= 20 and any(len(o.agents) for o in seen)
     pdm = PDMClosedPlanner(plan_steps=40)
     pdm.reset(m, log.route, 2)
