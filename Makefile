@@ -16,6 +16,7 @@ MCAP    ?=
 SUITE   ?= suites/default.toml
 WORKERS ?=
 BACKEND ?= local
+BUDGET  ?=
 
 .PHONY: help venv sim test networks bench replay score data train clean
 
@@ -25,7 +26,8 @@ help:
 	@echo "make networks   rebuild networks/*.net.xml from their plain-XML sources with netconvert"
 	@echo "make bench      where the time goes: per-stage costs, real-time factors, scoring, memory, scaling"
 	@echo "make data       generate MomADv2 expert demonstrations in SUMO (data/, not committed)"
-	@echo "make train      train MomADv2 stage I + II (resumable) into planner/checkpoints/momadv2.pt"
+	@echo "make train [BUDGET=minutes]   train MomADv2 stage I + II into planner/checkpoints/momadv2.pt; resumes"
+	@echo "                where the last call stopped (BUDGET: stop this call after that many minutes)"
 	@echo "make replay MCAP=runs/<run>/rollout.mcap   re-score a recording, write its .rrd and .png"
 	@echo "make score SUITE=suites/default.toml [WORKERS=N] [BACKEND=local|ray] [OUT=dir]   batch scoring"
 
@@ -58,7 +60,8 @@ data: $(STAMP)
 # OMP_WAIT_POLICY=PASSIVE: without it training slows 5-10x whenever another process takes a core
 train: $(STAMP)
 	OMP_WAIT_POLICY=PASSIVE $(BIN)/python -m planner.train --data data --out planner/checkpoints \
-		--steps1 4800 --steps2 2000 --variant-steps 300 --eval-every 400 --max-minutes 44
+		--steps1 4800 --steps2 2000 --variant-steps 300 --eval-every 400 --max-minutes 44 \
+		$(if $(BUDGET),--budget-minutes $(BUDGET))
 
 score: $(STAMP)
 	$(BIN)/cosim batch --suite $(SUITE) --resume --backend $(BACKEND) $(if $(WORKERS),--workers $(WORKERS)) \

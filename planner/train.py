@@ -253,7 +253,15 @@ def _parser() -> argparse.ArgumentParser:
                     help="speed-perturbation recovery targets and no speed dropout (an experiment; not the shipped recipe)")
     ap.add_argument("--max-minutes", type=float, default=0,
                     help="stage I time budget in minutes, across resumes; the LR schedule follows it (0: no limit)")
+    ap.add_argument("--budget-minutes", type=float, default=0,
+                    help="this call's time budget (stages I and II): checkpoint and stop, resume by running again (0: none)")
+    ap.add_argument("--budget-steps", type=int, default=0,
+                    help="this call's budget in optimisation steps (stages I and II), as --budget-minutes (0: none)")
     return ap
+
+
+class BudgetReached(Exception):
+    """This call's budget is spent; the state is checkpointed and the next call resumes from it."""
 
 
 def lr_at(s, total, base, warm=300, frac_time=0.0):
@@ -289,6 +297,14 @@ class Trainer:
             self.hist, self.stage, self.step = json.loads(state["hist"]), state["stage"], int(state["step"])
             self.variants = state.get("variants", {})
         self.gen = torch.Generator().manual_seed(a.seed + self.step)
+        # resumable to the step: the sampler's and torch's RNG and the losses since the last evaluation
+        self.recent_losses: list[float] = []
+        if state and "rng" in state:
+            self.gen.set_state(state["rng"])
+            torch.set_rng_state(state["torch_rng"])
+            self.recent_losses = [float(x) for x in state["recent_losses"].tolist()]
+        self.t_call = time.time()
+        self.steps_this_call = 0
         self.elapsed1 = float(state.get("elapsed1", 0.0)) if state else 0.0
         self.t_resume = time.time()
         self.best = min([r["L2avg"] for r in self.hist if r["stage"] == self.stage] or [float("inf")])
@@ -301,9 +317,18 @@ class Trainer:
     def checkpoint(self, opt, stage, step):
         obj = {"elapsed1": self.elapsed1 + (time.time() - self.t_resume if stage == "I" else 0.0),
                "config": json.dumps(self.cfg.to_dict()), "model": self.model.state_dict(), "opt": opt.state_dict(),
-               "stage": stage, "step": step, "hist": json.dumps(self.hist), "variants": self.variants}
+               "stage": stage, "step": step, "hist": json.dumps(self.hist), "variants": self.variants,
+               "rng": self.gen.get_state(), "torch_rng": torch.get_rng_state(),
+               "recent_losses": torch.tensor(self.recent_losses, dtype=torch.float64)}
         torch.save(obj, self.last + ".tmp")
         os.replace(self.last + ".tmp", self.last)
+
+    def _spent(self) -> bool:
+        """This call's budget (--budget-steps / --budget-minutes) is used up."""
+        self.steps_this_call += 1
+        a = self.a
+        return bool((a.budget_steps and self.steps_this_call >= a.budget_steps)
+                    or (a.budget_minutes and time.time() - self.t_call > a.budget_minutes * 60))
 
     def stage1(self) -> None:
         from tqdm import tqdm
@@ -313,7 +338,7 @@ class Trainer:
         if self.state and self.state["stage"] == "I":
             opt.load_state_dict(self.state["opt"])
         t_ck = time.time()
-        run_loss = []
+        run_loss = self.recent_losses
         bar = tqdm(range(self.step, a.steps1), initial=self.step, total=a.steps1, desc="stage I")
         for step in bar:
             el = self.elapsed1 + time.time() - self.t_resume
@@ -335,6 +360,7 @@ class Trainer:
             if done % a.eval_every == 0 or done == a.steps1:
                 m = evaluate_stage1(model, self.dv, self.vidx)
                 self.hist.append(dict(stage="I", step=done, train_loss=float(np.mean(run_loss[-a.eval_every:])), **m))
+                run_loss.clear()
                 bar.write(f"[stage I {done}] " + " ".join(f"{k}={v:.3f}" for k, v in m.items()))
                 if m["L2avg"] < self.best:
                     self.best = m["L2avg"]
@@ -347,7 +373,11 @@ class Trainer:
                 bar.write("stage I: time budget reached")
                 self.checkpoint(opt, "I", done)
                 break
+            if self._spent() and done < a.steps1:
+                self.checkpoint(opt, "I", done)
+                raise BudgetReached(f"stage I step {done}")
         self.stage, self.step = "II", 0
+        self.recent_losses.clear()
         best_path = os.path.join(a.out, "best_stage1.pt")
         if os.path.isfile(best_path):  # stage II starts from the best baseline
             model.load_state_dict(torch.load(best_path, weights_only=True)["state_dict"])
@@ -367,7 +397,7 @@ class Trainer:
         if self.state and self.state["stage"] == "II" and self.step > 0:
             opt.load_state_dict(self.state["opt"])
         t_ck = time.time()
-        run_loss = []
+        run_loss = self.recent_losses
         bar = tqdm(range(self.step, a.steps2), initial=self.step, total=a.steps2, desc="stage II")
         for step in bar:
             for g in opt.param_groups:
@@ -384,6 +414,7 @@ class Trainer:
             if done % a.eval_every == 0 or done == a.steps2:
                 m = evaluate_stage2(model, self.dv, self.cache_va, self.vidx, K)
                 self.hist.append(dict(stage="II", step=done, train_loss=float(np.mean(run_loss[-a.eval_every:])), **m))
+                run_loss.clear()
                 bar.write(f"[stage II {done}] " + " ".join(f"{k}={v:.3f}" for k, v in m.items()))
                 plot_curves(self.hist, os.path.join(a.out, "curves.png"))
                 if m["L2avg"] < self.best:
@@ -393,6 +424,9 @@ class Trainer:
             if time.time() - t_ck > a.ckpt_minutes * 60 or done == a.steps2:
                 self.checkpoint(opt, "II", done)
                 t_ck = time.time()
+            if self._spent() and done < a.steps2:
+                self.checkpoint(opt, "II", done)
+                raise BudgetReached(f"stage II step {done}")
         self.step = a.steps2
 
     def temporal_variants(self) -> None:
@@ -450,9 +484,13 @@ def main(argv=None) -> int:
     del tr, va
     print(f"train frames {ds.n}, val frames {dv.n}", flush=True)
     t = Trainer(a, ds, dv)
-    if t.stage == "I":
-        t.stage1()
-    t.stage2()
+    try:
+        if t.stage == "I":
+            t.stage1()
+        t.stage2()
+    except BudgetReached as e:
+        print(f"planner.train: this call's budget is spent at {e}; checkpointed in {t.last}, run again to resume")
+        return 0
     t.temporal_variants()
     t.finish()
     print(f"done in {(time.time() - t_start) / 60:.1f} min; planner file {os.path.join(a.out, 'momadv2.pt')}")
