@@ -117,7 +117,7 @@ def cmd_sim(a: argparse.Namespace) -> int:
     summary = summarize(log, log.route)
     write_json(os.path.join(out, "summary.json"), summary)
     print(format_summary(summary))
-    if not a.no_score and len(log.ego) > 1:  # a failed run is scored too: its missing frames count as failed
+    if not a.no_score:  # a failed run is scored too: its missing frames count as failed
         expert = None
         if a.planner != "expert" and not a.no_human:
             t0 = time.perf_counter()

@@ -50,6 +50,8 @@ def _check_plan(plan: Plan, planner: str, frame: int, min_horizon_s: float) -> n
         raise InputError(f"planner '{planner}' returned a malformed plan at frame {frame} (expected (N, 3) poses)")
     if not np.isfinite(poses).all():
         raise InputError(f"planner '{planner}' returned NaN/inf poses at frame {frame}")
+    if not (np.isfinite(plan.dt_s) and plan.dt_s > 0):
+        raise InputError(f"planner '{planner}' returned a plan with dt_s = {plan.dt_s} at frame {frame}")
     if plan.dt_s * len(poses) < min_horizon_s - 1e-6:
         raise InputError(f"planner '{planner}' returned a {plan.dt_s * len(poses):.1f} s plan at frame {frame}; "
                          f"at least {min_horizon_s:.0f} s is required")

@@ -26,7 +26,6 @@ EGO_ID = "ego"
 EXPERT_ACCEL_MPS2 = 1.8
 EXPERT_DECEL_MPS2 = 3.0
 EXPERT_LANE_CHANGE_MODE = 0b011000000101  # strategic + cooperative only (SUMO's default is 1621)
-EXPERT_PROP_DECEL_MPS2 = 4.5  # the expert's braking for objects SUMO does not know (scenario props)
 EGO_MAX_DECEL_MPS2 = 4.05  # NAVSIM comfort bound; followers keep their gap for this braking (platform-notes §1)
 
 
@@ -149,6 +148,7 @@ class World:
     script: object | None = None  # a cosim.scenarios Script: its commands are executed here after each step
     _props: dict = field(default_factory=dict)  # pid -> PlaceProp (cones, scripted pedestrians)
     _pending: list = field(default_factory=list)  # commands waiting for their vehicle to enter
+    _braking_for_prop: bool = False  # the expert is braking for a prop SUMO cannot see
     ego_id: str = EGO_ID  # the ego's SUMO id: "ego" when inserted, the demand vehicle's id after take_over
     _taken_over: bool = False
 
@@ -186,6 +186,7 @@ class World:
         self._static.clear()
         self._props.clear()
         self._pending.clear()
+        self._braking_for_prop = False
         self._teleports = self._collisions = 0
         self._last_road = ""
 
@@ -263,6 +264,7 @@ class World:
         else:  # SUMO's driver keeps driving it along its own route; only its box becomes the ego's
             v.setLength(vid, p.length_m)
             v.setWidth(vid, p.width_m)
+            v.setLaneChangeMode(vid, EXPERT_LANE_CHANGE_MODE)  # the same human reference as an inserted expert
         self._route_len = len(v.getRoute(vid))
         return remaining
 
@@ -371,11 +373,12 @@ class World:
 
     def _expert_sees_props(self, snap: Snapshot) -> None:
         """SUMO's driver cannot see what SUMO does not know (cones, a scripted pedestrian): the expert
-        brakes (up to 4.5 m/s²) for one in its corridor within its stopping distance, like a human."""
+        brakes (at its 3 m/s²) for one in its corridor within its stopping distance, like a human."""
         e = snap.ego
         u = np.array([np.cos(e.yaw_rad), np.sin(e.yaw_rad)])
         near = False
-        reach = e.speed_mps ** 2 / (2 * EXPERT_PROP_DECEL_MPS2) + PACIFICA.front_length_m + 6.0
+        # setSpeed under SUMO's default speed mode brakes at most at the vType's decel (the expert's 3 m/s²)
+        reach = e.speed_mps ** 2 / (2 * EXPERT_DECEL_MPS2) + PACIFICA.front_length_m + 6.0
         for p in self._props.values():
             # where it is and where it walks to in the next 2 s: a human sees a pedestrian heading for the road
             heading = np.array([np.cos(p.yaw_rad), np.sin(p.yaw_rad)]) * p.speed_mps
@@ -387,9 +390,9 @@ class World:
             if near:
                 break
         if near:
-            traci.vehicle.setSpeed(self.ego_id, max(e.speed_mps - EXPERT_PROP_DECEL_MPS2 * self.cfg.step_s, 0.0))
+            traci.vehicle.setSpeed(self.ego_id, max(e.speed_mps - EXPERT_DECEL_MPS2 * self.cfg.step_s, 0.0))
             self._braking_for_prop = True
-        elif getattr(self, "_braking_for_prop", False):
+        elif self._braking_for_prop:
             traci.vehicle.setSpeed(self.ego_id, -1.0)
             self._braking_for_prop = False
 
@@ -539,11 +542,12 @@ def bare_stepping(net: str, routes: list[str], additional: list[str], seed: int,
     for _ in range(int(warmup_s * 10)):
         traci.simulationStep()
     n = int(seconds * 10)
-    counts = []
-    t0 = time.perf_counter()
-    for _ in range(n):
-        traci.simulationStep()
-    dt = time.perf_counter() - t0
-    counts.append(traci.vehicle.getIDCount())
-    traci.close()
-    return {"step_ms": 1000 * dt / n, "vehicles_at_end": counts[-1]}
+    try:
+        t0 = time.perf_counter()
+        for _ in range(n):
+            traci.simulationStep()
+        dt = time.perf_counter() - t0
+        count = traci.vehicle.getIDCount()
+    finally:
+        traci.close()
+    return {"step_ms": 1000 * dt / n, "vehicles_at_end": count}

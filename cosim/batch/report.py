@@ -124,9 +124,6 @@ class Report:
     def ok_of(self, p: PlannerEntry, net: str | None = None) -> list[dict]:
         return [r for r in self.ok if r["planner"] == p.spec and (net is None or r["net"] == net)]
 
-    def n_unscored(self, p: PlannerEntry, net: str | None = None) -> int:
-        return sum(1 for r in self.unscored if r["planner"] == p.spec and (net is None or r["net"] == net))
-
     def n_ended_early(self, p: PlannerEntry) -> int:
         return sum(1 for r in self.ended_early if r["planner"] == p.spec)
 

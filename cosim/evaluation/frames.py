@@ -40,6 +40,7 @@ from cosim.scoring.scorer import EPDMS_KEYS, at_fault_objects, score_proposals
 
 HISTORY_STEPS = 15  # NAVSIM's past trajectory: states at -1.5 ... -0.2 s (14 of them)
 PLAN_STRIDE = 5  # steps between planning frames
+PLAN_DT_S = 0.5  # spacing of the reference's, the expert's executed and the rebased human's poses
 HUMAN_MODES = ("expert", "rebased", "none")
 COMPLETED_ENDS = ("time limit reached", "route completed")  # every other end of a rollout is a failure
 CLOSED_LOOP_UNFILTERED = ("nc",)  # never forgiven in the closed-loop view
@@ -110,7 +111,7 @@ def expert_verdicts(log: RolloutLog, expert: RolloutLog, m: MapData, steps: np.n
     hum = {k: np.ones(len(steps)) for k in EPDMS_KEYS}
     if not has.any():
         return hum, has
-    layers = scoring_map(m, expert.route)
+    layers = scoring_map(m, expert.route or log.route)  # a salvaged recording may lack the expert's route
     red = red_mask(expert, m, layers)
     table = RolloutAgents(expert.agents)
     cache: dict[int, dict] = {}
@@ -210,7 +211,10 @@ def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
         horizon = cfg.horizon_steps * cfg.dt_s
         groups = [refs, plans] + ([list(rebased)] if rebased is not None else [])
         init = np.concatenate([ego[steps]] * len(groups))
-        ref_poses = np.stack([plan_to_reference(ego[k], p, 0.5, horizon, cfg.dt_s) for g in groups for k, p in zip(steps, g)])
+        dts = [[PLAN_DT_S] * len(frames), [PLAN_DT_S if is_expert else f.plan_dt_s for f in frames]] + \
+            ([[PLAN_DT_S] * len(frames)] if rebased is not None else [])  # each plan at its own spacing
+        ref_poses = np.stack([plan_to_reference(ego[k], p, dt, horizon, cfg.dt_s)
+                              for g, gd in zip(groups, dts) for k, p, dt in zip(steps, g, gd)])
         sim = simulate(ref_poses, init, cfg.dt_s).reshape(len(groups), len(frames), T, -1)
         table = RolloutAgents(log.agents)  # one scatter per instant; each window is a slice
         for i, k in enumerate(steps):
@@ -272,7 +276,6 @@ def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
         out[name] = v
     out["human"] = hum if use_human else None
     out["at_fault_agents"] = sorted(at_fault, key=lambda u: int(u) if u.lstrip("-").isdigit() else u)
-    out["plans"] = np.asarray(plans)
     out["layers"], out["red"] = layers, red  # reused by the scenario-level red-light count
     out["reference_plans"] = np.asarray(refs)
     return out

@@ -184,8 +184,9 @@ def format_forgiven(s: dict) -> str | None:
         return "human filter: off"
     cl, ps = h["forgiven_frames"]["closed_loop"], h["forgiven_frames"]["pseudo_sim"]
     cells = "  ".join(f"{k.upper()} {cl[k]}/{ps[k]}" for k in cl)
-    return (f"human filter ({h['mode']}: the expert's own rollout at the same route progress, "
-            f"{h['frames_with_human']} frames): forgiven frames closed loop/pseudo-sim  {cells}")
+    what = {"expert": "the expert's own rollout at the same route progress",
+            "rebased": "the expert's future rebased onto the ego"}.get(h["mode"], h["mode"])
+    return (f"human filter ({what}, {h['frames_with_human']} frames): forgiven frames closed loop/pseudo-sim  {cells}")
 
 
 def format_table(s: dict) -> str:

@@ -3,8 +3,8 @@
 Passed = no at-fault collision, never off the road, no red light run, the run did not fail, and
 the situation was resolved within the type's time limit after its trigger: the ego passed the
 type's goal on its route (past the work zone, through the junction, merged, past the crossing
-pedestrian), or, for a stalled vehicle, passed it or stopped behind it; types without a goal
-(cut-in, hard-braking lead) are resolved when the ego drove on at least 20 m after the trigger.
+pedestrian), or, for a stalled vehicle, passed it or stopped behind it; a cut-in or a hard-braking lead
+is resolved when the ego drove on at least 20 m after the cutter is in its lane / the lead drives on.
 """
 
 from __future__ import annotations
@@ -13,6 +13,8 @@ import numpy as np
 
 MIN_GAIN_M = 20.0
 STOPPED_MPS = 0.3
+# types without a goal on the route: the ego must drive on MIN_GAIN_M after this event
+DRIVE_ON_AFTER = {"cut-in": "cutter in the ego's lane", "hard-braking-lead": "lead drives on"}
 
 
 def scenario_outcome(log, scores: dict) -> dict | None:
@@ -50,7 +52,6 @@ def _resolved(log, sc: dict, trig: float) -> tuple[bool, str]:
     win = (t >= trig - 1e-9) & (t <= trig + limit + 1e-9)
     if not win.any():
         return False, "not resolved: the run ended at the trigger"
-    p0 = prog[win][0]
     site = sc.get("site", {})
     done = log.end_reason == "route completed"
     if sc["type"] == "stalled-vehicle":
@@ -66,6 +67,14 @@ def _resolved(log, sc: dict, trig: float) -> tuple[bool, str]:
         if prog[win].max() >= goal or done:
             return True, "resolved within the time limit"
         return False, f"not resolved within {limit:.0f} s (route progress {prog[win].max():.0f} of {goal:.0f} m)"
-    if prog[win].max() - p0 >= MIN_GAIN_M or done:
+    after = DRIVE_ON_AFTER.get(sc["type"])
+    t_ev = next((e["time_s"] for e in sc.get("events", []) if e["what"] == after), None) if after else None
+    if after and t_ev is None:
+        return False, f"not resolved: the situation did not complete within the run ({after} never happened)"
+    since = win & (t >= (t_ev if t_ev is not None else trig) - 1e-9)
+    if not since.any():
+        return False, f"not resolved within {limit:.0f} s ({after} too late)"
+    gain = prog[since].max() - prog[since][0]
+    if gain >= MIN_GAIN_M or done:
         return True, "drove on within the time limit"
-    return False, f"not resolved within {limit:.0f} s (drove {prog[win].max() - p0:.0f} m after the trigger)"
+    return False, f"not resolved within {limit:.0f} s (drove {gain:.0f} m after '{after or 'the trigger'}')"

@@ -20,6 +20,8 @@ PED_L_M, PED_W_M = 0.6, 0.6
 CONE_PID0, PED_PID = 1000, 2000
 STREAM_START_M = 150.0  # stream vehicles enter this far before the end of their approach
 STREAM_TRIGGER_M = 120.0  # the oncoming stream starts when the ego is this far from its junction
+MERGE_TRIGGER_M = 300.0  # the mainline stream starts when the ego is this far from its merge edge
+APPROACH_M = 150.0  # a work zone appears when the ego is this far from it (beyond the 80 m observation)
 
 
 def _route_lane_on(m: MapData, route, edge: str) -> int:
@@ -31,7 +33,7 @@ def _route_lane_on(m: MapData, route, edge: str) -> int:
 @dataclass
 class ClosureScript(Script):
     def step(self, view: View) -> list:
-        if self.triggered_at_s is not None:
+        if self.triggered_at_s is not None or self.progress_m(view) < self.site["trigger_s_m"]:
             return []
         self.triggered_at_s = view.time_s
         edge = self.site["edge"]
@@ -77,7 +79,9 @@ class LaneClosure(ScenarioType):
         raise self.no_place(m)
 
     def script(self, m, route, placement, params):
-        return ClosureScript(m, route, params, dict(placement.site))
+        site = dict(placement.site)  # the work zone appears as the ego approaches it
+        site["trigger_s_m"] = round(max(edge_start_s(route, m, site["edge"]) + params["start_m"] - APPROACH_M, 0.0), 2)
+        return ClosureScript(m, route, params, site)
 
 
 # ---- jaywalking pedestrian ---------------------------------------------------------------------
@@ -234,7 +238,9 @@ class DenseMerge(ScenarioType):
     def script(self, m, route, placement, params):
         site = dict(placement.site)
         e = m.edge_index[site["edge"]]
-        site["goal_s_m"] = round(edge_start_s(route, m, site["edge"]) + float(m.edge_length_m[e]) + 5.0, 2)
+        s0 = edge_start_s(route, m, site["edge"])
+        site["goal_s_m"] = round(s0 + float(m.edge_length_m[e]) + 5.0, 2)
+        site["trigger_s_m"] = round(max(s0 - MERGE_TRIGGER_M, 0.0), 2)  # the target lane is full when the ego arrives
         return StreamScript(m, route, params, site)
 
 

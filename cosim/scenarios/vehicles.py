@@ -8,11 +8,12 @@ import numpy as np
 
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
-from cosim.scenarios.base import (AddVehicle, ChangeLane, Param, Placement, ScenarioType, Script, SetSpeed, View,
+from cosim.scenarios.base import (AddVehicle, ChangeLane, NoPlace, Param, Placement, ScenarioType, Script, SetSpeed, View,
                                   edge_start_s, route_around, sumo_lane_index)
 from cosim.vehicle import PACIFICA
 
 DT_S = 0.1
+APPROACH_M = 150.0  # a stalled vehicle appears when the ego is this far from it (beyond the 80 m observation)
 
 
 def long_edges(m: MapData, min_len_m: float, min_lanes: int = 1) -> list[int]:
@@ -169,15 +170,11 @@ class StalledScript(Script):
     def step(self, view: View) -> list:
         if self.triggered_at_s is not None:
             return [SetSpeed(self.vid, 0.0)] if self.vid in view.actors else []
-        edge = self.site["edge"]
-        e = self.m.edge_index[edge]
-        lane = next(ln for ln in self.route.lane_sequence if self.m.lane_edge[ln] == e)
-        idx = int(self.m.lane_ids[lane].rsplit("_", 1)[1])
-        pos = min(self.params["pos_frac"] * self.m.edge_length_m[e], self.m.edge_length_m[e] - 15.0)
+        if self.progress_m(view) < self.site["route_s_m"] - APPROACH_M:
+            return []  # it breaks down where the ego will find it, not before the ego is near
+        edge, idx, pos = self.site["edge"], self.site["lane"], self.site["pos_m"]
         self.triggered_at_s = view.time_s
-        self.site.update(lane=idx, pos_m=round(float(pos), 2),
-                         route_s_m=round(edge_start_s(self.route, self.m, edge) + float(pos), 2))
-        self.event(view, "stalled vehicle placed", lane=idx, pos_m=round(float(pos), 2))
+        self.event(view, "stalled vehicle placed", lane=idx, pos_m=pos)
         self.watch = (self.vid,)
         return [AddVehicle(self.vid, (edge,), idx, pos, 0.0, speed_mode=0, lane_change_mode=0), SetSpeed(self.vid, 0.0)]
 
@@ -187,11 +184,17 @@ class Stalled(ScenarioType):
     def place(self, m, rng, params):
         try:  # where the ego can pass it in a free adjacent lane, if the net has one
             return _place_on_edge(self, m, rng, 150.0, 2)
-        except Exception:
+        except NoPlace:
             return _place_on_edge(self, m, rng, 150.0, 1)
 
     def script(self, m, route, placement, params):
-        return StalledScript(m, route, params, dict(placement.site))
+        site = dict(placement.site)
+        e = m.edge_index[site["edge"]]
+        lane = next(ln for ln in route.lane_sequence if m.lane_edge[ln] == e)
+        pos = min(params["pos_frac"] * m.edge_length_m[e], m.edge_length_m[e] - 15.0)
+        site.update(lane=sumo_lane_index(m, lane), pos_m=round(float(pos), 2),
+                    route_s_m=round(edge_start_s(route, m, site["edge"]) + float(pos), 2))
+        return StalledScript(m, route, params, site)
 
 
 # ---- red-light runner ---------------------------------------------------------------------------

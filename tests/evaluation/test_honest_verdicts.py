@@ -155,3 +155,21 @@ def test_per_frame_epdms_is_navsims_formula(road):
     weighted = 5 * sub["ep"] + 5 * sub["ttc"] + 2 * sub["lk"] + 2 * sub["hc"] + 2 * ec * has_ec
     want = sub["nc"] * sub["dac"] * sub["ddc"] * sub["tlc"] * weighted / np.where(has_ec, 16.0, 14.0)
     np.testing.assert_allclose(sub["epdms"], want, atol=2e-6)  # per-frame values are stored to 6 decimals
+
+
+def test_plans_at_their_own_spacing_and_length_are_scored_as_planned(road):
+    """A planner may return plans at any dt_s and of varying length (>= 4 s): pseudo-simulation tracks
+    each at its own spacing (the same path at 0.25 s scores as at 0.5 s)."""
+    m = road[0]
+    base = make_log(road, "p", 20.0)
+    fine = make_log(road, "p", 20.0)
+    ego = np.asarray(fine.ego)
+    for i, f in enumerate(fine.frames):
+        n = 17 if i % 2 else 20  # 4.25 s or 5 s of plan, alternating
+        t = f.step + 2.5 * np.arange(1, n + 1)  # instants (0.1 s steps) of a 0.25 s spacing
+        poses = np.stack([np.interp(t, np.arange(len(ego)), ego[:, c]) for c in range(3)], 1)
+        fine.frames[i] = FrameRecord(f.frame_id, f.prev_frame_id, f.step, f.time_s, f.command, f.progress_m,
+                                     poses, 0.25, None)
+    a, b = evaluate(base, m, None), evaluate(fine, m, None)
+    np.testing.assert_allclose(b["pseudo_sim"]["per_frame"]["epdms"], a["pseudo_sim"]["per_frame"]["epdms"], atol=0.02)
+    np.testing.assert_allclose(b["pseudo_sim"]["per_frame"]["ep"], a["pseudo_sim"]["per_frame"]["ep"], atol=0.02)

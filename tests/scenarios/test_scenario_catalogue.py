@@ -151,7 +151,7 @@ def test_unprotected_left_has_a_dense_oncoming_stream(tmp_path):
 
 
 def test_dense_merge_feeds_the_target_lane_at_the_drawn_headway(tmp_path):
-    m, log = run("highway_merge", "dense-merge:headway_s=1.5", "expert", tmp_path, seconds=20.0)
+    m, log = run("highway_merge", "dense-merge:headway_s=1.5", "expert", tmp_path, seconds=35.0)
     assert log.scenario["site"]["ending_lane"] == "hw_accel_0"
     stream = [v for k, v in log.scenario["actor_uids"].items() if k.startswith("scn_stream")]
     first = sorted(track(log, u)[0, 0] for u in stream if len(track(log, u)))
