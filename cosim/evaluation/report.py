@@ -6,12 +6,11 @@ from __future__ import annotations
 import numpy as np
 
 from cosim.evaluation.closedloop import ClosedLoopConfig, bench2drive, nuplan_cls, segment_comfort, speed_limit_compliance
-from cosim.evaluation.frames import human_plans, run_failed, score_frames
+from cosim.evaluation.frames import expert_index, human_plans, red_mask, run_failed, score_frames
 from cosim.scoring.layers import scoring_map
 from cosim.evaluation.openloop import diversity, l2_at, plan_collision_rate, to_local, tpc, tpc_time_aligned
 from cosim.geometry.boxes import box_corners_and_center
 from cosim.map.netmap import MapData
-from cosim.observation import LaneLights
 from cosim.rollout_log import RolloutLog, agent_table
 from cosim.scenarios.outcome import scenario_outcome
 from cosim.scoring.config import ScorerConfig
@@ -36,8 +35,7 @@ def red_light_runs(log: RolloutLog, m: MapData, layers=None, red: np.ndarray | N
     """
     if layers is None or red is None:
         layers = scoring_map(m, log.route)
-        lights = LaneLights(m)
-        red = layers.red_light_mask(np.stack([lights.lane_states(t) for t in log.tls]))
+        red = red_mask(log, m, layers)
     ego = np.asarray(log.ego)
     c = rear_axle_to_center(ego[:, :2], ego[:, 2])
     pts = box_corners_and_center(c[:, 0], c[:, 1], ego[:, 2], PACIFICA.length_m, PACIFICA.width_m)  # (S, 5, 2)
@@ -148,9 +146,8 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
         if expert is not None:
             truth = human_plans(log, expert, steps, n)
             # the expert's future exists only while its rollout lasts
-            pe = np.asarray(expert.progress_m)
-            j = np.minimum(np.searchsorted(pe, np.asarray(log.progress_m)[steps]), len(pe) - 1)
-            valid = (j[:, None] + 5 * np.arange(1, n + 1)[None]) < len(pe)
+            j = expert_index(log, expert, steps)
+            valid = (j[:, None] + 5 * np.arange(1, n + 1)[None]) < len(expert.progress_m)
             ol.update(l2_at(plans, truth, valid))
         ol.update(plan_collision_rate(plans, steps, boxes, uid >= 0))
         local = to_local(plans, ego[steps])

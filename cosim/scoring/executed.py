@@ -45,13 +45,7 @@ def score_executed(obs: Observation, poses: np.ndarray, layers, num_lanes: int, 
     """NAVSIM subscores of plans as they would be executed: (N, T, 3) world poses at plan_dt_s, tracked from
     the real ego state by LQR + bicycle, against constant-velocity agents with red on-route connectors as
     obstacles. Shared by PDM-Closed and MomADv2's rule selection."""
-    refs = plan_to_reference(obs.ego_state, poses, plan_dt_s, scorer.horizon_steps * 0.1, 0.1)
-    states = simulate(refs, obs.ego_state, 0.1)
-    lane_states = np.zeros((1, num_lanes), np.int8)
-    lane_states[0, obs.map.lane] = obs.map.tl_state
-    red = layers.red_light_mask(lane_states)[0]
-    scene = ScoringScene(layers.smap, constant_velocity_agents(obs.agents, red, scorer.n_samples))
-    return score_proposals(states, scene, scorer)
+    return score_executed_many([obs], np.asarray(poses)[None], layers, num_lanes, scorer, plan_dt_s)[0]
 
 
 def score_executed_many(observations: list, poses: np.ndarray, layers, num_lanes: int, scorer: ScorerConfig,
@@ -61,10 +55,10 @@ def score_executed_many(observations: list, poses: np.ndarray, layers, num_lanes
     One LQR + bicycle call over every proposal of every frame; the map, collisions, TTC and lights
     are then scored frame by frame. Identical results."""
     F, N = poses.shape[:2]
-    horizon_s = scorer.horizon_steps * 0.1
-    refs = np.stack([plan_to_reference(o.ego_state, p, plan_dt_s, horizon_s, 0.1) for o, p in zip(observations, poses)])
+    horizon_s = scorer.horizon_steps * scorer.dt_s
+    refs = np.stack([plan_to_reference(o.ego_state, p, plan_dt_s, horizon_s, scorer.dt_s) for o, p in zip(observations, poses)])
     init = np.repeat(np.stack([o.ego_state for o in observations]), N, axis=0)
-    states = simulate(refs.reshape(F * N, *refs.shape[2:]), init, 0.1)
+    states = simulate(refs.reshape(F * N, *refs.shape[2:]), init, scorer.dt_s)
     out = []
     for f, obs in enumerate(observations):
         lane_states = np.zeros((1, num_lanes), np.int8)
