@@ -375,20 +375,16 @@ class World:
         """SUMO's driver cannot see what SUMO does not know (cones, a scripted pedestrian): the expert
         brakes (at its 3 m/s²) for one in its corridor within its stopping distance, like a human."""
         e = snap.ego
-        u = np.array([np.cos(e.yaw_rad), np.sin(e.yaw_rad)])
         near = False
-        # setSpeed under SUMO's default speed mode brakes at most at the vType's decel (the expert's 3 m/s²)
-        reach = e.speed_mps ** 2 / (2 * EXPERT_DECEL_MPS2) + PACIFICA.front_length_m + 6.0
-        for p in self._props.values():
-            # where it is and where it walks to in the next 2 s: a human sees a pedestrian heading for the road
-            heading = np.array([np.cos(p.yaw_rad), np.sin(p.yaw_rad)]) * p.speed_mps
-            for t in (0.0, 0.5, 1.0, 1.5, 2.0):
-                d = np.array([p.x_m, p.y_m]) + t * heading - e.rear_xy_m
-                ahead, lat = float(d @ u), float(-d[0] * u[1] + d[1] * u[0])
-                if 0.0 < ahead < reach + t * e.speed_mps and abs(lat) < 0.5 * (PACIFICA.width_m + p.width_m) + 0.6:
-                    near = True
-            if near:
-                break
+        if self._props:
+            u = np.array([np.cos(e.yaw_rad), np.sin(e.yaw_rad)])
+            p = np.array([[q.x_m, q.y_m, q.yaw_rad, q.speed_mps, q.width_m] for q in self._props.values()])  # (P, 5)
+            t = np.array([0.0, 0.5, 1.0, 1.5, 2.0])[:, None]  # where each is now and walks to in the next 2 s
+            x = p[:, 0] + t * p[:, 3] * np.cos(p[:, 2]) - e.rear_xy_m[0]  # (5, P)
+            y = p[:, 1] + t * p[:, 3] * np.sin(p[:, 2]) - e.rear_xy_m[1]
+            ahead, lat = x * u[0] + y * u[1], -x * u[1] + y * u[0]
+            reach = e.speed_mps ** 2 / (2 * EXPERT_DECEL_MPS2) + PACIFICA.front_length_m + 6.0 + t * e.speed_mps
+            near = bool(((ahead > 0.0) & (ahead < reach) & (np.abs(lat) < 0.5 * (PACIFICA.width_m + p[:, 4]) + 0.6)).any())
         if near:
             traci.vehicle.setSpeed(self.ego_id, max(e.speed_mps - EXPERT_DECEL_MPS2 * self.cfg.step_s, 0.0))
             self._braking_for_prop = True
