@@ -326,7 +326,11 @@ def _recorded_rollout(spec, p: str, tmp: str, m, i: int):
     t0 = time.perf_counter()
     rec = make_recorder(os.path.join(tmp, f"{p.replace(':', '_')}-{i}.mcap"), m, spec, p)
     t_open = time.perf_counter() - t0
-    _, _, log = run_scenario(spec, p, tmp, m, observers=(rec,))
+    try:
+        _, _, log = run_scenario(spec, p, tmp, m, observers=(rec,))
+    except BaseException:
+        rec.close()  # the recorder's child process must not outlive a failed rollout
+        raise
     if log.error:
         rec.close()
         raise RuntimeError(log.error)

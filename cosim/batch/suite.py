@@ -289,7 +289,7 @@ def _hard(v, path: str, where: str) -> list:
     return specs
 
 
-_MAPS: dict = {}
+_MAPS: dict = {}  # (path, mtime) -> MapData while suites load in this process: a rebuilt net is read anew
 
 
 def _placeable(net: str, spec: str, seed: int, skipped: list[str]) -> bool:
@@ -297,7 +297,11 @@ def _placeable(net: str, spec: str, seed: int, skipped: list[str]) -> bool:
     from cosim.map import load_map
     from cosim.scenarios import NoPlace, prepare
 
-    m = _MAPS.get(net) or _MAPS.setdefault(net, load_map(net))
+    key = (net, os.path.getmtime(net))
+    m = _MAPS.get(key)
+    if m is None:
+        _MAPS.clear()  # one net at a time: suites list their blocks net by net
+        m = _MAPS[key] = load_map(net)
     try:
         prepare(spec, m, seed)
         return True
