@@ -425,12 +425,29 @@ class World:
                                                        "motorcycle", "moped", "taxi", "evehicle", "emergency"])
                 if self.cfg.controlled_ego:  # the planner may drive into the work zone: moveToXY must still map it
                     v.setVehicleClass(self.ego_id, "ignoring")
+            elif isinstance(cmd, sc.SwitchLight):
+                self._switch_light(cmd)
             elif isinstance(cmd, sc.PlaceProp):
                 self._props[cmd.pid] = cmd
             elif isinstance(cmd, sc.RemoveProp):
                 self._props.pop(cmd.pid, None)
         except traci.TraCIException as e:
             raise InputError(f"the scenario could not {type(cmd).__name__} ({e})") from None
+
+    def _switch_light(self, cmd) -> None:
+        tid = self.tls_ids[cmd.tls]
+        prog = traci.trafficlight.getProgram(tid)
+        logic = next((lg for lg in traci.trafficlight.getAllProgramLogics(tid) if lg.programID == prog), None)
+        if logic is None:
+            return
+        states = [ph.state for ph in logic.phases]
+        for want in cmd.states:
+            for i, st in enumerate(states):
+                if st[cmd.link] == want and (cmd.other_link < 0 or st[cmd.other_link] in cmd.other_states):
+                    traci.trafficlight.setPhase(tid, i)
+                    if cmd.hold_s > 0:
+                        traci.trafficlight.setPhaseDuration(tid, cmd.hold_s)
+                    return
 
     def _props_as_agents(self) -> AgentStates | None:
         if not self._props:

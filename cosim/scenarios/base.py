@@ -73,6 +73,20 @@ class CloseLane:
 
 
 @dataclass(frozen=True)
+class SwitchLight:
+    """Start afresh (for its whole duration, or hold_s) the first phase of a light's running program in which `link`
+    shows a letter of `states` (tried in order: "gG" prefers a permissive green) and, where
+    other_link >= 0, other_link one of `other_states`. No qualifying phase: the light is left alone."""
+
+    tls: int  # index into MapData.tls_ids
+    link: int
+    states: str
+    other_link: int = -1
+    other_states: str = ""
+    hold_s: float = 0.0  # > 0: the phase lasts this long from now instead of its own duration
+
+
+@dataclass(frozen=True)
 class PlaceProp:
     """An object the world reports as an agent without SUMO knowing it: a cone (static) or a
     scripted pedestrian. Re-placing an existing id moves it."""

@@ -10,9 +10,9 @@ import numpy as np
 from cosim.map.netmap import MapData
 from cosim.map.route import build_route
 from cosim.scenarios.base import (AddVehicle, CloseLane, Param, Placement, PlaceProp, RemoveProp, ScenarioType, Script,
-                                  View, edge_start_s, lane_point, predecessors, route_around,
+                                  SwitchLight, View, edge_start_s, lane_point, predecessors, route_around,
                                   sumo_lane_index)
-from cosim.scenarios.vehicles import _crosses, long_edges
+from cosim.scenarios.vehicles import _crosses, long_edges, route_connection
 from cosim.types import AgentType
 
 CONE_L_M, CONE_W_M = 0.5, 0.5  # a traffic cone's footprint
@@ -20,6 +20,8 @@ PED_L_M, PED_W_M = 0.6, 0.6
 CONE_PID0, PED_PID = 1000, 2000
 STREAM_START_M = 150.0  # stream vehicles enter this far before the end of their approach
 STREAM_TRIGGER_M = 120.0  # the oncoming stream starts when the ego is this far from its junction
+SWITCH_M = 40.0  # a signalised unprotected left turns (permissive) green when the ego is this far from it
+HOLD_S = 30.0  # ... and stays so this long: the turn waits for a gap in the stream, not for the cycle
 MERGE_TRIGGER_M = 300.0  # the mainline stream starts when the ego is this far from its merge edge
 APPROACH_M = 150.0  # a work zone appears when the ego is this far from it (beyond the 80 m observation)
 
@@ -146,26 +148,42 @@ class Jaywalker(ScenarioType):
 # ---- unprotected left turn ---------------------------------------------------------------------
 @dataclass
 class StreamScript(Script):
-    """Inserts a vehicle every `headway_s` on an approach lane: an oncoming or mainline stream."""
+    """Inserts a vehicle every `headway_s` on an approach lane: an oncoming or mainline stream; with an
+    `n_vehicles` parameter a platoon of that many, after which the gap opens. Where the site names the
+    ego's light (`tls`, `link`), it turns green for the ego SWITCH_M before the junction."""
 
     n: int = 0
     next_s: float = 0.0
+    switched: bool = False
 
     def step(self, view: View) -> list:
+        cmds = self._light(view)
         if self.triggered_at_s is None:
             if self.progress_m(view) < self.site.get("trigger_s_m", -1.0):
-                return []  # the stream meets the ego at the conflict: it starts as the ego approaches
+                return cmds  # the stream meets the ego at the conflict: it starts as the ego approaches
             self.triggered_at_s = view.time_s
             self.next_s = view.time_s
             self.event(view, "stream starts", approach=self.site["approach"], headway_s=self.params["headway_s"])
-        if view.time_s + 1e-9 < self.next_s:
-            return []
+        platoon = round(self.params["n_vehicles"]) if "n_vehicles" in self.params else np.inf
+        if view.time_s + 1e-9 < self.next_s or self.n >= platoon:
+            return cmds
         self.next_s += self.params["headway_s"]
         self.n += 1
         # close enough to the conflict to be there when the ego is (an approach may be long)
         L = float(self.m.edge_length_m[self.m.edge_index[self.site["approach"]]])
-        return [AddVehicle(f"scn_stream{self.n}", tuple(self.site["stream_route"]), self.site["approach_lane"],
-                           max(0.0, L - STREAM_START_M), self.params["speed_mps"])]
+        return cmds + [AddVehicle(f"scn_stream{self.n}", tuple(self.site["stream_route"]), self.site["approach_lane"],
+                                  max(0.0, L - STREAM_START_M), self.params["speed_mps"])]
+
+    def _light(self, view: View) -> list:
+        """A long permissive green (the stream's green too) whatever the cycle: the turn is unprotected."""
+        if self.switched or self.site.get("tls", -1) < 0 or not view.tls:
+            return []
+        to_go = self.site["junction_entry_s_m"] - self.progress_m(view)
+        if to_go > SWITCH_M or to_go < 0.5:
+            return []
+        self.switched = True
+        self.event(view, "ego's light switched to green", was=view.tls[self.site["tls"]][self.site["link"]])
+        return [SwitchLight(self.site["tls"], self.site["link"], "gG", self.site["stream_link"], "Gg", hold_s=HOLD_S)]
 
 
 @dataclass(frozen=True)
@@ -193,7 +211,8 @@ class UnprotectedLeft(ScenarioType):
                 return Placement(route, {"junction_from": m.edge_ids[a], "approach": m.edge_ids[oe],
                                          "approach_lane": sumo_lane_index(m, o.from_lane),
                                          "stream_route": [m.edge_ids[oe], m.edge_ids[out]],
-                                         "signalised": bool(c.tls >= 0)})
+                                         "signalised": bool(c.tls >= 0),
+                                         "stream_link": int(o.link_index) if o.tls == c.tls else -1})
         raise self.no_place(m)
 
     def script(self, m, route, placement, params):
@@ -201,6 +220,9 @@ class UnprotectedLeft(ScenarioType):
         k = list(route.edge_ids).index(site["junction_from"])
         site["goal_s_m"] = round(float(route.junction_s_m[k, 1]) + 5.0, 2)
         site["trigger_s_m"] = round(max(float(route.junction_s_m[k, 0]) - STREAM_TRIGGER_M, 0.0), 2)
+        site["junction_entry_s_m"] = round(float(route.junction_s_m[k, 0]), 2)
+        conn = route_connection(m, route, k)  # the lane the ego turns from decides its light
+        site["tls"], site["link"] = (int(conn.tls), int(conn.link_index)) if conn is not None and conn.tls >= 0 else (-1, -1)
         return StreamScript(m, route, params, site)
 
 
@@ -255,9 +277,10 @@ JAYWALKER = Jaywalker("jaywalking-pedestrian", "a pedestrian crosses the ego's p
                        Param("from_left", 0.0, 1.0, "", ">= 0.5: from the left side of the road")),
                       time_limit_s=30.0, needs="an edge of >= 100 m")
 UNPROTECTED_LEFT = UnprotectedLeft("unprotected-left", "a left turn across a dense oncoming stream",
-                                   (Param("headway_s", 4.0, 7.0, "s", "time between oncoming vehicles"),
+                                   (Param("headway_s", 2.5, 3.5, "s", "time between oncoming vehicles in the platoon"),
+                                    Param("n_vehicles", 3.0, 5.0, "", "platoon size (rounded): after it the gap opens"),
                                     Param("speed_mps", 9.0, 13.0, "m/s", "their insertion speed")),
-                                   time_limit_s=35.0, needs="a left turn with an oncoming straight approach of >= 60 m")
+                                   time_limit_s=40.0, needs="a left turn with an oncoming straight approach of >= 60 m")
 DENSE_MERGE = DenseMerge("dense-merge", "merge from an ending lane into near-capacity traffic",
                          (Param("headway_s", 1.3, 2.0, "s", "time between mainline vehicles in the target lane"),
                           Param("speed_mps", 18.0, 26.0, "m/s", "their insertion speed")),

@@ -8,12 +8,14 @@ import numpy as np
 
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
-from cosim.scenarios.base import (AddVehicle, ChangeLane, NoPlace, Param, Placement, ScenarioType, Script, SetSpeed, View,
-                                  edge_start_s, route_around, sumo_lane_index)
+from cosim.scenarios.base import (AddVehicle, ChangeLane, NoPlace, Param, Placement, ScenarioType, Script, SetSpeed,
+                                  SwitchLight, View, edge_start_s, route_around, sumo_lane_index)
 from cosim.vehicle import PACIFICA
 
 DT_S = 0.1
 APPROACH_M = 150.0  # a stalled vehicle appears when the ego is this far from it (beyond the 80 m observation)
+SWITCH_LEAD_S = 3.0  # a red-light runner's junction turns green for the ego this long before the runner appears
+GREEN_HOLD_S = 20.0  # ... for this long (a short protected-left phase must not end while the ego gives way)
 
 
 def long_edges(m: MapData, min_len_m: float, min_lanes: int = 1) -> list[int]:
@@ -245,6 +247,7 @@ class RedLightScript(Script):
     vid: str = "scn_runner"
     released: bool = False
     entered: bool = False
+    switched: bool = False
 
     def step(self, view: View) -> list:
         if self.triggered_at_s is not None:
@@ -262,6 +265,10 @@ class RedLightScript(Script):
         entry = self.site["junction_entry_s_m"]
         tta = (entry - s) / max(view.ego_speed_mps, 3.0)
         green = view.tls and view.tls[self.site["tls"]][self.site["link"]] in "Gg"
+        if not self.switched and tta <= self.params["tta_s"] + SWITCH_LEAD_S and entry - s > 0.5:
+            self.switched = True  # the ego meets a fresh green (the runner's light red), whatever the cycle
+            self.event(view, "ego's light switched to green")
+            return [SwitchLight(self.site["tls"], self.site["link"], "Gg", self.site["runner_link"], "r", hold_s=GREEN_HOLD_S)]
         if not green or tta > self.params["tta_s"] or entry - s < 0.5:
             return []  # (an ego waiting at the stop line triggers it when its light turns green)
         self.triggered_at_s = view.time_s

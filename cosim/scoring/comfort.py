@@ -1,11 +1,11 @@
 """Comfort metrics: C (v1.1, §4.5), HC (v2, §5.4) and EC (two-frame extended comfort, §5.5).
 
-Signals are derived with ``scipy.signal.savgol_filter`` (default ``mode='interp'``, even windows as
-SciPy handles them). Savitzky-Golay filtering is linear, so each (n, window, polyorder, deriv,
-delta) filter is obtained once by running ``savgol_filter`` on the identity matrix and cached; a
-batch of signals is then filtered with one matrix product. The result equals calling
-``savgol_filter`` per signal up to floating-point summation order (~1e-15), before the 8-decimal
-rounding NAVSIM applies.
+Signals are derived as NAVSIM derives them, with ``scipy.signal.savgol_filter`` (default
+``mode='interp'``, even windows as SciPy handles them). Savitzky-Golay filtering is linear, so each
+(n, window, polyorder, deriv, delta) filter is one cached matrix (cosim.scoring.savgol, built with
+SciPy's own steps without importing SciPy); a batch of signals is then filtered with one matrix
+product. The result equals calling ``savgol_filter`` per signal up to floating-point summation
+order (~1e-14), before the 8-decimal rounding NAVSIM applies.
 """
 
 from __future__ import annotations
@@ -13,22 +13,19 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
-from scipy.signal import savgol_filter
 
 from cosim.control.state import StateIndex as S
 from cosim.scoring.config import ScorerConfig
+from cosim.scoring.savgol import savgol_operator
 
 __all__ = ["CHECK_NAMES", "comfort_checks", "comfort_signals", "comfort_v1", "extended_comfort", "history_comfort"]
 
 CHECK_NAMES = ("lon_accel", "lat_accel", "jerk", "lon_jerk", "yaw_accel", "yaw_rate")
 
 
-@lru_cache(maxsize=128)
 def _sg_operator(n: int, window: int, polyorder: int, deriv: int, delta: float) -> np.ndarray:
     """``(n, n)`` R with ``savgol_filter(x, ...) == x @ R`` along the last axis."""
-    r = savgol_filter(np.eye(n), min(window, n), polyorder, deriv=deriv, delta=delta, axis=-1)
-    r.setflags(write=False)
-    return r
+    return savgol_operator(n, min(window, n), polyorder, deriv, delta)
 
 
 def _sg(x: np.ndarray, window: int, polyorder: int, deriv: int = 0, delta: float = 1.0) -> np.ndarray:

@@ -139,15 +139,41 @@ def test_red_light_runner_enters_its_junction_on_red(tmp_path):
     assert enter[0]["runner_light"] in "rR"
 
 
-def test_unprotected_left_has_a_dense_oncoming_stream(tmp_path):
-    m, log = run("t_junction", "unprotected-left:headway_s=2.5", "expert", tmp_path, seconds=30.0)
+def lights(log, tls: int, link: int, t0: float, t1: float) -> str:
+    """One letter per instant in [t0, t1]: link `link` of light `tls`."""
+    return "".join(st[tls][link] for t, st in zip(log.times_s, log.tls) if t0 - 1e-9 <= t <= t1 + 1e-9)
+
+
+def test_red_light_runner_meets_an_ego_green_that_lasts(tmp_path):
+    # seed 3001 on junction: the ego turns left, whose protected phase lasts 10 s; the green must hold 20 s
+    m, log = run("junction", "red-light-runner", "expert", tmp_path, seconds=35.0, seed=3001, routes=True)
+    site, (sw,) = log.scenario["site"], events(log, "ego's light switched to green")
+    seen = lights(log, site["tls"], site["link"], sw["time_s"] + 0.2, sw["time_s"] + 19.8)
+    assert set(seen) <= set("Gg") and len(seen) >= 190, seen
+    assert set(lights(log, site["tls"], site["runner_link"], sw["time_s"] + 0.2, sw["time_s"] + 19.8)) == {"r"}
+
+
+def test_unprotected_left_platoon_then_a_gap(tmp_path):
+    m, log = run("t_junction", "unprotected-left:headway_s=2.5,n_vehicles=5", "expert", tmp_path, seconds=40.0)
     site = log.scenario["site"]
     stream = [v for k, v in log.scenario["actor_uids"].items() if k.startswith("scn_stream")]
-    assert len(stream) >= 5  # one every 2.5 s (those the ego saw: the readout is 120 m around it)
-    # the oncoming vehicles really drive past the ego's turn: seen near it, moving
+    assert len(stream) == 5  # the drawn platoon, then no more
+    # the oncoming vehicles really drive past the ego's turn: seen near it, moving, 2.5 s apart
     seen = [tr for u in stream if len(tr := track(log, u))]
     assert len(seen) >= 3 and sum(1 for tr in seen if tr[:, 1].max() > 5.0) >= 3
-    assert site["approach"] != log.route.edge_ids[0]
+    passing = sorted(tr[np.argmax(tr[:, 2] > -30.0), 0] for tr in seen if (tr[:, 2] > -30.0).any())  # x = -30 m
+    assert len(passing) == 5 and (passing[-1] - passing[0]) / 4 == pytest.approx(2.5, abs=0.3)  # mean headway
+    assert site["approach"] != log.route.edge_ids[0] and site["tls"] == -1  # a priority junction: no light
+
+
+def test_signalised_unprotected_left_is_a_long_permissive_green(tmp_path):
+    m, log = run("junction", "unprotected-left", "expert", tmp_path, seconds=60.0, seed=3000)
+    site, (sw,) = log.scenario["site"], events(log, "ego's light switched to green")
+    # the ego's turn yields ('g') while the oncoming stream has its green, for the whole hold (the program's
+    # own permissive phase and clearance last 25 s)
+    seen = lights(log, site["tls"], site["link"], sw["time_s"] + 0.2, sw["time_s"] + 29.8)
+    assert set(seen) == {"g"} and len(seen) >= 290, seen
+    assert set(lights(log, site["tls"], site["stream_link"], sw["time_s"] + 0.2, sw["time_s"] + 29.8)) <= set("Gg")
 
 
 def test_dense_merge_feeds_the_target_lane_at_the_drawn_headway(tmp_path):
