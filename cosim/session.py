@@ -41,7 +41,7 @@ def run_scenario(spec: ScenarioSpec, planner_spec: str, out_dir: str, m: MapData
 
     rollout_s: drive only this long (a two-stage restart); the traffic and the ego route are still
     generated for spec.seconds, so that the restart's world is the original one."""
-    planner = make_planner(planner_spec)
+    planner = make_planner(planner_spec) if isinstance(planner_spec, str) else planner_spec  # or a Planner
     m = m or load_map(spec.net)
     os.makedirs(out_dir, exist_ok=True)
     if spec.scenario and spec.ego_id:

@@ -253,6 +253,9 @@ def _parser() -> argparse.ArgumentParser:
                     help="speed-perturbation recovery targets and no speed dropout (an experiment; not the shipped recipe)")
     ap.add_argument("--max-minutes", type=float, default=0,
                     help="stage I time budget in minutes, across resumes; the LR schedule follows it (0: no limit)")
+    ap.add_argument("--init", default="",
+                    help="start from this planner file's weights (e.g. planner/checkpoints/momadv2.pt for a DAgger round)")
+    ap.add_argument("--no-dagger", action="store_true", help="leave out the aggregated rounds in DATA/dagger/r*/")
     ap.add_argument("--budget-minutes", type=float, default=0,
                     help="this call's time budget (stages I and II): checkpoint and stop, resume by running again (0: none)")
     ap.add_argument("--budget-steps", type=int, default=0,
@@ -287,10 +290,18 @@ class Trainer:
             cfg = ModelConfig.from_dict(json.loads(state["config"]))
             anchors = state["model"]["anchors"].view(3, cfg.M_c, cfg.T, 2)
             print(f"resuming from {self.last}: stage {state['stage']} step {state['step']}", flush=True)
+        elif a.init:  # fine-tune a planner file (a DAgger round): its config, anchors and weights
+            from planner.agent import load_model
+
+            init_model = load_model(a.init)[0]
+            cfg, anchors = init_model.cfg, init_model.anchors.detach().clone().view(3, init_model.cfg.M_c, init_model.cfg.T, 2)
+            print(f"fine-tuning {a.init}", flush=True)
         else:
             anchors = torch.from_numpy(fit_anchors(ds.future.numpy(), ds.a["command"].numpy(), cfg.M_c, seed=a.seed))
         self.cfg, self.state = cfg, state
         self.model = MomADv2Model(cfg, anchors)
+        if state is None and a.init:
+            self.model.load_state_dict(init_model.state_dict())
         self.hist, self.stage, self.step, self.variants = [], "I", 0, {}
         if state:
             self.model.load_state_dict(state["model"])
@@ -477,6 +488,13 @@ def main(argv=None) -> int:
     os.makedirs(a.out, exist_ok=True)
     t_start = time.time()
     tr, va = load_split(a.data, "train"), load_split(a.data, "val")
+    if tr and not a.no_dagger:
+        from planner.dagger import load_rounds
+
+        agg = load_rounds(a.data)
+        if agg:
+            print(f"+ {sum(len(s['future']) for s in agg)} aggregated (DAgger) frames from {a.data}/dagger/", flush=True)
+        tr += agg
     if not tr or not va:
         print(f"planner.train: no data in {a.data}/train or {a.data}/val (run `make data` first)", file=sys.stderr)
         return 2
