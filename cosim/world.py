@@ -409,6 +409,7 @@ class World:
                     v.setSpeedMode(cmd.vid, cmd.speed_mode)
                 if cmd.lane_change_mode is not None:
                     v.setLaneChangeMode(cmd.vid, cmd.lane_change_mode)
+                live.add(cmd.vid)  # SUMO takes a SetSpeed for a vehicle waiting for its insertion
             elif isinstance(cmd, sc.SetSpeed):
                 if cmd.vid in live:
                     v.setSpeed(cmd.vid, cmd.speed_mps)

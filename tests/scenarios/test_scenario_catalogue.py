@@ -139,6 +139,16 @@ def test_red_light_runner_enters_its_junction_on_red(tmp_path):
     assert enter[0]["runner_light"] in "rR"
 
 
+def test_red_light_runner_holds_its_drawn_speed_from_its_insertion(tmp_path):
+    m, log = run("junction", "red-light-runner:speed_mps=12", "idm", tmp_path, seconds=40.0, seed=5)
+    (ins,) = events(log, "runner inserted")
+    (enter,) = events(log, "runner enters the junction")
+    tr = track(log, log.scenario["actor_uids"]["scn_runner"])
+    before = tr[(tr[:, 0] >= ins["time_s"]) & (tr[:, 0] < enter["time_s"])]
+    assert len(before) >= 10 and before[0, 0] <= ins["time_s"] + 0.15  # seen from its first step
+    assert np.abs(before[:, 1] - 12.0).max() < 1e-6  # the script's speed from the first step, not SUMO's
+
+
 def lights(log, tls: int, link: int, t0: float, t1: float) -> str:
     """One letter per instant in [t0, t1]: link `link` of light `tls`."""
     return "".join(st[tls][link] for t, st in zip(log.times_s, log.tls) if t0 - 1e-9 <= t <= t1 + 1e-9)
