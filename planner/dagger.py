@@ -141,7 +141,9 @@ def load_rounds(out_dir: str) -> list[dict]:
     """Every aggregated round's scenario arrays (planner.train adds them to the training split)."""
     res = []
     for d in sorted(glob.glob(os.path.join(out_dir, "dagger", "r*"))):
-        res += load_split(os.path.dirname(d), os.path.basename(d))
+        # planning frames, 0.5 s apart (the expert's data has a frame every 0.1 s): SSM-Q's history
+        # windows step one frame per planning interval here
+        res += [dict(s, frame_stride=1) for s in load_split(os.path.dirname(d), os.path.basename(d))]
     return res
 
 

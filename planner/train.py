@@ -44,6 +44,8 @@ class Dataset:
         self.pose = torch.from_numpy(np.concatenate([s["pose"] for s in scen])).float()
         lens = [len(s["future"]) for s in scen]
         self.start = torch.from_numpy(np.repeat(np.cumsum([0] + lens[:-1]), lens))  # rollout start per frame
+        # frames per 0.5 s planning interval: 5 for the expert's 0.1 s frames, 1 for DAgger's planning frames
+        self.stride = torch.from_numpy(np.repeat([int(s.get("frame_stride", STRIDE)) for s in scen], lens))
         fid = np.concatenate([s["frame_id"] for s in scen])
         self.fid = torch.from_numpy(fid)
         self.n = len(self.future)
@@ -172,11 +174,11 @@ def cache_base(model, ds, bs=512):
 
 
 def window(ds, cache, idx, K, gen, trunc_p=0.3):
-    """History tensors for frames idx from the cache: slot k-1 = frame idx - k*STRIDE."""
+    """History tensors for frames idx from the cache: slot k-1 = the frame k planning intervals (0.5 s) before."""
     Q, Y = cache
     B = len(idx)
     k = torch.arange(1, K + 1)
-    hidx = idx[:, None] - STRIDE * k[None]
+    hidx = idx[:, None] - ds.stride[idx][:, None] * k[None]
     present = hidx >= ds.start[idx][:, None]
     # simulated resets / sequence starts: keep only the first n_keep slots
     n_keep = torch.randint(0, K + 1, (B,), generator=gen)

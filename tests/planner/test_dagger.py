@@ -68,3 +68,26 @@ def test_rounds_use_new_seeds_on_training_nets_only(tmp_path):
         assert len({s["id"] for s in sc}) == len(sc)
     a, b = round_scenarios(str(tmp_path), 1, True), round_scenarios(str(tmp_path), 2, True)
     assert {s["seed"] for s in a}.isdisjoint({s["seed"] for s in b})
+
+
+def test_memory_windows_step_one_planning_interval_in_either_kind_of_data():
+    """Expert data has a frame every 0.1 s (a planning interval is 5 frames), DAgger data a frame per
+    planning interval: SSM-Q's history slot k must be k * 0.5 s back in both."""
+    import torch
+
+    from planner.train import window
+
+    class DS:  # two rollouts of 30 frames: expert (stride 5) then DAgger (stride 1)
+        start = torch.tensor([0] * 30 + [30] * 30)
+        stride = torch.tensor([5] * 30 + [1] * 30)
+        a = {"command": torch.zeros(60, dtype=torch.long)}
+        pose = torch.zeros(60, 3)
+
+    pose = torch.zeros(60, 3)
+    pose[:, 0] = torch.arange(60, dtype=torch.float32)  # x encodes the frame index
+    DS.pose = pose
+    cache = (torch.arange(60, dtype=torch.float32)[:, None, None].expand(60, 2, 4).clone(), torch.zeros(60, 2, 12, 2))
+    h = window(DS, cache, torch.tensor([25, 55]), 4, torch.Generator().manual_seed(0), trunc_p=0.0)
+    assert h["hist_Q"][0, :, 0, 0].tolist() == [20.0, 15.0, 10.0, 5.0]
+    assert h["hist_Q"][1, :, 0, 0].tolist() == [54.0, 53.0, 52.0, 51.0]
+    assert h["hist_present"].all()
