@@ -1,6 +1,7 @@
 """Open-loop numbers papers report against the expert (MomADv2 appendix, MomAD's TPC).
 
-All functions are pure, on world-frame arrays; F planning frames, N plan poses at 0.5 s.
+All functions are pure, on world-frame arrays; F planning frames, N plan poses at 0.5 s (a planner's
+own spacing is resampled to 0.5 s first, :func:`at_plan_dt`).
 """
 
 from __future__ import annotations
@@ -11,6 +12,19 @@ from cosim.geometry.collision import boxes_overlap
 from cosim.vehicle import PACIFICA, rear_axle_to_center
 
 PLAN_DT_S = 0.5
+
+
+def at_plan_dt(poses: np.ndarray, dt_s: float, origin: np.ndarray) -> np.ndarray:
+    """A plan (N, 3) at dt_s spacing -> its poses at PLAN_DT_S, 2 PLAN_DT_S, ... up to its horizon
+    (interpolated; `origin` (3,) is the pose at time 0, for plans spaced wider than PLAN_DT_S)."""
+    from cosim.control.simulate import interpolate_poses
+
+    poses = np.asarray(poses, float)
+    if abs(dt_s - PLAN_DT_S) < 1e-9:
+        return poses
+    n = int(np.floor(len(poses) * dt_s / PLAN_DT_S + 1e-9))
+    times = dt_s * np.arange(len(poses) + 1)
+    return interpolate_poses(times, np.vstack([np.asarray(origin, float)[:3], poses]), PLAN_DT_S * np.arange(1, n + 1))
 
 
 def to_local(poses: np.ndarray, origin: np.ndarray) -> np.ndarray:

@@ -8,7 +8,7 @@ import numpy as np
 from cosim.evaluation.closedloop import ClosedLoopConfig, bench2drive, nuplan_cls, segment_comfort, speed_limit_compliance
 from cosim.evaluation.frames import expert_index, human_plans, red_mask, run_failed, score_frames
 from cosim.scoring.layers import scoring_map
-from cosim.evaluation.openloop import diversity, l2_at, plan_collision_rate, to_local, tpc, tpc_time_aligned
+from cosim.evaluation.openloop import at_plan_dt, diversity, l2_at, plan_collision_rate, to_local, tpc, tpc_time_aligned
 from cosim.geometry.boxes import box_corners_and_center
 from cosim.map.netmap import MapData
 from cosim.rollout_log import RolloutLog, agent_table
@@ -141,8 +141,9 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
     if log.planner != "expert" and log.frames and log.frames[0].plan_poses is not None:
         frames = [f for f in log.frames if f.plan_poses is not None]
         steps = np.array([f.step for f in frames])
-        n = min(len(f.plan_poses) for f in frames)
-        plans = np.stack([f.plan_poses[:n] for f in frames])
+        own = [at_plan_dt(f.plan_poses, f.plan_dt_s, ego[f.step]) for f in frames]  # at 0.5 s, whatever the planner's dt
+        n = min(len(p) for p in own)
+        plans = np.stack([p[:n] for p in own])
         if expert is not None:
             truth = human_plans(log, expert, steps, n)
             # the expert's future exists only while its rollout lasts
@@ -154,7 +155,8 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
         consecutive = np.r_[False, np.diff(steps) == 5]
         ol.update(tpc(local, consecutive))
         ol["tpc_time_aligned_m"] = tpc_time_aligned(plans, consecutive)
-        cands = [f.candidates for f in frames]
+        cands = [None if f.candidates is None else np.stack([at_plan_dt(c, f.plan_dt_s, ego[f.step]) for c in f.candidates])
+                 for f in frames]
         if all(c is not None for c in cands) and len({c.shape for c in cands}) == 1:
             ol.update(diversity(to_local(np.stack(cands), ego[steps][:, None])))
     out["open_loop"] = ol

@@ -75,3 +75,23 @@ def test_scores_json_has_the_headline_numbers(nets, tmp_path):
     assert s["planner"] == "idm" and s["seed"] == 0 and s["network"].endswith("cross.net.xml")
     assert len(s["closed_loop"]["per_frame"]["epdms"]) == len(s["pseudo_sim"]["per_frame"]["epdms"]) > 0
     assert {"scenario", "nuplan", "bench2drive", "open_loop"} <= set(s)
+
+
+def test_open_loop_numbers_do_not_depend_on_the_plans_spacing(left_turn):
+    """The same plans given at 0.1 s instead of 0.5 s: the same L2, collision rate and TPC."""
+    from dataclasses import replace
+
+    from cosim.control.simulate import interpolate_poses
+
+    m, _, runs = left_turn
+    log = runs["pdm"]
+    ego = np.asarray(log.ego)
+    fine = []
+    for f in log.frames:
+        t = 0.5 * np.arange(len(f.plan_poses) + 1)
+        p = interpolate_poses(t, np.vstack([ego[f.step, :3], f.plan_poses]), 0.1 * np.arange(1, 5 * len(f.plan_poses) + 1))
+        fine.append(replace(f, plan_poses=p, plan_dt_s=0.1, candidates=None))
+    a = evaluate(log, m, runs["expert"])["open_loop"]
+    b = evaluate(replace(log, frames=fine), m, runs["expert"])["open_loop"]
+    for k in ("l2_1s", "l2_2s", "l2_3s", "col_1s", "col_3s", "tpc_1s", "tpc_3s"):
+        assert b[k] == pytest.approx(a[k], abs=1e-6), k
