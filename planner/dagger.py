@@ -27,7 +27,7 @@ import time
 
 import numpy as np
 
-from planner.data import T_FUT, load_split, make_gen_net, scenarios
+from planner.data import T_FUT, load_split, make_gen_net, run_pool, scenarios
 
 BETA0 = 0.5
 PERTURB_P = 0.05  # per planning frame
@@ -160,20 +160,10 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="fewer scenarios, 60 s each (smoke test)")
     ap.add_argument("--limit", type=int, default=0, help="only the first N scenarios")
     a = ap.parse_args(argv)
-    from multiprocessing import Pool
-
-    from tqdm import tqdm
-
     sc = round_scenarios(a.data, a.round, a.quick)
     if a.limit:
         sc = sc[: a.limit]
-    jobs = [(s, a.data, a.round, a.planner) for s in sc]
-    total = 0
-    with Pool(a.workers) as pool:
-        bar = tqdm(pool.imap_unordered(_work, jobs), total=len(jobs), unit="scen")
-        for sid, n, msg in bar:
-            total += max(n, 0)
-            bar.write(f"{sid}: {n} frames, {msg}")
+    total = run_pool(_work, [(s, a.data, a.round, a.planner) for s in sc], a.workers, a.data)
     print(f"round {a.round} (beta {BETA0 ** a.round:g}): {total} new frames in {os.path.join(a.data, 'dagger', f'r{a.round}')}")
     return 0
 

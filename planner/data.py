@@ -144,26 +144,31 @@ def load_split(out_dir: str, split: str) -> list[dict]:
     return res
 
 
+def run_pool(work, jobs: list, workers: int, out_dir: str) -> int:
+    """Run work(job) -> (scenario id, frames, message) over jobs on a process pool with a progress bar;
+    the total of new frames. The generated nets are built first (workers must not race to build one)."""
+    from multiprocessing import Pool
+
+    from tqdm import tqdm
+
+    for name in GEN_NETS:  # netgenerate is quick
+        make_gen_net(out_dir, name)
+    total = 0
+    with Pool(workers) as pool:
+        bar = tqdm(pool.imap_unordered(work, jobs), total=len(jobs), unit="scen")
+        for sid, n, msg in bar:
+            total += max(n, 0)
+            bar.write(f"{sid}: {n} frames, {msg}")
+    return total
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", default="data")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="fewer seeds (smoke test)")
     a = ap.parse_args(argv)
-    from multiprocessing import Pool
-
-    from tqdm import tqdm
-
-    sc = scenarios(a.out, a.quick)
-    for name in GEN_NETS:  # build nets up front (netgenerate is quick)
-        make_gen_net(a.out, name)
-    jobs = [(s, a.out) for s in sc]
-    total = 0
-    with Pool(a.workers) as pool:
-        bar = tqdm(pool.imap_unordered(_work, jobs), total=len(jobs), unit="scen")
-        for sid, n, msg in bar:
-            total += max(n, 0)
-            bar.write(f"{sid}: {n} frames, {msg}")
+    total = run_pool(_work, [(s, a.out) for s in scenarios(a.out, a.quick)], a.workers, a.out)
     print(f"done: {total} new frames in {a.out}")
     return 0
 
