@@ -30,8 +30,8 @@ help:
 	@echo "make data       generate MomADv2 expert demonstrations in SUMO (data/, not committed)"
 	@echo "make train [BUDGET=minutes]   train MomADv2 stage I + II into planner/checkpoints/momadv2.pt; resumes"
 	@echo "                where the last call stopped (BUDGET: stop this call after that many minutes)"
-	@echo "make dagger ROUND=R [INIT=planner file] [BUDGET=minutes]   closed-loop data round R (MomADv2 drives,"
-	@echo "                PDM-Closed labels; data/dagger/rR/) and a fine-tune of INIT on data/train + every round"
+	@echo "make dagger ROUND=R [INIT=planner file] [BUDGET=minutes]   closed-loop data round R (MomADv2 with INIT's"
+	@echo "                weights drives, PDM-Closed labels; data/dagger/rR/) and a fine-tune of INIT on data/train + every round"
 	@echo "                into runs/dagger/rR/momadv2.pt (score it with momadv2:ckpt=...; resumes)"
 	@echo "make replay MCAP=runs/<run>/rollout.mcap   re-score a recording, write its .rrd and .png"
 	@echo "make score SUITE=suites/default.toml [WORKERS=N] [BACKEND=local|ray] [OUT=dir]   batch scoring"
@@ -64,7 +64,7 @@ data: $(STAMP)
 
 # OMP_WAIT_POLICY=PASSIVE: without it training slows 5-10x whenever another process takes a core
 dagger: $(STAMP)
-	$(BIN)/python -m planner.dagger --data data --round $(ROUND) $(if $(WORKERS),--workers $(WORKERS))
+	$(BIN)/python -m planner.dagger --data data --round $(ROUND) --planner momadv2:ckpt=$(INIT) $(if $(WORKERS),--workers $(WORKERS))
 	OMP_WAIT_POLICY=PASSIVE $(BIN)/python -m planner.train --data data --out runs/dagger/r$(ROUND) \
 		--init $(INIT) --steps1 1500 --steps2 800 --variant-steps 150 --eval-every 300 \
 		$(if $(BUDGET),--budget-minutes $(BUDGET))
