@@ -2,9 +2,11 @@
 
 The scorer's per-timestep ego-area flags (navsim-metrics §3) need, for every ego corner / centre,
 *which* map polygons contain it (drivable-area union, multiple lanes, on-route lanes). The index
-hashes each polygon's bounding box into a uniform grid of ``cell_m`` cells (sparse: only occupied
-cells are stored) and, at query time, runs an even-odd crossing-number test of every point against
-only the polygons registered in its cell, vectorised over all (candidate pair × edge) rows at once.
+registers each polygon in the cells of a uniform ``cell_m`` grid that it fills or whose
+neighbourhood its boundary crosses (sparse: only occupied cells are stored; see
+:mod:`cosim.geometry.cells`). A point in a filled cell is inside without a test; only the pairs
+whose cell the boundary crosses run the even-odd crossing-number test, vectorised over all
+(candidate pair × edge) rows at once.
 
 Semantics match ``shapely`` ``contains`` (as used by NAVSIM's ``shapely.vectorized.contains``):
 a point is reported only if it is *strictly* inside; a point within ``boundary_eps_m`` of any edge
@@ -22,6 +24,8 @@ from typing import Sequence
 
 import numpy as np
 
+from cosim.geometry.cells import classify_cells, even_odd_inside, ragged_arange as _ragged_arange
+
 __all__ = ["Membership", "PolygonIndex"]
 
 
@@ -31,16 +35,25 @@ def _readonly(a: np.ndarray) -> np.ndarray:
     return a
 
 
-def _ragged_arange(starts: np.ndarray, counts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Concatenation of ``arange(starts[i], starts[i] + counts[i])``.
+AUTO_CELL_M = 1.0  # fine enough that most ego corners in a lane fall in cells the lane fills
+MAX_BBOX_CELLS = 4_000_000
+DENSE_CELLS = 4_000_000  # a dense CSR table of the grid up to this size (16 MB)
 
-    Returns ``(owner (M,), values (M,))`` with ``M = counts.sum()``; ``owner`` is the segment index i.
-    """
-    total = int(counts.sum())
-    owner = np.repeat(np.arange(counts.shape[0]), counts)
-    seg_first = np.cumsum(counts) - counts  # position of each segment's first element
-    values = np.arange(total) + np.repeat(starts - seg_first, counts)
-    return owner, values
+
+def _dense_starts(keys: np.ndarray, n_cells: int) -> np.ndarray:
+    """Sorted entry keys ``(M,)`` -> ``(n_cells + 1,)`` CSR offsets, or empty above DENSE_CELLS."""
+    if n_cells > DENSE_CELLS:
+        return np.zeros(0, np.int64)
+    return np.concatenate([[0], np.cumsum(np.bincount(keys, minlength=n_cells))]).astype(np.int32)
+
+
+def _auto_cell_m(bbox: np.ndarray) -> float:
+    """The smallest cell from AUTO_CELL_M up (x 1.5 steps) at which the ``(P, 4)`` boxes cover <= MAX_BBOX_CELLS."""
+    w, h = bbox[:, 2] - bbox[:, 0], bbox[:, 3] - bbox[:, 1]
+    c = AUTO_CELL_M
+    while ((np.floor(w / c) + 2) * (np.floor(h / c) + 2)).sum() > MAX_BBOX_CELLS:
+        c *= 1.5
+    return c
 
 
 @dataclass(frozen=True, eq=False)
@@ -110,6 +123,10 @@ class PolygonIndex:
         cell_keys: ``(C,)`` int64 sorted keys of occupied cells.
         cell_offsets: ``(C+1,)`` CSR offsets into ``cell_polys``.
         cell_polys: ``(M,)`` int64 polygon ids per cell, ascending within a cell.
+        cell_full: ``(M,)`` bool: the polygon fills that cell (every point strictly inside).
+        bbox_x0, bbox_y0, bbox_x1, bbox_y1: ``(P,)`` the bbox columns (a 1-d gather is cheaper).
+        cell_start: ``(n_rows * n_cols + 1,)`` CSR offsets of every cell of the grid into
+            ``cell_polys`` when the grid has at most DENSE_CELLS cells (else empty: a sorted search).
     """
 
     cell_m: float
@@ -130,13 +147,19 @@ class PolygonIndex:
     cell_keys: np.ndarray
     cell_offsets: np.ndarray
     cell_polys: np.ndarray
+    cell_full: np.ndarray
+    bbox_x0: np.ndarray
+    bbox_y0: np.ndarray
+    bbox_x1: np.ndarray
+    bbox_y1: np.ndarray
+    cell_start: np.ndarray
 
     # ------------------------------------------------------------------ build
     @classmethod
     def build(
         cls,
         polygons: Sequence[np.ndarray],
-        cell_m: float = 20.0,
+        cell_m: float | None = None,
         boundary_eps_m: float = 1e-9,
     ) -> "PolygonIndex":
         """Build the index.
@@ -144,10 +167,11 @@ class PolygonIndex:
         Args:
             polygons: P arrays of shape ``(Ni, 2)``; closed (last == first) or open rings, any
                 orientation, convex or not. Rings with fewer than 3 distinct vertices contain nothing.
-            cell_m: grid cell size (m).
+            cell_m: grid cell size (m); None: AUTO_CELL_M, grown until the polygons' bounding boxes
+                cover at most MAX_BBOX_CELLS cells (the build's memory bound).
             boundary_eps_m: boundary tolerance (m), see class docstring.
         """
-        if not cell_m > 0:
+        if cell_m is not None and not cell_m > 0:
             raise ValueError("cell_m must be > 0")
         rings = []
         for i, poly in enumerate(polygons):
@@ -184,21 +208,12 @@ class PolygonIndex:
         else:
             origin = np.zeros(2)
             extent = np.zeros(2)
+        if cell_m is None:
+            cell_m = _auto_cell_m(bbox[nonempty])
         n_cols = int(np.floor(extent[0] / cell_m)) + 1
         n_rows = int(np.floor(extent[1] / cell_m)) + 1
-
-        # Register each polygon in every cell its bounding box touches.
-        ids = np.flatnonzero(nonempty)
-        c0 = np.floor((bbox[ids, 0] - origin[0]) / cell_m).astype(np.int64)
-        r0 = np.floor((bbox[ids, 1] - origin[1]) / cell_m).astype(np.int64)
-        c1 = np.minimum(np.floor((bbox[ids, 2] - origin[0]) / cell_m).astype(np.int64), n_cols - 1)
-        r1 = np.minimum(np.floor((bbox[ids, 3] - origin[1]) / cell_m).astype(np.int64), n_rows - 1)
-        ncx, ncy = c1 - c0 + 1, r1 - r0 + 1
-        owner, local = _ragged_arange(np.zeros_like(ncx), ncx * ncy)
-        keys = (r0[owner] + local // ncx[owner]) * n_cols + (c0[owner] + local % ncx[owner])
-        entry_poly = ids[owner]
-        order = np.lexsort((entry_poly, keys))
-        keys, entry_poly = keys[order], entry_poly[order]
+        edges = (x0, y0, y1, dx, dy, len2)
+        keys, entry_poly, full = classify_cells(offsets, edges, x1, origin, cell_m, n_cols, n_rows, boundary_eps_m)
         cell_keys, first = np.unique(keys, return_index=True)
         cell_offsets = np.concatenate([first, [keys.shape[0]]]).astype(np.int64)
 
@@ -221,6 +236,10 @@ class PolygonIndex:
             cell_keys=_readonly(cell_keys.astype(np.int64)),
             cell_offsets=_readonly(cell_offsets),
             cell_polys=_readonly(entry_poly.astype(np.int64)),
+            cell_full=_readonly(full),
+            bbox_x0=_readonly(bbox[:, 0]), bbox_y0=_readonly(bbox[:, 1]),
+            bbox_x1=_readonly(bbox[:, 2]), bbox_y1=_readonly(bbox[:, 3]),
+            cell_start=_readonly(_dense_starts(keys, n_cols * n_rows)),
         )
 
     # ------------------------------------------------------------ accessors
@@ -238,6 +257,9 @@ class PolygonIndex:
     # ---------------------------------------------------------------- query
     def _cell_slots(self, keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Keys ``(n,)`` -> CSR ``(start (n,), count (n,))`` into ``cell_polys`` (count 0 if empty)."""
+        if self.cell_start.shape[0]:  # dense grid: two gathers
+            start = self.cell_start[keys]
+            return start, self.cell_start[keys + 1] - start
         slot = np.searchsorted(self.cell_keys, keys)
         slot_c = np.minimum(slot, self.cell_keys.shape[0] - 1)
         hit = (slot < self.cell_keys.shape[0]) & (self.cell_keys[slot_c] == keys)
@@ -245,11 +267,13 @@ class PolygonIndex:
         count = np.where(hit, self.cell_offsets[slot_c + 1] - start, 0)
         return start, count
 
-    def _candidates(self, pts: np.ndarray, poly_mask: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
-        """``(Q, 2)`` -> candidate pairs ``(pt (K,), poly (K,))`` whose bbox strictly contains the point."""
+    def _candidates(self, pts: np.ndarray, poly_mask: np.ndarray | None
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(Q, 2)`` -> candidate pairs ``(pt (K,), poly (K,), full (K,))``: every polygon registered in
+        the point's cell (filling it, or with its bbox strictly containing the point), by point then polygon."""
         empty = np.zeros(0, dtype=np.int64)
         if self.cell_keys.shape[0] == 0 or pts.shape[0] == 0:
-            return empty, empty
+            return empty, empty, np.zeros(0, bool)
         with np.errstate(invalid="ignore"):
             col = np.floor((pts[:, 0] - self.origin[0]) / self.cell_m)
             row = np.floor((pts[:, 1] - self.origin[1]) / self.cell_m)
@@ -260,36 +284,18 @@ class PolygonIndex:
         owner, slots = _ragged_arange(start, count)
         cand_pt = q_ok[owner]
         cand_poly = self.cell_polys[slots]
+        full = self.cell_full[slots]
         px, py = pts[cand_pt, 0], pts[cand_pt, 1]
-        b = self.bbox[cand_poly]
-        keep = (px > b[:, 0]) & (px < b[:, 2]) & (py > b[:, 1]) & (py < b[:, 3])
+        keep = full | ((px > self.bbox_x0[cand_poly]) & (px < self.bbox_x1[cand_poly])
+                       & (py > self.bbox_y0[cand_poly]) & (py < self.bbox_y1[cand_poly]))
         if poly_mask is not None:
             keep &= poly_mask[cand_poly]
-        return cand_pt[keep], cand_poly[keep]
+        return cand_pt[keep], cand_poly[keep], full[keep]
 
     def _strictly_inside(self, pts: np.ndarray, cand_pt: np.ndarray, cand_poly: np.ndarray) -> np.ndarray:
         """Exact even-odd test for candidate pairs ``(K,)`` -> ``(K,)`` bool, all pairs × edges at once."""
-        n_e = self.offsets[cand_poly + 1] - self.offsets[cand_poly]
-        pair, e = _ragged_arange(self.offsets[cand_poly], n_e)
-        px = pts[cand_pt[pair], 0]
-        py = pts[cand_pt[pair], 1]
-        x0, y0, y1 = self.edge_x0[e], self.edge_y0[e], self.edge_y1[e]
-        dx, dy = self.edge_dx[e], self.edge_dy[e]
-        straddle = (y0 > py) != (y1 > py)
-        rel_x, rel_y = px - x0, py - y0
-        with np.errstate(divide="ignore", invalid="ignore"):
-            # Same expression as the classic PNPOLY test; dy != 0 wherever straddle is True.
-            crossing = straddle & (px < dx * rel_y / dy + x0)
-            # Distance from the point to the edge segment, for the boundary rule.
-            len2 = self.edge_len2[e]
-            t = np.clip((rel_x * dx + rel_y * dy) / len2, 0.0, 1.0)
-            t[len2 == 0.0] = 0.0
-        ex, ey = rel_x - t * dx, rel_y - t * dy
-        on_edge = ex * ex + ey * ey <= self.boundary_eps_m * self.boundary_eps_m
-        first = np.cumsum(n_e) - n_e  # every candidate has >= 1 edge
-        odd = np.bitwise_xor.reduceat(crossing, first)
-        on_boundary = np.logical_or.reduceat(on_edge, first)
-        return odd & ~on_boundary
+        edges = (self.edge_x0, self.edge_y0, self.edge_y1, self.edge_dx, self.edge_dy, self.edge_len2)
+        return even_odd_inside(pts[cand_pt, 0], pts[cand_pt, 1], cand_poly, self.offsets, edges, self.boundary_eps_m)
 
     def query(self, points: np.ndarray, poly_mask: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """All (point, polygon) pairs with the point strictly inside the polygon.
@@ -307,10 +313,11 @@ class PolygonIndex:
             poly_mask = np.asarray(poly_mask, dtype=bool)
             if poly_mask.shape != (self.n_polygons,):
                 raise ValueError(f"poly_mask must have shape ({self.n_polygons},), got {poly_mask.shape}")
-        cand_pt, cand_poly = self._candidates(pts, poly_mask)
-        if cand_pt.shape[0] == 0:
-            return cand_pt, cand_poly
-        inside = self._strictly_inside(pts, cand_pt, cand_poly)
+        cand_pt, cand_poly, inside = self._candidates(pts, poly_mask)
+        test = np.flatnonzero(~inside)
+        if test.shape[0]:
+            inside = inside.copy()
+            inside[test] = self._strictly_inside(pts, cand_pt[test], cand_poly[test])
         return cand_pt[inside], cand_poly[inside]
 
     def membership(self, points: np.ndarray, poly_mask: np.ndarray | None = None) -> Membership:

@@ -83,7 +83,7 @@ class ScoringMap:
         ids: Sequence[str],
         on_route_ids: Sequence[str],
         centerline_xy: np.ndarray,
-        cell_m: float = 20.0,
+        cell_m: float | None = None,
     ) -> "ScoringMap":
         """Build the map.
 
@@ -94,7 +94,7 @@ class ScoringMap:
             on_route_ids: route lane ids (NAVSIM ``route_lane_ids``); only LANE / LANE_CONNECTOR
                 polygons can be on route.
             centerline_xy: ``(M, 2)`` route centerline points, M >= 2.
-            cell_m: grid cell of the polygon index (m).
+            cell_m: grid cell of the polygon index (m); None: chosen by PolygonIndex.build.
         """
         polys = tuple(_ro(np.asarray(p, dtype=np.float64).reshape(-1, 2)) for p in polygons)
         if not (len(polys) == len(types) == len(ids)):

@@ -210,3 +210,80 @@ def test_input_validation():
         PolygonIndex.build([np.array([[0.0, 0.0], [1.0, math.nan], [1.0, 1.0]])])
     with pytest.raises(ValueError):
         PolygonIndex.build([SQUARE]).query(np.zeros((1, 2)), poly_mask=np.ones(2, bool))
+
+
+def _lane_strips(rng, n):
+    """Thin, long, turning quadrilateral strips (3.2 m wide): ego corners sit close to their edges."""
+    out = []
+    for _ in range(n):
+        c = rng.uniform(0, 150, 2)
+        a = rng.uniform(0, np.pi)
+        u, v = np.array([np.cos(a), np.sin(a)]), np.array([-np.sin(a), np.cos(a)])
+        length = rng.uniform(10, 60)
+        bend = rng.uniform(-3, 3)
+        out.append(np.array([c - 1.6 * v, c + length * u - 1.6 * v + bend * v, c + length * u + 1.6 * v + bend * v,
+                             c + 1.6 * v]))
+    return out
+
+
+@pytest.mark.parametrize("cell_m", [None, 0.5, 1.0, 2.5])
+def test_filled_cells_answer_like_the_exact_test(cell_m):
+    # Points everywhere and a band of points within centimetres of every edge: the cells a polygon
+    # fills answer without an edge test, the others run it; the union must be the reference's.
+    rng = np.random.default_rng(7)
+    polys = _lane_strips(rng, 40) + [_star(rng, rng.uniform(0, 150, 2), 9) for _ in range(10)]
+    near = []
+    for p in polys:
+        t = rng.uniform(0, 1, (40, 1))
+        a, b = p, np.roll(p, -1, axis=0)
+        k = rng.integers(0, len(p), 40)
+        e = a[k] + t * (b[k] - a[k])
+        near.append(e + rng.normal(0, 0.02, e.shape))
+    pts = np.vstack([rng.uniform(-10, 220, (3000, 2))] + near)
+    idx = PolygonIndex.build(polys, cell_m=cell_m)
+    assert idx.cell_full.any() and not idx.cell_full.all()  # both kinds of cell are exercised
+    got = set(zip(*(a.tolist() for a in idx.query(pts))))
+    rings = [p.tolist() for p in polys]
+    ref = {(q, i) for q, (x, y) in enumerate(pts.tolist()) for i, r in enumerate(rings) if reference_contains(r, x, y)}
+    assert len(ref) > 1000
+    assert got == ref
+
+
+def test_filled_cell_next_to_an_edge_keeps_the_boundary_rule():
+    # The square's right edge lies on the border between two 1 m cells; a point 1e-10 m left of it is
+    # within the boundary tolerance, so it is outside although its cell is otherwise filled.
+    idx = PolygonIndex.build([SQUARE], cell_m=1.0)
+    pts = np.array([[10 - 1e-10, 5.5], [5.5, 10 - 1e-10], [1e-10, 5.5], [5.5, 1e-10], [10 - 1e-8, 5.5], [5.5, 5.5]])
+    assert idx.contains_any(pts).tolist() == [False, False, False, False, True, True]
+    assert idx.cell_full.sum() == 8 * 8  # the cells not next to the boundary
+
+
+def test_auto_cell_size_bounds_the_build():
+    import cosim.geometry.polygons as mod
+
+    big = np.array([[0.0, 0.0], [3000.0, 0.0], [3000.0, 3000.0], [0.0, 3000.0]])
+    idx = PolygonIndex.build([big, SQUARE])
+    assert idx.cell_m > mod.AUTO_CELL_M  # 9 M cells at 1 m would exceed the bound
+    assert PolygonIndex.build([SQUARE]).cell_m == mod.AUTO_CELL_M
+    assert idx.contains_any(np.array([[1500.0, 1500.0], [5.0, 5.0], [-1.0, 5.0]])).tolist() == [True, True, False]
+
+
+@pytest.mark.parametrize("net", ["t_junction", "highway_merge", "roundabout"])
+def test_project_network_answers_equal_the_unclassified_index(net):
+    # One cell of 1e6 m holds every polygon's boundary: every pair runs the exact test there, so it is
+    # a reference independent of the filled-cell classification.
+    from cosim.map import load_map
+
+    m = load_map(f"networks/{net}.net.xml")
+    polys = [*m.edge_polygons, *m.lane_polygons, *m.junction_polygons]
+    rng = np.random.default_rng(3)
+    verts = np.vstack(polys)
+    lo, hi = verts.min(axis=0), verts.max(axis=0)
+    pts = np.vstack([rng.uniform(lo, hi, (20000, 2)), verts[rng.integers(0, len(verts), 5000)]
+                     + rng.normal(0, 0.3, (5000, 2))])
+    fine = PolygonIndex.build(polys)
+    assert fine.cell_full.mean() > 0.3
+    ref = PolygonIndex.build(polys, cell_m=1e6)
+    assert not ref.cell_full.any()
+    for a, b in zip(fine.query(pts), ref.query(pts)):
+        np.testing.assert_array_equal(a, b)

@@ -1,0 +1,139 @@
+"""Grid cells of a polygon set, classified once so that most point queries need no edge test.
+
+For every polygon and every grid cell its bounding box covers, the cell is one of
+- *touched*: some edge of the polygon passes within ``margin`` of the cell (its square grown by
+  the margin meets the edge); a point there needs the exact even-odd test;
+- *full*: not touched and the cell centre is inside by the even-odd rule: then every point of the
+  cell is strictly inside and farther than the boundary tolerance from every edge (the cell is connected
+  and no boundary crosses it), so the answer needs no test;
+- *empty*: neither; the polygon holds no point of the cell and is not registered there.
+
+The kernel :func:`even_odd_inside` is the one exact test (PNPOLY crossing parity plus the
+boundary-distance rule), shared by the index's queries and by this classification.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["classify_cells", "even_odd_inside", "ragged_arange"]
+
+
+
+def ragged_arange(starts: np.ndarray, counts: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Concatenation of ``arange(starts[i], starts[i] + counts[i])``.
+
+    Returns ``(owner (M,), values (M,))`` with ``M = counts.sum()``; ``owner`` is the segment index i.
+    """
+    total = int(counts.sum())
+    owner = np.repeat(np.arange(counts.shape[0]), counts)
+    seg_first = np.cumsum(counts) - counts  # position of each segment's first element
+    values = np.arange(total) + np.repeat(starts - seg_first, counts)
+    return owner, values
+
+
+def even_odd_inside(px: np.ndarray, py: np.ndarray, poly: np.ndarray, offsets: np.ndarray, edges: tuple,
+                    eps_m: float) -> np.ndarray:
+    """Pairs ``(K,)`` of point (px, py) and polygon id -> ``(K,)`` bool: strictly inside, farther than
+    ``eps_m`` from every edge. ``edges`` = (x0, y0, y1, dx, dy, len2), each ``(E,)``; every polygon of a
+    pair has >= 1 edge."""
+    x0_all, y0_all, y1_all, dx_all, dy_all, len2_all = edges
+    n_e = offsets[poly + 1] - offsets[poly]
+    pair, e = ragged_arange(offsets[poly], n_e)
+    qx, qy = px[pair], py[pair]
+    x0, y0, y1 = x0_all[e], y0_all[e], y1_all[e]
+    dx, dy = dx_all[e], dy_all[e]
+    straddle = (y0 > qy) != (y1 > qy)
+    rel_x, rel_y = qx - x0, qy - y0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # the classic PNPOLY expression; dy != 0 wherever straddle is True
+        crossing = straddle & (qx < dx * rel_y / dy + x0)
+        len2 = len2_all[e]
+        t = np.clip((rel_x * dx + rel_y * dy) / len2, 0.0, 1.0)
+        t[len2 == 0.0] = 0.0
+    ex, ey = rel_x - t * dx, rel_y - t * dy
+    on_edge = ex * ex + ey * ey <= eps_m * eps_m
+    first = np.cumsum(n_e) - n_e
+    return np.bitwise_xor.reduceat(crossing, first) & ~np.logical_or.reduceat(on_edge, first)
+
+
+def _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, margin_m) -> np.ndarray:
+    """Codes ``key * n_poly + poly`` (unique, sorted) of the cells each edge passes within margin_m of.
+
+    Per edge, per grid column its x-range (grown by the margin) meets: the y-range of the edge's part
+    inside that column strip, grown by the margin, gives the rows. Exact for a square margin, which
+    contains the disc of the boundary rule: conservative."""
+    xlo, xhi = np.minimum(x0, x1), np.maximum(x0, x1)
+    ylo, yhi = np.minimum(y0, y1), np.maximum(y0, y1)
+    ca = np.clip(np.floor((xlo - margin_m - origin[0]) / cell_m), 0, n_cols - 1).astype(np.int64)
+    cb = np.clip(np.floor((xhi + margin_m - origin[0]) / cell_m), 0, n_cols - 1).astype(np.int64)
+    e, col = ragged_arange(ca, cb - ca + 1)
+    sx0 = np.maximum(origin[0] + col * cell_m - margin_m, xlo[e])
+    sx1 = np.minimum(origin[0] + (col + 1) * cell_m + margin_m, xhi[e])
+    dx, dy = (x1 - x0)[e], (y1 - y0)[e]
+    steep = np.abs(dx) <= 1e-6 * np.abs(dy)  # near-vertical: the slope's rounding is not negligible
+    with np.errstate(divide="ignore", invalid="ignore"):
+        slope = np.where(steep, 0.0, dy / np.where(steep, 1.0, dx))
+    ya = np.where(steep, ylo[e], y0[e] + (sx0 - x0[e]) * slope)
+    yb = np.where(steep, yhi[e], y0[e] + (sx1 - x0[e]) * slope)
+    lo = np.clip(np.minimum(ya, yb), ylo[e], yhi[e]) - margin_m
+    hi = np.clip(np.maximum(ya, yb), ylo[e], yhi[e]) + margin_m
+    ra = np.clip(np.floor((lo - origin[1]) / cell_m), 0, n_rows - 1).astype(np.int64)
+    rb = np.clip(np.floor((hi - origin[1]) / cell_m), 0, n_rows - 1).astype(np.int64)
+    ok = sx0 <= sx1  # the strip was reached only by the margin of the column range
+    ra, rb, col, e = ra[ok], rb[ok], col[ok], e[ok]
+    k, row = ragged_arange(ra, rb - ra + 1)
+    keys = row * n_cols + col[k]
+    return np.unique(keys * n_poly + edge_poly[e[k]])
+
+
+def _interior_cells(x0, y0, y1, dx, dy, edge_poly, n_poly, origin, cell_m, n_cols, n_rows):
+    """Codes ``key * n_poly + poly`` (unique, sorted) of the cells whose centre the polygon's even-odd
+    test calls inside, found row by row: the crossings of a row's centre line with the edges (PNPOLY's
+    half-open straddle rule and its crossing expression), sorted, pair up into interior x-intervals."""
+    ylo, yhi = np.minimum(y0, y1), np.maximum(y0, y1)
+    ra = np.clip(np.floor((ylo - origin[1]) / cell_m - 0.5), 0, n_rows - 1).astype(np.int64)
+    rb = np.clip(np.floor((yhi - origin[1]) / cell_m - 0.5) + 1, 0, n_rows - 1).astype(np.int64)
+    e, row = ragged_arange(ra, np.maximum(rb - ra + 1, 0))
+    yc = origin[1] + (row + 0.5) * cell_m
+    hit = (y0[e] > yc) != (y1[e] > yc)
+    e, row, yc = e[hit], row[hit], yc[hit]
+    xc = dx[e] * (yc - y0[e]) / dy[e] + x0[e]
+    group = edge_poly[e] * n_rows + row
+    order = np.lexsort((xc, group))
+    group, xc = group[order], xc[order]
+    # a closed ring crosses every line an even number of times: (left, right) ends alternate
+    xa, xb, g = xc[0::2], xc[1::2], group[0::2]
+    ja = np.clip(np.floor((xa - origin[0]) / cell_m - 0.5), 0, n_cols - 1).astype(np.int64)
+    jb = np.clip(np.floor((xb - origin[0]) / cell_m - 0.5) + 1, 0, n_cols - 1).astype(np.int64)
+    k, col = ragged_arange(ja, np.maximum(jb - ja + 1, 0))
+    cx = origin[0] + (col + 0.5) * cell_m
+    inside = (xa[k] < cx) & (cx < xb[k])
+    k, col = k[inside], col[inside]
+    poly, row = g[k] // n_rows, g[k] % n_rows
+    return np.unique((row * n_cols + col) * n_poly + poly)
+
+
+def classify_cells(offsets: np.ndarray, edges: tuple, x1: np.ndarray, origin: np.ndarray, cell_m: float,
+                   n_cols: int, n_rows: int, eps_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Registered (cell key, polygon, full) entries ``(M,)`` each, sorted by key then polygon.
+
+    offsets ``(P+1,)``; edges as in :func:`even_odd_inside` and the edge ends' x1."""
+    x0, y0, y1, dx, dy, _ = edges
+    counts = np.diff(offsets)
+    n_poly = counts.shape[0]
+    empty = np.zeros(0, np.int64)
+    if x0.shape[0] == 0:
+        return empty, empty, np.zeros(0, bool)
+    edge_poly = np.repeat(np.arange(n_poly), counts)
+    # the tolerance absorbs the rounding of a query point's cell (floor of a difference over cell_m)
+    margin = eps_m + 1e-6 * max(1.0, cell_m)
+    touched = _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, margin)
+    interior = _interior_cells(x0, y0, y1, dx, dy, edge_poly, n_poly, origin, cell_m, n_cols, n_rows)
+    # full: the centre is inside and no edge comes near the cell (then nothing separates its points)
+    full_codes = np.setdiff1d(interior, touched, assume_unique=True)
+    codes = np.concatenate([touched, full_codes])
+    full = np.concatenate([np.zeros(touched.shape[0], bool), np.ones(full_codes.shape[0], bool)])
+    order = np.argsort(codes, kind="stable")
+    codes, full = codes[order], full[order]
+    return codes // n_poly, codes % n_poly, full
