@@ -97,42 +97,74 @@ def idm_proposals(route: Route, obs: Observation, s_start_m: float, lateral_offs
     Each proposal follows the centre line shifted by its lateral offset, with IDM speed control
     towards fraction × speed limit behind the nearest obstacle in its corridor.
     """
-    offs = np.repeat(np.asarray(lateral_offsets_m, float), len(speed_fractions))
-    fracs = np.tile(np.asarray(speed_fractions, float), len(lateral_offsets_m))
-    Q = len(offs)
-    v = np.full(Q, max(float(obs.ego_state[3]), 0.0))
-    s = np.full(Q, s_start_m)
-    horizon_m = max(v[0], 15.0) * steps * dt_s + 60.0
-    ob = forecast_obstacles(route, obs.agents, obs, steps, dt_s, (max(s_start_m - 20.0, 0.0), s_start_m + horizon_m))
+    return idm_proposals_many(route, [obs], [s_start_m], lateral_offsets_m, speed_fractions, steps, dt_s, cfg)[0]
+
+
+def idm_proposals_many(route: Route, observations: list[Observation], s_starts_m, lateral_offsets_m: np.ndarray,
+                       speed_fractions: np.ndarray, steps: int = 40, dt_s: float = 0.1,
+                       cfg: IDMConfig = IDMConfig()) -> np.ndarray:
+    """idm_proposals for F independent frames of one route in one time loop: ``(F, Q, steps + 1, 3)``.
+
+    The frames' obstacles are padded to the largest count with obstacles in no corridor; each
+    proposal's arithmetic is the one-frame arithmetic (identical poses)."""
+    offs1 = np.repeat(np.asarray(lateral_offsets_m, float), len(speed_fractions))
+    fracs1 = np.tile(np.asarray(speed_fractions, float), len(lateral_offsets_m))
+    F, Q1 = len(observations), len(offs1)
+    s_starts = np.asarray(s_starts_m, float).reshape(F)
+    v0s = np.array([max(float(o.ego_state[3]), 0.0) for o in observations])
+    obs_list = []
+    for o, s0, v00 in zip(observations, s_starts, v0s):
+        horizon_m = max(v00, 15.0) * steps * dt_s + 60.0
+        obs_list.append(forecast_obstacles(route, o.agents, o, steps, dt_s, (max(s0 - 20.0, 0.0), s0 + horizon_m)))
+    n_max = max(ob.s_m.shape[1] for ob in obs_list)
+    T1 = steps + 1
+
+    def pad(name, fill):
+        out = np.full((F, T1, n_max), fill)
+        for f, ob in enumerate(obs_list):
+            x = getattr(ob, name)
+            out[f, :, :x.shape[1]] = x
+        return out
+
+    # padding: an obstacle infinitely far to the side, in no proposal's corridor
+    ob_s, ob_lat, ob_hl, ob_hw, ob_v = (pad("s_m", 0.0), pad("lat_m", np.inf), pad("half_long_m", 0.0),
+                                        pad("half_lat_m", 0.0), pad("v_long_mps", 0.0))
     half_w = PACIFICA.width_m / 2 + cfg.corridor_margin_m
     # agents overlapping the ego now are ignored, as PDM ignores tracks it already collides with
-    ego_front0 = s_start_m + PACIFICA.front_length_m
-    ego_rear0 = s_start_m - PACIFICA.rear_length_m
-    overlapping0 = (np.abs(ob.lat_m[0]) < half_w + ob.half_lat_m[0]) & \
-                   (ob.s_m[0] + ob.half_long_m[0] > ego_rear0) & (ob.s_m[0] - ob.half_long_m[0] < ego_front0)
-    s_hist = np.empty((steps + 1, Q))
+    ego_front0 = (s_starts + PACIFICA.front_length_m)[:, None]
+    ego_rear0 = (s_starts - PACIFICA.rear_length_m)[:, None]
+    overlapping0 = (np.abs(ob_lat[:, 0]) < half_w + ob_hw[:, 0]) & \
+                   (ob_s[:, 0] + ob_hl[:, 0] > ego_rear0) & (ob_s[:, 0] - ob_hl[:, 0] < ego_front0)  # (F, N)
+    # (frame, proposal, obstacle) broadcasting: a frame's obstacles are shared by its proposals
+    offs, fracs = offs1[None, :, None], fracs1[None, :]
+    not_overlapping = ~overlapping0[:, None, :]  # (F, 1, N)
+    v = np.repeat(v0s[:, None], Q1, axis=1)  # (F, Q1)
+    s = np.repeat(s_starts[:, None], Q1, axis=1)
+    s_hist = np.empty((steps + 1, F, Q1))
     s_hist[0] = s
-    gap = np.full(Q, np.inf)
-    v_lead = np.zeros(Q)
+    gap = np.full((F, Q1), np.inf)
+    v_lead = np.zeros((F, Q1))
+    fi = np.arange(F)[:, None]
     for k in range(steps):
         if k % cfg.lead_update_steps == 0:
-            in_corr = np.abs(ob.lat_m[k][None, :] - offs[:, None]) < half_w + ob.half_lat_m[k][None, :]
-            ahead = ob.s_m[k][None, :] > s[:, None]
-            cand = in_corr & ahead & ~overlapping0[None, :]
-            g = np.where(cand, (ob.s_m[k] - ob.half_long_m[k])[None, :] - (s[:, None] + PACIFICA.front_length_m), np.inf)
-            if g.shape[1] == 0:
-                gap, v_lead = np.full(Q, np.inf), np.zeros(Q)
+            if n_max == 0:
+                gap, v_lead = np.full((F, Q1), np.inf), np.zeros((F, Q1))
             else:
-                j = np.argmin(g, axis=1)
-                gap = g[np.arange(Q), j]
-                v_lead = np.where(np.isfinite(gap), np.maximum(ob.v_long_mps[k][j], 0.0), 0.0)
+                s_k = ob_s[:, None, k]  # (F, 1, N)
+                in_corr = np.abs(ob_lat[:, None, k] - offs) < half_w + ob_hw[:, None, k]
+                cand = in_corr & (s_k > s[..., None]) & not_overlapping
+                g = np.where(cand, (s_k - ob_hl[:, None, k]) - (s[..., None] + PACIFICA.front_length_m), np.inf)
+                j = np.argmin(g, axis=2)  # (F, Q1)
+                gap = np.take_along_axis(g, j[..., None], axis=2)[..., 0]
+                v_lead = np.where(np.isfinite(gap), np.maximum(ob_v[fi, k, j], 0.0), 0.0)
         v0 = fracs * route.speed_limit_at(s)
         a = idm_accel(v, v0, np.where(np.isfinite(gap), gap, 1e6), v_lead, cfg)
         v_new = np.maximum(v + a * dt_s, 0.0)
         s = s + 0.5 * (v + v_new) * dt_s
         v = v_new
         s_hist[k + 1] = s
-    poses = route.centerline.interpolate(s_hist.T)  # (Q, T+1, 3)
+    offs = np.tile(offs1, F)
+    poses = route.centerline.interpolate(s_hist.reshape(steps + 1, F * Q1).T)  # (F * Q1, T+1, 3)
     n = np.stack([-np.sin(poses[..., 2]), np.cos(poses[..., 2])], -1)
     poses[..., :2] += offs[:, None, None] * n
-    return poses
+    return poses.reshape(F, Q1, T1, 3)

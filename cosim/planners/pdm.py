@@ -13,7 +13,7 @@ from cosim.scoring.executed import score_executed, score_executed_many, selectio
 from cosim.scoring.layers import scoring_map
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
-from cosim.planners.idm_policy import IDMConfig, idm_proposals
+from cosim.planners.idm_policy import IDMConfig, idm_proposals, idm_proposals_many
 from cosim.scoring.config import ScorerConfig
 from cosim.types import Observation, Plan
 
@@ -54,9 +54,11 @@ class PDMClosedPlanner:
         with every proposal tracked in one call and the map flags in one pass; identical plans."""
         if not observations:
             return []
-        props = [self._proposals(o) for o in observations]
+        props = idm_proposals_many(self.route, observations, [o.route_progress_m for o in observations],
+                                   np.array(LATERAL_OFFSETS_M), np.array(SPEED_FRACTIONS), steps=self.plan_steps,
+                                   dt_s=0.1, cfg=self.idm)  # (F, 15, steps + 1, 3): one time loop for all frames
         n = self.scorer.n_samples
-        scores = score_executed_many(observations, np.stack([p[:, 5:n:5] for p in props]), self.layers,
+        scores = score_executed_many(observations, props[:, :, 5:n:5], self.layers,
                                      self.m.num_lanes, self.scorer)
         return [self._choose(o, p, sc) for o, p, sc in zip(observations, props, scores)]
 
