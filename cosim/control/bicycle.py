@@ -51,7 +51,7 @@ def propagate(
     v_new = v + accel * dt_s
     out[:, S.VELOCITY_X] = v_new
     out[:, S.VELOCITY_Y] = 0.0
-    delta_new = np.clip(delta + steer_rate * dt_s, -cfg.max_steering_angle_rad, cfg.max_steering_angle_rad)
+    delta_new = np.minimum(np.maximum(delta + steer_rate * dt_s, -cfg.max_steering_angle_rad), cfg.max_steering_angle_rad)
     out[:, S.STEERING_ANGLE] = delta_new
 
     # 4. outputs

@@ -62,10 +62,10 @@ def interpolate_poses(times_s: np.ndarray, poses: np.ndarray, query_s: np.ndarra
     """
     times = np.asarray(times_s, dtype=np.float64)
     poses = np.asarray(poses, dtype=np.float64)
-    q = np.clip(np.asarray(query_s, dtype=np.float64), times[0], times[-1])
+    q = np.minimum(np.maximum(np.asarray(query_s, dtype=np.float64), times[0]), times[-1])
     if times.shape[0] == 1:
         return np.repeat(poses[..., :1, :], q.shape[0], axis=-2)
-    hi = np.clip(np.searchsorted(times, q, side="right"), 1, times.shape[0] - 1)
+    hi = np.minimum(np.maximum(np.searchsorted(times, q, side="right"), 1), times.shape[0] - 1)
     lo = hi - 1
     w = ((q - times[lo]) / (times[hi] - times[lo]))[:, None]
     vals = poses.copy()

@@ -49,7 +49,7 @@ def even_odd_inside(px: np.ndarray, py: np.ndarray, poly: np.ndarray, offsets: n
         # the classic PNPOLY expression; dy != 0 wherever straddle is True
         crossing = straddle & (qx < dx * rel_y / dy + x0)
         len2 = len2_all[e]
-        t = np.clip((rel_x * dx + rel_y * dy) / len2, 0.0, 1.0)
+        t = np.minimum(np.maximum((rel_x * dx + rel_y * dy) / len2, 0.0), 1.0)
         t[len2 == 0.0] = 0.0
     ex, ey = rel_x - t * dx, rel_y - t * dy
     on_edge = ex * ex + ey * ey <= eps_m * eps_m

@@ -35,8 +35,9 @@ class Polyline:
 
     def interpolate(self, s_m: np.ndarray) -> np.ndarray:
         """(...,) arc lengths -> (..., 3) poses (x, y, heading); clamped to the ends."""
-        s = np.clip(np.asarray(s_m, dtype=float), 0.0, self.length_m)
-        i = np.clip(np.searchsorted(self.s_m, s, side="right") - 1, 0, len(self.s_m) - 2)
+        # minimum/maximum rather than np.clip: the same values, a fraction of the per-call cost
+        s = np.minimum(np.maximum(np.asarray(s_m, dtype=float), 0.0), self.length_m)
+        i = np.minimum(np.maximum(np.searchsorted(self.s_m, s, side="right") - 1, 0), len(self.s_m) - 2)
         seg = self.points[i + 1] - self.points[i]
         seg_len = np.maximum(self.s_m[i + 1] - self.s_m[i], 1e-9)
         t = ((s - self.s_m[i]) / seg_len)[..., None]
@@ -60,7 +61,7 @@ class Polyline:
         d = self.points[i0 + 1:i1 + 1] - a
         dd = np.maximum((d * d).sum(-1), 1e-12)
         rel = flat[:, None, :] - a[None]
-        t = np.clip((rel * d[None]).sum(-1) / dd[None], 0.0, 1.0)
+        t = np.minimum(np.maximum((rel * d[None]).sum(-1) / dd[None], 0.0), 1.0)
         foot = a[None] + t[..., None] * d[None]
         dist2 = ((flat[:, None, :] - foot) ** 2).sum(-1)
         k = np.argmin(dist2, axis=1)

@@ -42,7 +42,7 @@ class Route:
     lane_speed_mps: np.ndarray  # (len(lane_sequence),) its speed limit
 
     def speed_limit_at(self, s_m: np.ndarray) -> np.ndarray:
-        i = np.clip(np.searchsorted(self.lane_s_m, s_m, side="right") - 1, 0, len(self.lane_s_m) - 1)
+        i = np.minimum(np.maximum(np.searchsorted(self.lane_s_m, s_m, side="right") - 1, 0), len(self.lane_s_m) - 1)
         return self.lane_speed_mps[i]
 
     @property

@@ -33,7 +33,7 @@ def idm_accel(v: np.ndarray, v0: np.ndarray, gap_m: np.ndarray, v_lead: np.ndarr
     s_star = cfg.min_gap_m + v * cfg.headway_s + v * (v - v_lead) / (2.0 * np.sqrt(a * b))
     gap = np.maximum(gap_m, cfg.min_gap_m)
     acc = a * (1.0 - (v / np.maximum(v0, 0.1)) ** cfg.exponent - (s_star / gap) ** 2)
-    return np.clip(acc, -b, a)
+    return np.minimum(np.maximum(acc, -b), a)  # np.clip's dispatch costs more than the IDM step
 
 
 @dataclass(frozen=True)
@@ -144,7 +144,7 @@ def idm_proposals_many(route: Route, observations: list[Observation], s_starts_m
     s_hist[0] = s
     gap = np.full((F, Q1), np.inf)
     v_lead = np.zeros((F, Q1))
-    fi = np.arange(F)[:, None]
+    fi, qi = np.arange(F)[:, None], np.arange(Q1)[None, :]
     for k in range(steps):
         if k % cfg.lead_update_steps == 0:
             if n_max == 0:
@@ -155,7 +155,7 @@ def idm_proposals_many(route: Route, observations: list[Observation], s_starts_m
                 cand = in_corr & (s_k > s[..., None]) & not_overlapping
                 g = np.where(cand, (s_k - ob_hl[:, None, k]) - (s[..., None] + PACIFICA.front_length_m), np.inf)
                 j = np.argmin(g, axis=2)  # (F, Q1)
-                gap = np.take_along_axis(g, j[..., None], axis=2)[..., 0]
+                gap = g[fi, qi, j]
                 v_lead = np.where(np.isfinite(gap), np.maximum(ob_v[fi, k, j], 0.0), 0.0)
         v0 = fracs * route.speed_limit_at(s)
         a = idm_accel(v, v0, np.where(np.isfinite(gap), gap, 1e6), v_lead, cfg)

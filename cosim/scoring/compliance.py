@@ -107,14 +107,14 @@ def centerline_distance_m(points: np.ndarray, smap: ScoringMap) -> tuple[np.ndar
     lo, hi = flat.min(axis=0), flat.max(axis=0)
     c = 0.5 * (lo + hi)
     r = 0.5 * float(np.hypot(*(hi - lo)))
-    u = np.clip(((c[0] - a[:, 0]) * d[:, 0] + (c[1] - a[:, 1]) * d[:, 1]) / dd, 0.0, 1.0)
+    u = np.minimum(np.maximum(((c[0] - a[:, 0]) * d[:, 0] + (c[1] - a[:, 1]) * d[:, 1]) / dd, 0.0), 1.0)
     dist_c = np.hypot(a[:, 0] + u * d[:, 0] - c[0], a[:, 1] + u * d[:, 1] - c[1])
     near = np.flatnonzero(dist_c <= dist_c.min() + 2.0 * r + 1e-9)
     i0, i1 = int(near[0]), int(near[-1]) + 1
     a, d, dd = a[i0:i1], d[i0:i1], dd[i0:i1]
     rx = flat[:, 0:1] - a[None, :, 0]
     ry = flat[:, 1:2] - a[None, :, 1]
-    t = np.clip((rx * d[:, 0] + ry * d[:, 1]) / dd, 0.0, 1.0)
+    t = np.minimum(np.maximum((rx * d[:, 0] + ry * d[:, 1]) / dd, 0.0), 1.0)
     ex = rx - t * d[:, 0]
     ey = ry - t * d[:, 1]
     dist2 = ex * ex + ey * ey

@@ -1,8 +1,8 @@
 """Ego footprint over time and the per-timestep "ego area" flags (navsim-metrics §3).
 
-Two :meth:`PolygonIndex.query` calls answer the per-state map questions: the 4 box corners (DAC,
-multiple lanes, TLC containment) against all polygons and the box centre (on-route lanes,
-intersections for DDC / LK) against the on-route lane and intersection polygons. The rear-axle
+One :meth:`PolygonIndex.query` call answers the per-state map questions: the 4 box corners (DAC,
+multiple lanes, TLC containment) and the box centre (on-route lanes, intersections for DDC / LK; only
+its on-route lane and intersection polygons are kept), all against all polygons. The rear-axle
 intersection test of TTC is only needed at collision events (:func:`rear_axle_in_intersection`).
 """
 
@@ -86,12 +86,16 @@ class EgoArea:
 
 
 def compute_ego_area(geo: EgoGeometry, smap: ScoringMap) -> EgoArea:
-    """Flags of every (proposal, time) from two point queries: the corners against all polygons,
-    the centres against the on-route lane and intersection polygons only."""
+    """Flags of every (proposal, time) from one point query of the corners and centres."""
     b, t = geo.center.shape[:2]
     n_state = b * t
-    c_pt, c_poly = smap.index.query(geo.corners.reshape(-1, 2))
-    c_state = c_pt // 4
+    # one query for the 4 corners and the centre of every state (point 5s + k; k = 4: the centre)
+    pts = np.concatenate([geo.corners.reshape(n_state, 4, 2), geo.center.reshape(n_state, 1, 2)], axis=1)
+    q_pt, q_poly = smap.index.query(pts.reshape(-1, 2))
+    q_state, slot = np.divmod(q_pt, 5)
+    corner = slot < 4
+    c_state, c_poly = q_state[corner], q_poly[corner]
+    c_pt = 4 * c_state + slot[corner]
 
     # NON_DRIVABLE: union coverage of each corner by the DAC layers.
     sel = smap.drivable_mask[c_poly]
@@ -112,7 +116,9 @@ def compute_ego_area(geo: EgoGeometry, smap: ScoringMap) -> EgoArea:
         multiple = (n_lanes > 1) & ~full
 
     # Centre: ONCOMING (no on-route lane) and intersections (DDC v2.1+, LK).
-    o_pt, o_poly = smap.index.query(geo.center.reshape(-1, 2), smap.center_query_mask)
+    centre = ~corner
+    centre &= smap.center_query_mask[q_poly]
+    o_pt, o_poly = q_state[centre], q_poly[centre]
     inter = smap.intersection_mask[o_poly]
     on_route = np.zeros(n_state, dtype=bool)
     on_route[o_pt[~inter]] = True

@@ -15,7 +15,7 @@ __all__ = ["ego_progress_v1", "ego_progress_v2", "raw_progress_m"]
 
 def raw_progress_m(s_m: np.ndarray) -> np.ndarray:
     """``(B, T)`` centerline arc length of the box centre -> ``(B,)`` max(0, s(T-1) - s(0))."""
-    return np.clip(s_m[:, -1] - s_m[:, 0], 0.0, None)
+    return np.maximum(s_m[:, -1] - s_m[:, 0], 0.0)
 
 
 def ego_progress_v1(raw_m: np.ndarray, multiplier: np.ndarray, cfg: ScorerConfig) -> np.ndarray:
@@ -37,5 +37,5 @@ def ego_progress_v2(raw_m: np.ndarray, multiplier: np.ndarray, cfg: ScorerConfig
     """
     norm = (raw_m * multiplier).max() if raw_m.size else 0.0
     if norm > cfg.ep_min_progress_m:
-        return np.clip(raw_m / norm, 0.0, 1.0)
+        return np.minimum(np.maximum(raw_m / norm, 0.0), 1.0)
     return np.ones_like(raw_m)
