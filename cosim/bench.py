@@ -37,11 +37,16 @@ TARGET_SPECS = (
 )
 
 
-def _bare_sumo(net: str, routes: list[str], additional: list[str], seed: int, warmup_s: float, seconds: float) -> dict:
-    """The same scenario stepped by bare libsumo: no ego, no readout (the world runs it)."""
+def _bare_sumo(net: str, routes: list[str], additional: list[str], seed: int, warmup_s: float, seconds: float,
+               cold: bool = False) -> dict:
+    """The same scenario stepped by bare libsumo: no ego, no readout (the world runs it). cold: sort 3 MB of
+    numbers between steps, as much memory traffic as an evaluator's step, so SUMO steps with cold caches."""
     from cosim.world import bare_stepping
 
-    return bare_stepping(net, routes, additional, seed, warmup_s, seconds)
+    rng = np.random.default_rng(0)
+    data = rng.random(400_000)
+    return bare_stepping(net, routes, additional, seed, warmup_s, seconds,
+                         (lambda: np.sort(data)) if cold else None)
 
 
 def _median_spread(runs: list[dict]) -> dict:
@@ -287,6 +292,8 @@ def main(argv=None) -> int:
     res["bare_libsumo"] = _median_spread([res["bare_libsumo"]] + [_bare_sumo(a.net, [a.routes], [], 0, 30.0, a.seconds)
                                                                     for _ in range(max(a.repeat, 1) - 1)])
     bare = res["bare_libsumo"]["step_ms"]
+    res["bare_libsumo_cold"] = _median_spread([_bare_sumo(a.net, [a.routes], [], 0, 30.0, a.seconds, cold=True)
+                                               for _ in range(max(a.repeat, 1))])
     for p, r in res["planners"].items():
         if "stepping_ms" in r:
             r["stepping_overhead_ratio"] = r["stepping_ms"] / bare
@@ -416,6 +423,10 @@ def format_bench(res: dict) -> str:
                  f"{r['planner_ms_per_plan']:8.2f}{r['controller_ms']:7.3f}{r['observers_ms']:7.3f}"
                  f"{r['stepping_ms']:7.3f}{r['stepping_overhead_ratio']:8.2f}{r['real_time_factor']:8.1f}")
     L.append("  (ms per 0.1 s step; obs/plan per 2 Hz frame; step = world + observation + control + recording)")
+    cold = res.get("bare_libsumo_cold")
+    if cold:
+        L.append(f"  bare libsumo with 3 MB of other work between steps (caches cold, as in any evaluator): "
+                 f"{cold['step_ms']:.3f} ms/step ({cold['step_ms'] / res['bare_libsumo']['step_ms']:.1f}x the hot figure)")
     fits = {p: r["fit_ms_per_plan"] for p, r in res["planners"].items() if "fit_ms_per_plan" in r and r["fit_ms_per_plan"] > 0}
     if fits:
         L.append("  fitting each new plan's reference profiles (once per frame, in 'step'): "

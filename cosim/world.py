@@ -517,11 +517,12 @@ class World:
             return AgentStates.empty()
         ids = list(veh) + list(per)
         rows = list(veh.values()) + list(per.values())
-        pos = np.array([r[tc.VAR_POSITION] for r in rows], float)
-        ang = np.array([r[tc.VAR_ANGLE] for r in rows], float)
-        spd = np.array([r[tc.VAR_SPEED] for r in rows], float)
-        acc = np.array([r.get(tc.VAR_ACCELERATION, 0.0) for r in rows], float)
-        st = np.array([self._uid(s, i >= n_v) for i, s in enumerate(ids)], float)
+        P, A, V, ACC = tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION
+        # one conversion per step: (x, y, angle, speed, accel) rows, then the cached static columns
+        dyn = np.array([(*r[P], r[A], r[V], r.get(ACC, 0.0)) for r in rows], float)
+        static = self._static
+        st = np.array([static.get(s) or self._uid(s, i >= n_v) for i, s in enumerate(ids)], float)
+        pos, ang, spd, acc = dyn[:, :2], dyn[:, 2], dyn[:, 3].copy(), dyn[:, 4].copy()
         yaw = sumo_angle_to_yaw(ang)
         length = st[:, 1]
         # SUMO reports the front bumper centre; the box centre is half a length behind it
@@ -540,8 +541,11 @@ def close_leftover_simulation() -> None:
             traci.close()
 
 
-def bare_stepping(net: str, routes: list[str], additional: list[str], seed: int, warmup_s: float, seconds: float) -> dict:
-    """The bench's baseline: the same scenario stepped by bare libsumo (no ego, no readout); ms per step."""
+def bare_stepping(net: str, routes: list[str], additional: list[str], seed: int, warmup_s: float, seconds: float,
+                  between_steps: Callable[[], None] | None = None) -> dict:
+    """The bench's baseline: the same scenario stepped by bare libsumo (no ego, no readout); ms per step of
+    simulationStep alone. between_steps: work run between two steps, outside the timing (what an evaluator does
+    there evicts SUMO's data from the caches)."""
     import sumolib
 
     args = [sumolib.checkBinary("sumo"), "-n", net, "--step-length", "0.1", "--seed", str(seed),
@@ -557,10 +561,13 @@ def bare_stepping(net: str, routes: list[str], additional: list[str], seed: int,
         traci.simulationStep()
     n = int(seconds * 10)
     try:
-        t0 = time.perf_counter()
+        dt = 0.0
         for _ in range(n):
+            t0 = time.perf_counter()
             traci.simulationStep()
-        dt = time.perf_counter() - t0
+            dt += time.perf_counter() - t0
+            if between_steps is not None:
+                between_steps()
         count = traci.vehicle.getIDCount()
     finally:
         traci.close()
