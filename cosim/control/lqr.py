@@ -236,63 +236,74 @@ def lqr_control(
     :func:`fit_reference_profiles` on the same poses. Returns (accel_cmd (B,) [m/s^2],
     steer_rate_cmd (B,) [rad/s]).
     """
-    dt = profiles.dt_s
-    n_h = cfg.tracking_horizon
-    vel_prof, curv_prof = profiles.velocity_mps, profiles.curvature_1pm
-    t = vel_prof.shape[1]
+    return TrackingReference(ref_poses, profiles, cfg).control(states, k)
 
-    # initial errors relative to reference pose k
-    ref = ref_poses[:, k]
-    dx = states[:, S.X] - ref[:, 0]
-    dy = states[:, S.Y] - ref[:, 1]
-    sin_r, cos_r = np.sin(ref[:, 2]), np.cos(ref[:, 2])
-    e_lat = -dx * sin_r + dy * cos_r
-    e_psi = wrap_angle(states[:, S.HEADING] - ref[:, 2])
-    delta = states[:, S.STEERING_ANGLE]
-    v = states[:, S.VELOCITY_X]
 
-    # reference velocity at the look-ahead, curvature over the horizon padded with the last value
-    ref_idx = min(k + n_h, t - 1)
-    v_ref = vel_prof[:, ref_idx]
-    n_avail = ref_idx - k
-    if n_avail >= n_h:
-        kappa = curv_prof[:, k : k + n_h]
-    else:
-        kappa = np.empty((vel_prof.shape[0], n_h))
-        kappa[:, :n_avail] = curv_prof[:, k:ref_idx]
-        kappa[:, n_avail:] = curv_prof[:, ref_idx, None]
+class TrackingReference:
+    """What lqr_control needs of the reference at every step k, computed once for the whole horizon (the
+    per-step commands then only combine it with the state; the same operations, the same values)."""
 
-    # longitudinal one-step LQR, or P stopping controller; gain grouped as ((-1/(B q B + r)) B) q
-    stop = (v_ref <= cfg.stopping_velocity_mps) & (v <= cfg.stopping_velocity_mps)
-    b_lon = n_h * dt
-    gain_lon = -1.0 / (b_lon * cfg.q_longitudinal * b_lon + cfg.r_longitudinal) * b_lon * cfg.q_longitudinal
-    accel_lqr = gain_lon * (v - v_ref)
-    accel = np.where(stop, -cfg.stopping_proportional_gain * (v - v_ref), accel_lqr)
+    def __init__(self, ref_poses: np.ndarray, profiles: ReferenceProfiles, cfg: LQRConfig = LQRConfig()):
+        self.cfg, self.dt = cfg, profiles.dt_s
+        n_h = cfg.tracking_horizon
+        vel_prof, curv_prof = profiles.velocity_mps, profiles.curvature_1pm
+        t = vel_prof.shape[1]
+        ref = np.asarray(ref_poses)
+        self.x, self.y, self.heading = ref[:, :, 0].T.copy(), ref[:, :, 1].T.copy(), ref[:, :, 2].T.copy()  # (T+1, B)
+        self.sin, self.cos = np.sin(self.heading), np.cos(self.heading)
+        # reference velocity at the look-ahead; curvature over the horizon padded with the last value
+        ks = np.arange(t)
+        ref_idx = np.minimum(ks + n_h, t - 1)
+        self.v_ref = vel_prof[:, ref_idx].T.copy()  # (T, B)
+        win = np.minimum(ks[:, None] + np.arange(n_h)[None, :], ref_idx[:, None])  # (T, n_h)
+        self.kappa = np.ascontiguousarray(curv_prof[:, win].transpose(1, 0, 2))  # (T, B, n_h)
+        b_lon = n_h * self.dt
+        self.gain_lon = -1.0 / (b_lon * cfg.q_longitudinal * b_lon + cfg.r_longitudinal) * b_lon * cfg.q_longitudinal
+        self.steps = np.arange(n_h)
+        self.steps_dt = self.steps * self.dt
+        self.beta2 = n_h * self.dt
 
-    # lateral: affine map over the horizon, linearised along v_i = v + a*dt*i
-    steps = np.arange(n_h)
-    v_i = v[:, None] + (accel_lqr * dt)[:, None] * steps  # (B, N)
-    a_i = v_i * dt  # d e_lat / d e_psi per step
-    b_i = a_i / cfg.wheel_base_m  # d e_psi / d delta per step
-    # zero-input propagation (delta stays delta0)
-    dpsi = b_i * delta[:, None] - v_i * kappa * dt
-    psi_before = np.empty_like(v_i)  # e_psi before step i
-    psi_before[:, 0] = 0.0
-    np.cumsum(dpsi[:, :-1], axis=1, out=psi_before[:, 1:])
-    psi_before += e_psi[:, None]
-    z0 = e_lat + np.sum(a_i * psi_before, axis=1)
-    z1 = wrap_angle(psi_before[:, -1] + dpsi[:, -1])
-    z2 = wrap_angle(delta)
-    # input column: delta after i steps = i*dt*u
-    db1 = b_i * (steps * dt)
-    beta1_before = np.empty_like(v_i)
-    beta1_before[:, 0] = 0.0
-    np.cumsum(db1[:, :-1], axis=1, out=beta1_before[:, 1:])
-    beta0 = np.sum(a_i * beta1_before, axis=1)
-    beta1 = beta1_before[:, -1] + db1[:, -1]
-    beta2 = n_h * dt
-    q0, q1, q2 = cfg.q_lateral
-    num = q0 * beta0 * z0 + q1 * beta1 * z1 + q2 * beta2 * z2
-    den = q0 * beta0 * beta0 + q1 * beta1 * beta1 + q2 * beta2 * beta2 + cfg.r_lateral
-    steer_rate = np.where(stop, 0.0, -num / den)
-    return accel, steer_rate
+    def control(self, states: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """(accel_cmd (B,), steer_rate_cmd (B,)) for states (B, 11) at step k."""
+        cfg, dt = self.cfg, self.dt
+        # initial errors relative to reference pose k
+        dx = states[:, S.X] - self.x[k]
+        dy = states[:, S.Y] - self.y[k]
+        sin_r, cos_r = self.sin[k], self.cos[k]
+        e_lat = -dx * sin_r + dy * cos_r
+        e_psi = wrap_angle(states[:, S.HEADING] - self.heading[k])
+        delta = states[:, S.STEERING_ANGLE]
+        v = states[:, S.VELOCITY_X]
+        v_ref, kappa = self.v_ref[k], self.kappa[k]
+
+        # longitudinal one-step LQR, or P stopping controller; gain grouped as ((-1/(B q B + r)) B) q
+        stop = (v_ref <= cfg.stopping_velocity_mps) & (v <= cfg.stopping_velocity_mps)
+        accel_lqr = self.gain_lon * (v - v_ref)
+        accel = np.where(stop, -cfg.stopping_proportional_gain * (v - v_ref), accel_lqr)
+
+        # lateral: affine map over the horizon, linearised along v_i = v + a*dt*i
+        v_i = v[:, None] + (accel_lqr * dt)[:, None] * self.steps  # (B, N)
+        a_i = v_i * dt  # d e_lat / d e_psi per step
+        b_i = a_i / cfg.wheel_base_m  # d e_psi / d delta per step
+        # zero-input propagation (delta stays delta0)
+        dpsi = b_i * delta[:, None] - v_i * kappa * dt
+        psi_before = np.empty_like(v_i)  # e_psi before step i
+        psi_before[:, 0] = 0.0
+        dpsi[:, :-1].cumsum(axis=1, out=psi_before[:, 1:])  # methods: no dispatch wrapper
+        psi_before += e_psi[:, None]
+        z0 = e_lat + (a_i * psi_before).sum(axis=1)
+        z1 = wrap_angle(psi_before[:, -1] + dpsi[:, -1])
+        z2 = wrap_angle(delta)
+        # input column: delta after i steps = i*dt*u
+        db1 = b_i * self.steps_dt
+        beta1_before = np.empty_like(v_i)
+        beta1_before[:, 0] = 0.0
+        db1[:, :-1].cumsum(axis=1, out=beta1_before[:, 1:])
+        beta0 = (a_i * beta1_before).sum(axis=1)
+        beta1 = beta1_before[:, -1] + db1[:, -1]
+        beta2 = self.beta2
+        q0, q1, q2 = cfg.q_lateral
+        num = q0 * beta0 * z0 + q1 * beta1 * z1 + q2 * beta2 * z2
+        den = q0 * beta0 * beta0 + q1 * beta1 * beta1 + q2 * beta2 * beta2 + cfg.r_lateral
+        steer_rate = np.where(stop, 0.0, -num / den)
+        return accel, steer_rate

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from cosim.control.bicycle import BicycleConfig, propagate
-from cosim.control.lqr import LQRConfig, fit_reference_profiles, lqr_control
+from cosim.control.lqr import LQRConfig, TrackingReference, fit_reference_profiles
 from cosim.control.state import N_STATE
 from cosim.control.state import StateIndex as S
 from cosim.vehicle import wrap_angle
@@ -32,11 +32,12 @@ def simulate(
     b, t1, _ = ref.shape
     init = np.broadcast_to(np.asarray(initial_states, dtype=np.float64), (b, N_STATE))
     profiles = fit_reference_profiles(ref, dt_s, lqr)
+    tracking = TrackingReference(ref, profiles, lqr)  # the reference's share of every step, once
     step_s = bicycle_step_s(dt_s)
     out = np.empty((b, t1, N_STATE))
     out[:, 0] = init
     for k in range(t1 - 1):
-        accel, steer_rate = lqr_control(out[:, k], ref, profiles, k, lqr)
+        accel, steer_rate = tracking.control(out[:, k], k)
         out[:, k + 1] = propagate(out[:, k], accel, steer_rate, step_s, bicycle)
     return out
 
