@@ -179,14 +179,23 @@ def _scaling(tmp: str, sizes=(50, 200, 1000), seconds: float = 20.0) -> list[dic
     return out
 
 
+def batch_worker_counts(cpus: int | None) -> list[int]:
+    """1, 2, 4, 8, 16 workers, as many as the machine has cores for (at least 1 and 2)."""
+    n = max(int(cpus or 1), 2)
+    return [w for w in (1, 2, 4, 8, 16) if w <= n]
+
+
 def _batch_throughput(tmp: str, root: str) -> dict:
-    """The same small suite (4 runs) with 1 and 2 workers: wall time, speed-up, identical results."""
+    """The same suite with 1, 2, 4, ... workers (up to the cores): wall time, speed-up over one worker,
+    identical results run by run. Two runs per worker of the largest count (at least 4)."""
+    counts = batch_worker_counts(os.cpu_count())
+    n_seeds = max(2, counts[-1])  # x 2 networks
     suite = os.path.join(tmp, "bench_suite.toml")
     with open(suite, "w") as f:
         f.write(f"""name = "bench"
 seconds = 30
 warmup_s = 30
-seeds = [2000, 2001]
+seeds = {list(range(2000, 2000 + n_seeds))}
 human = false
 planners = ["pdm"]
 
@@ -196,9 +205,9 @@ routes = ["generated"]
 """)
     from cosim.batch.results import RESULTS, read_records
 
-    out = {}
+    out: dict = {"worker_counts": counts}
     recs = {}
-    for w in (1, 2):
+    for w in counts:
         d = os.path.join(tmp, f"batch{w}")
         t0 = time.perf_counter()
         r = subprocess.run([sys.executable, "-m", "cosim", "batch", "--suite", suite, "--workers", str(w), "--out", d,
@@ -210,11 +219,13 @@ routes = ["generated"]
             raise OSError(f"the {w}-worker batch wrote no {RESULTS} (exit code {r.returncode})")
         recs[w] = read_records(path)
         out[f"workers_{w}_epdms"] = {rec["id"]: (rec.get("metrics") or {}).get("epdms") for rec in recs[w]}
-    out["speedup"] = out["workers_1_s"] / out["workers_2_s"]
-    cmp = compare_results(recs[1], recs[2])
-    out["identical"] = cmp["identical"]
-    out["differences"] = {k: v for k, v in cmp.items() if k != "identical" and v}
-    out["runs"] = 4
+        out[f"speedup_{w}"] = out["workers_1_s"] / out[f"workers_{w}_s"]
+    out["speedup"] = out["speedup_2"]
+    cmps = {w: compare_results(recs[1], recs[w]) for w in counts[1:]}
+    out["identical"] = all(c["identical"] for c in cmps.values())
+    out["differences"] = {w: {k: v for k, v in c.items() if k != "identical" and v} for w, c in cmps.items()
+                          if not c["identical"]}
+    out["runs"] = 2 * n_seeds
     return out
 
 
@@ -455,8 +466,9 @@ def format_bench(res: dict) -> str:
                  f"{r['evaluator_stepping_ms']:.3f} ms/step ({r['ratio']:.2f}x), {r['agents_read_per_step']:.0f} agents read")
     b = res.get("batch")
     if b and "speedup" in b:
-        L.append(f"  batch of {b['runs']} runs: 1 worker {b['workers_1_s']:.1f} s, 2 workers {b['workers_2_s']:.1f} s "
-                 f"(x{b['speedup']:.2f}), identical results: {b['identical']}")
+        per = ", ".join(f"{w} workers {b[f'workers_{w}_s']:.1f} s (x{b[f'speedup_{w}']:.2f})"
+                        for w in b.get("worker_counts", [1, 2])[1:])
+        L.append(f"  batch of {b['runs']} runs: 1 worker {b['workers_1_s']:.1f} s, {per}; identical results: {b['identical']}")
     for p, w in res.get("whole_command", {}).items():
         if "error" in w:
             L.append(f"  cosim sim, {p}: {w['error']}")

@@ -58,3 +58,13 @@ def test_the_last_record_of_a_run_is_compared(tmp_path):
     p = tmp_path / "results.jsonl"
     p.write_text("".join(json.dumps(r) + "\n" for r in [_rec("a", None, "failed")] + _batch()))
     assert compare_results(read_records(str(p)), _batch())["identical"]
+
+
+def test_batch_scaling_uses_every_worker_count_the_cores_allow():
+    from cosim.bench import batch_worker_counts
+
+    assert batch_worker_counts(2) == [1, 2]
+    assert batch_worker_counts(1) == [1, 2]  # a 1-core machine still shows what a second process costs
+    assert batch_worker_counts(6) == [1, 2, 4]
+    assert batch_worker_counts(16) == [1, 2, 4, 8, 16]
+    assert batch_worker_counts(None) == [1, 2]
