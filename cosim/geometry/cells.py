@@ -9,14 +9,15 @@ For every polygon and every grid cell its bounding box covers, the cell is one o
 - *empty*: neither; the polygon holds no point of the cell and is not registered there.
 
 The kernel :func:`even_odd_inside` is the one exact test (PNPOLY crossing parity plus the
-boundary-distance rule), shared by the index's queries and by this classification.
+boundary-distance rule); :func:`row_bands` lists, per polygon and grid row, the only edges a point of
+that row can be crossed or touched by, so the test runs over a few edges instead of the whole ring.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["classify_cells", "even_odd_inside", "ragged_arange"]
+__all__ = ["cell_margin_m", "classify_cells", "even_odd_inside", "ragged_arange", "row_bands"]
 
 
 
@@ -32,14 +33,23 @@ def ragged_arange(starts: np.ndarray, counts: np.ndarray) -> tuple[np.ndarray, n
     return owner, values
 
 
-def even_odd_inside(px: np.ndarray, py: np.ndarray, poly: np.ndarray, offsets: np.ndarray, edges: tuple,
-                    eps_m: float) -> np.ndarray:
-    """Pairs ``(K,)`` of point (px, py) and polygon id -> ``(K,)`` bool: strictly inside, farther than
-    ``eps_m`` from every edge. ``edges`` = (x0, y0, y1, dx, dy, len2), each ``(E,)``; every polygon of a
-    pair has >= 1 edge."""
+def even_odd_inside(px: np.ndarray, py: np.ndarray, starts: np.ndarray, counts: np.ndarray, edge_ids: np.ndarray | None,
+                    edges: tuple, eps_m: float) -> np.ndarray:
+    """``(K,)`` pairs of point (px, py) and an edge list -> ``(K,)`` bool: odd crossing parity and farther
+    than ``eps_m`` from every listed edge. Pair k's edges are ``edge_ids[starts[k]:starts[k] + counts[k]]``
+    (edge_ids None: the edge numbers themselves, as for whole polygons); a pair with no edge is outside.
+    ``edges`` = (x0, y0, y1, dx, dy, len2), each ``(E,)``. The list may leave out edges whose y-range
+    misses the point's y by more than eps_m: they neither cross its ray nor come near it."""
+    out = np.zeros(px.shape[0], bool)
+    some = np.flatnonzero(counts > 0)
+    if some.shape[0] == 0:
+        return out
     x0_all, y0_all, y1_all, dx_all, dy_all, len2_all = edges
-    n_e = offsets[poly + 1] - offsets[poly]
-    pair, e = ragged_arange(offsets[poly], n_e)
+    n_e = counts[some]
+    pair, e = ragged_arange(starts[some], n_e)
+    if edge_ids is not None:
+        e = edge_ids[e]
+    pair = some[pair]
     qx, qy = px[pair], py[pair]
     x0, y0, y1 = x0_all[e], y0_all[e], y1_all[e]
     dx, dy = dx_all[e], dy_all[e]
@@ -54,7 +64,27 @@ def even_odd_inside(px: np.ndarray, py: np.ndarray, poly: np.ndarray, offsets: n
     ex, ey = rel_x - t * dx, rel_y - t * dy
     on_edge = ex * ex + ey * ey <= eps_m * eps_m
     first = np.cumsum(n_e) - n_e
-    return np.bitwise_xor.reduceat(crossing, first) & ~np.logical_or.reduceat(on_edge, first)
+    out[some] = np.bitwise_xor.reduceat(crossing, first) & ~np.logical_or.reduceat(on_edge, first)
+    return out
+
+
+def cell_margin_m(eps_m: float, cell_m: float) -> float:
+    """The boundary tolerance plus what absorbs the rounding of a query point's cell or row (the floor
+    of a difference over cell_m)."""
+    return eps_m + 1e-6 * max(1.0, cell_m)
+
+
+def row_bands(y0: np.ndarray, y1: np.ndarray, edge_poly: np.ndarray, origin: np.ndarray, cell_m: float, n_rows: int,
+              margin_m: float) -> tuple[np.ndarray, np.ndarray]:
+    """(key = poly * n_rows + row, edge) pairs ``(M,)`` each, sorted by key: the edges whose y-range comes
+    within margin_m of the row's band. A point of that row can only be crossed or touched by them."""
+    ylo, yhi = np.minimum(y0, y1), np.maximum(y0, y1)
+    ra = np.clip(np.floor((ylo - margin_m - origin[1]) / cell_m), 0, n_rows - 1).astype(np.int64)
+    rb = np.clip(np.floor((yhi + margin_m - origin[1]) / cell_m), 0, n_rows - 1).astype(np.int64)
+    e, row = ragged_arange(ra, rb - ra + 1)
+    keys = edge_poly[e] * n_rows + row
+    order = np.argsort(keys, kind="stable")
+    return keys[order], e[order]
 
 
 def _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, margin_m) -> np.ndarray:
@@ -126,8 +156,7 @@ def classify_cells(offsets: np.ndarray, edges: tuple, x1: np.ndarray, origin: np
     if x0.shape[0] == 0:
         return empty, empty, np.zeros(0, bool)
     edge_poly = np.repeat(np.arange(n_poly), counts)
-    # the tolerance absorbs the rounding of a query point's cell (floor of a difference over cell_m)
-    margin = eps_m + 1e-6 * max(1.0, cell_m)
+    margin = cell_margin_m(eps_m, cell_m)
     touched = _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, margin)
     interior = _interior_cells(x0, y0, y1, dx, dy, edge_poly, n_poly, origin, cell_m, n_cols, n_rows)
     # full: the centre is inside and no edge comes near the cell (then nothing separates its points)

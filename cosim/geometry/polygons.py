@@ -24,7 +24,7 @@ from typing import Sequence
 
 import numpy as np
 
-from cosim.geometry.cells import classify_cells, even_odd_inside, ragged_arange as _ragged_arange
+from cosim.geometry.cells import cell_margin_m, classify_cells, even_odd_inside, ragged_arange as _ragged_arange, row_bands
 
 __all__ = ["Membership", "PolygonIndex"]
 
@@ -127,6 +127,9 @@ class PolygonIndex:
         bbox_x0, bbox_y0, bbox_x1, bbox_y1: ``(P,)`` the bbox columns (a 1-d gather is cheaper).
         cell_start: ``(n_rows * n_cols + 1,)`` CSR offsets of every cell of the grid into
             ``cell_polys`` when the grid has at most DENSE_CELLS cells (else empty: a sorted search).
+        band_keys, band_offsets, band_edges: CSR of the edges of polygon p that a point in grid row r
+            can be crossed or touched by (key ``p * n_rows + r``, sorted); band_start: its dense form
+            ``(P * n_rows + 1,)`` when that is at most DENSE_CELLS long (else empty).
     """
 
     cell_m: float
@@ -153,6 +156,10 @@ class PolygonIndex:
     bbox_x1: np.ndarray
     bbox_y1: np.ndarray
     cell_start: np.ndarray
+    band_keys: np.ndarray
+    band_offsets: np.ndarray
+    band_edges: np.ndarray
+    band_start: np.ndarray
 
     # ------------------------------------------------------------------ build
     @classmethod
@@ -216,6 +223,10 @@ class PolygonIndex:
         keys, entry_poly, full = classify_cells(offsets, edges, x1, origin, cell_m, n_cols, n_rows, boundary_eps_m)
         cell_keys, first = np.unique(keys, return_index=True)
         cell_offsets = np.concatenate([first, [keys.shape[0]]]).astype(np.int64)
+        edge_poly = np.repeat(np.arange(n_poly), counts)
+        b_keys, b_edges = row_bands(y0, y1, edge_poly, origin, cell_m, n_rows, cell_margin_m(boundary_eps_m, cell_m))
+        band_keys, b_first = np.unique(b_keys, return_index=True)
+        band_offsets = np.concatenate([b_first, [b_keys.shape[0]]]).astype(np.int64)
 
         return cls(
             cell_m=float(cell_m),
@@ -240,6 +251,10 @@ class PolygonIndex:
             bbox_x0=_readonly(bbox[:, 0]), bbox_y0=_readonly(bbox[:, 1]),
             bbox_x1=_readonly(bbox[:, 2]), bbox_y1=_readonly(bbox[:, 3]),
             cell_start=_readonly(_dense_starts(keys, n_cols * n_rows)),
+            band_keys=_readonly(band_keys.astype(np.int64)),
+            band_offsets=_readonly(band_offsets),
+            band_edges=_readonly(b_edges.astype(np.int64)),
+            band_start=_readonly(_dense_starts(b_keys, n_poly * n_rows)),
         )
 
     # ------------------------------------------------------------ accessors
@@ -293,9 +308,23 @@ class PolygonIndex:
         return cand_pt[keep], cand_poly[keep], full[keep]
 
     def _strictly_inside(self, pts: np.ndarray, cand_pt: np.ndarray, cand_poly: np.ndarray) -> np.ndarray:
-        """Exact even-odd test for candidate pairs ``(K,)`` -> ``(K,)`` bool, all pairs × edges at once."""
+        """Exact even-odd test for candidate pairs ``(K,)`` -> ``(K,)`` bool, all pairs × edges at once; only
+        the edges of the polygon's band for the point's grid row (the same answer as the whole ring)."""
         edges = (self.edge_x0, self.edge_y0, self.edge_y1, self.edge_dx, self.edge_dy, self.edge_len2)
-        return even_odd_inside(pts[cand_pt, 0], pts[cand_pt, 1], cand_poly, self.offsets, edges, self.boundary_eps_m)
+        px, py = pts[cand_pt, 0], pts[cand_pt, 1]
+        row = np.floor((py - self.origin[1]) / self.cell_m)
+        ok = (row >= 0) & (row < self.n_rows)  # a point off the grid is inside nothing
+        key = cand_poly * self.n_rows + np.where(ok, row, 0).astype(np.int64)
+        if self.band_start.shape[0]:
+            start = self.band_start[key]
+            count = self.band_start[key + 1] - start
+        else:
+            slot = np.minimum(np.searchsorted(self.band_keys, key), max(self.band_keys.shape[0] - 1, 0))
+            hit = (self.band_keys[slot] == key) if self.band_keys.shape[0] else np.zeros(key.shape[0], bool)
+            start = self.band_offsets[slot] if self.band_keys.shape[0] else np.zeros(key.shape[0], np.int64)
+            count = np.where(hit, self.band_offsets[np.minimum(slot + 1, self.band_offsets.shape[0] - 1)] - start, 0)
+        count = np.where(ok, count, 0)
+        return even_odd_inside(px, py, start, count, self.band_edges, edges, self.boundary_eps_m)
 
     def query(self, points: np.ndarray, poly_mask: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """All (point, polygon) pairs with the point strictly inside the polygon.

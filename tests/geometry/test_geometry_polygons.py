@@ -231,7 +231,9 @@ def test_filled_cells_answer_like_the_exact_test(cell_m):
     # Points everywhere and a band of points within centimetres of every edge: the cells a polygon
     # fills answer without an edge test, the others run it; the union must be the reference's.
     rng = np.random.default_rng(7)
-    polys = _lane_strips(rng, 40) + [_star(rng, rng.uniform(0, 150, 2), 9) for _ in range(10)]
+    ang = np.linspace(0, 2 * np.pi, 300, endpoint=False)
+    ring = np.c_[70 + 30 * np.cos(ang), 80 + 20 * np.sin(ang)]  # a roundabout-like ring: per row, 2 of its 300 edges
+    polys = _lane_strips(rng, 40) + [_star(rng, rng.uniform(0, 150, 2), 9) for _ in range(10)] + [ring]
     near = []
     for p in polys:
         t = rng.uniform(0, 1, (40, 1))
