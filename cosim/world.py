@@ -427,7 +427,10 @@ class World:
                 if self.cfg.controlled_ego:  # the planner may drive into the work zone: moveToXY must still map it
                     v.setVehicleClass(self.ego_id, "ignoring")
             elif isinstance(cmd, sc.SwitchLight):
-                self._switch_light(cmd)
+                if not self._switch_light(cmd) and self.script is not None:
+                    # the script logged its intent; the log must not claim a switch that did not happen
+                    self.script.note(traci.simulation.getTime(), "light not switched: no phase of its program qualifies",
+                                     tls=self.tls_ids[cmd.tls], link=cmd.link, wanted=cmd.states)
             elif isinstance(cmd, sc.PlaceProp):
                 self._props[cmd.pid] = cmd
             elif isinstance(cmd, sc.RemoveProp):
@@ -435,12 +438,13 @@ class World:
         except traci.TraCIException as e:
             raise InputError(f"the scenario could not {type(cmd).__name__} ({e})") from None
 
-    def _switch_light(self, cmd) -> None:
+    def _switch_light(self, cmd) -> bool:
+        """Whether a phase qualified (and was started)."""
         tid = self.tls_ids[cmd.tls]
         prog = traci.trafficlight.getProgram(tid)
         logic = next((lg for lg in traci.trafficlight.getAllProgramLogics(tid) if lg.programID == prog), None)
         if logic is None:
-            return
+            return False
         states = [ph.state for ph in logic.phases]
         for want in cmd.states:
             for i, st in enumerate(states):
@@ -448,7 +452,8 @@ class World:
                     traci.trafficlight.setPhase(tid, i)
                     if cmd.hold_s > 0:
                         traci.trafficlight.setPhaseDuration(tid, cmd.hold_s)
-                    return
+                    return True
+        return False
 
     def _props_as_agents(self) -> AgentStates | None:
         if not self._props:

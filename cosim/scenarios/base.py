@@ -76,7 +76,8 @@ class CloseLane:
 class SwitchLight:
     """Start afresh (for its whole duration, or hold_s) the first phase of a light's running program in which `link`
     shows a letter of `states` (tried in order: "gG" prefers a permissive green) and, where
-    other_link >= 0, other_link one of `other_states`. No qualifying phase: the light is left alone."""
+    other_link >= 0, other_link one of `other_states`. No qualifying phase: the light is left alone and the
+    world notes "light not switched" in the script's events."""
 
     tls: int  # index into MapData.tls_ids
     link: int
@@ -137,7 +138,11 @@ class Script:
         return float(self.route.centerline.project(view.ego_xy_m)[0])
 
     def event(self, view: View, what: str, **details) -> None:
-        self.events.append({"time_s": round(float(view.time_s), 2), "what": what, **details})
+        self.note(view.time_s, what, **details)
+
+    def note(self, time_s: float, what: str, **details) -> None:
+        """An event at time_s (the world notes what became of a command here)."""
+        self.events.append({"time_s": round(float(time_s), 2), "what": what, **details})
 
     def step(self, view: View) -> list:
         """Commands for the world after this step (override)."""

@@ -193,3 +193,40 @@ def test_dense_merge_feeds_the_target_lane_at_the_drawn_headway(tmp_path):
     first = sorted(track(log, u)[0, 0] for u in stream if len(track(log, u)))
     assert len(stream) >= 5  # those inside the ego's 120 m readout
     assert np.median(np.diff(first)) == pytest.approx(1.5, abs=0.15)
+
+
+def test_a_light_switch_no_phase_allows_is_noted_and_changes_nothing(tmp_path):
+    # a scenario's log says "switched" when it asks; where no phase of the program qualifies the world must
+    # say so in the same log, and leave the light to its program
+    from cosim.map.route import build_route, continuation
+    from cosim.scenarios.base import Script, SwitchLight
+    from cosim.traffic import pick_ego_route
+    from cosim.world import World, WorldConfig
+
+    net = os.path.join(ROOT, "networks", "junction.net.xml")
+    m = load_map(net)
+    edges = pick_ego_route(m, 0, 300.0)
+
+    class AskOnce(Script):
+        def step(self, view):
+            if self.triggered_at_s is None:
+                self.triggered_at_s = view.time_s
+                return [SwitchLight(0, 0, "u", hold_s=30.0)]  # no phase shows 'u' (red-yellow) on link 0
+            return []
+
+    def states(script):
+        w = World(WorldConfig(net, (), seed=0, warmup_s=0.0, controlled_ego=False), m.tls_ids,
+                  continuation=lambda e: continuation(m, e))
+        w.script = script
+        w.start()
+        try:
+            w.insert_ego(edges)
+            return [w.step().tls_states[0] for _ in range(50)]
+        finally:
+            w.close()
+
+    script = AskOnce(m, build_route(m, list(edges)), {}, {})
+    seen = states(script)
+    assert [e["what"] for e in script.events] == ["light not switched: no phase of its program qualifies"]
+    assert script.events[0]["wanted"] == "u" and script.events[0]["tls"] == m.tls_ids[0]
+    assert seen == states(Script(m, build_route(m, list(edges)), {}, {}))  # the program runs as without the ask
