@@ -12,7 +12,7 @@ from cosim.map.route import build_route
 from cosim.scenarios.base import (AddVehicle, CloseLane, Param, Placement, PlaceProp, RemoveProp, ScenarioType, Script,
                                   SwitchLight, View, edge_start_s, lane_point, predecessors, route_around,
                                   sumo_lane_index)
-from cosim.scenarios.vehicles import _crosses, long_edges, route_connection
+from cosim.scenarios.vehicles import _crosses, junction_site, long_edges
 from cosim.types import AgentType
 
 CONE_L_M, CONE_W_M = 0.5, 0.5  # a traffic cone's footprint
@@ -216,13 +216,9 @@ class UnprotectedLeft(ScenarioType):
         raise self.no_place(m)
 
     def script(self, m, route, placement, params):
-        site = dict(placement.site)
-        k = list(route.edge_ids).index(site["junction_from"])
-        site["goal_s_m"] = round(float(route.junction_s_m[k, 1]) + 5.0, 2)
-        site["trigger_s_m"] = round(max(float(route.junction_s_m[k, 0]) - STREAM_TRIGGER_M, 0.0), 2)
-        site["junction_entry_s_m"] = round(float(route.junction_s_m[k, 0]), 2)
-        conn = route_connection(m, route, k)  # the lane the ego turns from decides its light
-        site["tls"], site["link"] = (int(conn.tls), int(conn.link_index)) if conn is not None and conn.tls >= 0 else (-1, -1)
+        site = {**placement.site, **junction_site(m, route, placement.site["junction_from"])}
+        site["trigger_s_m"] = round(max(site["junction_entry_s_m"] - STREAM_TRIGGER_M, 0.0), 2)
+        site["junction_entry_s_m"] = round(site["junction_entry_s_m"], 2)
         return StreamScript(m, route, params, site)
 
 

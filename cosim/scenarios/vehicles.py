@@ -231,6 +231,17 @@ def crossing_connections(m: MapData, conn, min_approach_m: float):
     return out
 
 
+def junction_site(m: MapData, route: Route, junction_from: str) -> dict:
+    """Where the route crosses the junction it enters from edge `junction_from`: the arc length of its entry,
+    a goal 5 m past its exit, and the light (index into MapData.tls_ids; -1: none) and link of the ego's
+    connection there (the lane the ego turns from decides its light)."""
+    k = list(route.edge_ids).index(junction_from)
+    conn = route_connection(m, route, k)
+    tls, link = (int(conn.tls), int(conn.link_index)) if conn is not None and conn.tls >= 0 else (-1, -1)
+    return {"junction_entry_s_m": float(route.junction_s_m[k, 0]), "goal_s_m": round(float(route.junction_s_m[k, 1]) + 5.0, 2),
+            "tls": tls, "link": link}
+
+
 def route_connection(m: MapData, route: Route, k: int):
     """The Connection the route's centre line takes at its k-th junction."""
     seq = route.lane_sequence
@@ -304,11 +315,7 @@ class RedLightRunner(ScenarioType):
         raise self.no_place(m)
 
     def script(self, m, route, placement, params):
-        site = dict(placement.site)
-        k = list(route.edge_ids).index(site["junction_from"])
-        conn = route_connection(m, route, k)
-        site.update(tls=int(conn.tls), link=int(conn.link_index), junction_entry_s_m=float(route.junction_s_m[k, 0]),
-                    goal_s_m=round(float(route.junction_s_m[k, 1]) + 5.0, 2))
+        site = {**placement.site, **junction_site(m, route, placement.site["junction_from"])}
         return RedLightScript(m, route, params, site)
 
 
