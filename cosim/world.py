@@ -101,6 +101,24 @@ class WorldConfig:
     lanechange_duration_s: float = 3.0  # smooth background lane changes (platform-notes §1)
     extra_args: tuple[str, ...] = ()
 
+    def sumo_args(self, additional: tuple[str, ...] | list[str]) -> list[str]:
+        """SUMO's command line for this world with these additional files (the bench's bare baseline uses it
+        too, so both step the same simulation)."""
+        import sumolib
+
+        args = [sumolib.checkBinary("sumo"), "-n", self.net_path, "--begin", repr(float(self.begin_s)),
+                "--step-length", str(self.step_s), "--seed", str(self.seed),
+                "--time-to-teleport", "-1", "--collision.action", "warn", "--collision.check-junctions", "false",
+                "--lanechange.duration", str(self.lanechange_duration_s),
+                "--no-step-log", "true", "--no-warnings", "true", "--ignore-route-errors", "true",
+                "--default.action-step-length", str(self.step_s)]
+        if self.route_files:
+            args += ["-r", ",".join(self.route_files)]
+        args += list(self.extra_args)
+        if additional:
+            args += ["-a", ",".join(additional)]
+        return args
+
 
 @dataclass(frozen=True)
 class EgoReadout:
@@ -154,19 +172,8 @@ class World:
 
     # ---- lifecycle -------------------------------------------------------------------------
     def start(self) -> None:
-        import sumolib
-
-        args = [sumolib.checkBinary("sumo"), "-n", self.cfg.net_path, "--begin", repr(float(self.cfg.begin_s)),
-                "--step-length", str(self.cfg.step_s), "--seed", str(self.cfg.seed),
-                "--time-to-teleport", "-1", "--collision.action", "warn", "--collision.check-junctions", "false",
-                "--lanechange.duration", str(self.cfg.lanechange_duration_s),
-                "--no-step-log", "true", "--no-warnings", "true", "--ignore-route-errors", "true",
-                "--default.action-step-length", str(self.cfg.step_s)]
-        if self.cfg.route_files:
-            args += ["-r", ",".join(self.cfg.route_files)]
-        args += list(self.cfg.extra_args)
         ego_types = self._ego_types_file()
-        args += ["-a", ",".join([*self.cfg.additional_files, ego_types])]
+        args = self.cfg.sumo_args([*self.cfg.additional_files, ego_types])
         if self._running:
             self.close()
         err = _try_start(args)
@@ -551,17 +558,7 @@ def bare_stepping(net: str, routes: list[str], additional: list[str], seed: int,
     """The bench's baseline: the same scenario stepped by bare libsumo (no ego, no readout); ms per step of
     simulationStep alone. between_steps: work run between two steps, outside the timing (what an evaluator does
     there evicts SUMO's data from the caches)."""
-    import sumolib
-
-    args = [sumolib.checkBinary("sumo"), "-n", net, "--step-length", "0.1", "--seed", str(seed),
-            "--time-to-teleport", "-1", "--collision.action", "warn", "--collision.check-junctions", "false",
-            "--lanechange.duration", "3", "--no-step-log", "true", "--no-warnings", "true",
-            "--default.action-step-length", "0.1"]
-    if routes:
-        args += ["-r", ",".join(routes)]
-    if additional:
-        args += ["-a", ",".join(additional)]
-    traci.start(args)
+    traci.start(WorldConfig(net, tuple(routes), tuple(additional), seed=seed).sumo_args(list(additional)))
     for _ in range(int(warmup_s * 10)):
         traci.simulationStep()
     n = int(seconds * 10)
