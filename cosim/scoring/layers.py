@@ -75,23 +75,28 @@ def agents_from_frames(frames: list[AgentStates], red_light: np.ndarray, n_frame
 
 
 class RolloutAgents:
-    """A whole rollout's agents in one table (S instants × U uids), built with one scatter per instant, so
-    that each 4 s scoring window is a slice: window(k) equals agents_from_frames(frames[k:k + n], ...)."""
+    """A whole rollout's agents in one table (S instants × U uids), built with one scatter of every
+    instant's rows, so that each 4 s scoring window is a slice: window(k) equals
+    agents_from_frames(frames[k:k + n], ...)."""
 
     def __init__(self, frames: list[AgentStates]):
-        self.uids = np.unique(np.concatenate([f.uid for f in frames])) if frames else np.zeros(0, int)
+        cat = np.concatenate
+        uid = cat([f.uid for f in frames]) if frames else np.zeros(0, int)
+        self.uids = np.unique(uid)
         S, U = len(frames), len(self.uids)
         self.boxes = np.zeros((S, U, 5))
         self.valid = np.zeros((S, U), bool)
         self.speed = np.zeros((S, U))
         self.static = np.zeros(U, bool)
-        for t, f in enumerate(frames):
-            if len(f):
-                j = np.searchsorted(self.uids, f.uid)
-                self.boxes[t, j] = f.boxes()
-                self.valid[t, j] = True
-                self.speed[t, j] = f.speed_mps
-                self.static[j] |= f.kind == AgentType.STATIC
+        if len(uid):
+            t = np.repeat(np.arange(S), [len(f) for f in frames])
+            j = np.searchsorted(self.uids, uid)
+            self.boxes[t, j, :2] = cat([f.xy_m for f in frames])
+            for c, name in ((2, "yaw_rad"), (3, "length_m"), (4, "width_m")):
+                self.boxes[t, j, c] = cat([getattr(f, name) for f in frames])
+            self.valid[t, j] = True
+            self.speed[t, j] = cat([f.speed_mps for f in frames])
+            self.static[j[cat([f.kind for f in frames]) == AgentType.STATIC]] = True
 
     def window(self, k: int, red_light: np.ndarray, n_frames: int = 41) -> ScoringAgents:
         """Instants k .. k + n_frames - 1 (past the end: no agents); red_light (T_r, P) from instant k."""

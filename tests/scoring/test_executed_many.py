@@ -49,3 +49,25 @@ def test_plan_many_equals_plan_frame_by_frame(junction_run):
         np.testing.assert_allclose(b.poses, a.poses, rtol=0, atol=1e-9)
         np.testing.assert_allclose(b.candidates, a.candidates, rtol=0, atol=1e-9)
     assert len({p.poses.round(3).tobytes() for p in one}) > 10  # the frames really differ
+
+
+def test_rollout_agent_table_keeps_static_objects_and_gaps():
+    # a cone (static) seen at some instants only, a car that leaves and comes back, an empty instant
+    from cosim.scoring.layers import RolloutAgents, agents_from_frames
+    from cosim.types import AgentStates, AgentType
+
+    def at(uids, kinds, x0):
+        n = len(uids)
+        return AgentStates(np.array(uids), np.c_[x0 + np.arange(n), np.zeros(n)], np.full(n, 0.3), np.full(n, 2.0),
+                           np.zeros(n), np.full(n, 4.0), np.full(n, 1.8), np.array(kinds, np.int8))
+
+    car, cone = int(AgentType.CAR), int(AgentType.STATIC)
+    frames = [at([7, 3], [car, cone], 0.0), AgentStates.empty(), at([3], [cone], 1.0), at([7], [car], 2.0)] * 12
+    table = RolloutAgents(frames)
+    red = np.zeros((len(frames), 2), bool)
+    for k in (0, 1, 5, len(frames) - 3):
+        a, b = agents_from_frames(frames[k:k + 41], red[k:k + 41]), table.window(k, red[k:k + 41])
+        assert a.ids == b.ids
+        for f in ("boxes", "valid", "speed_mps", "is_agent"):
+            np.testing.assert_array_equal(getattr(b, f), getattr(a, f), err_msg=f)
+    assert table.static.tolist() == [True, False]  # uid 3 (the cone), uid 7 (the car)
