@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
+
+from cosim.geometry.polygons import PolygonIndex
 
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
@@ -29,6 +32,21 @@ class SumoScoringMap:
         return out
 
 
+_INDEX: dict[int, tuple[weakref.ref, PolygonIndex]] = {}  # id(MapData) -> its polygon index (MapData is unhashable)
+
+
+def _map_index(m: MapData, polys: list) -> PolygonIndex:
+    """The polygon index of a map's scoring polygons, built once per MapData (each planner, the evaluation
+    and the selector ask for a scoring map of the same net; only the route masks differ)."""
+    hit = _INDEX.get(id(m))
+    if hit is not None and hit[0]() is m:
+        return hit[1]
+    index = PolygonIndex.build(polys)
+    key = id(m)
+    _INDEX[key] = (weakref.ref(m, lambda _ref: _INDEX.pop(key, None)), index)
+    return index
+
+
 def scoring_map(m: MapData, route: Route) -> SumoScoringMap:
     polys, types, ids = [], [], []
     for eid, poly in zip(m.edge_ids, m.edge_polygons):
@@ -44,7 +62,7 @@ def scoring_map(m: MapData, route: Route) -> SumoScoringMap:
     for lid, poly in zip(np.array(m.lane_ids)[m.lane_is_connector], np.array(m.lane_polygons, dtype=object)[m.lane_is_connector]):
         polys.append(poly), types.append(MapLayer.ROADBLOCK), ids.append(f"connector:{lid}")
     on_route_ids = [m.lane_ids[i] for i in np.flatnonzero(route.on_route_lane)]
-    smap = ScoringMap.build(polys, types, ids, on_route_ids, route.centerline.points)
+    smap = ScoringMap.build(polys, types, ids, on_route_ids, route.centerline.points, index=_map_index(m, polys))
     return SumoScoringMap(smap, lane_poly, m.lane_is_connector & route.on_route_lane)
 
 

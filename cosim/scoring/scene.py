@@ -84,6 +84,7 @@ class ScoringMap:
         on_route_ids: Sequence[str],
         centerline_xy: np.ndarray,
         cell_m: float | None = None,
+        index: PolygonIndex | None = None,
     ) -> "ScoringMap":
         """Build the map.
 
@@ -95,10 +96,14 @@ class ScoringMap:
                 polygons can be on route.
             centerline_xy: ``(M, 2)`` route centerline points, M >= 2.
             cell_m: grid cell of the polygon index (m); None: chosen by PolygonIndex.build.
+            index: the index of these very polygons, built before (it depends on the polygons only, not
+                on the route: one per map serves every route).
         """
         polys = tuple(_ro(np.asarray(p, dtype=np.float64).reshape(-1, 2)) for p in polygons)
         if not (len(polys) == len(types) == len(ids)):
             raise ValueError(f"polygons, types and ids differ in length: {len(polys)}, {len(types)}, {len(ids)}")
+        if index is not None and index.n_polygons != len(polys):
+            raise ValueError(f"the index holds {index.n_polygons} polygons, not these {len(polys)}")
         ptype = np.array([_layer(t) for t in types], dtype=np.int8)
         pid = tuple(str(i) for i in ids)
         route = set(str(i) for i in on_route_ids)
@@ -115,7 +120,7 @@ class ScoringMap:
             poly_type=_ro(ptype),
             poly_id=pid,
             on_route=_ro(on_route),
-            index=PolygonIndex.build(polys, cell_m=cell_m),
+            index=index if index is not None else PolygonIndex.build(polys, cell_m=cell_m),
             centerline=line,
             drivable_mask=_ro(np.isin(ptype, [int(x) for x in DRIVABLE_LAYERS])),
             lane_mask=_ro(lane),
