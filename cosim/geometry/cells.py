@@ -33,11 +33,11 @@ def ragged_arange(starts: np.ndarray, counts: np.ndarray) -> tuple[np.ndarray, n
     return owner, values
 
 
-def even_odd_inside(px: np.ndarray, py: np.ndarray, starts: np.ndarray, counts: np.ndarray, edge_ids: np.ndarray | None,
+def even_odd_inside(px: np.ndarray, py: np.ndarray, starts: np.ndarray, counts: np.ndarray, edge_ids: np.ndarray,
                     edges: tuple, eps_m: float) -> np.ndarray:
     """``(K,)`` pairs of point (px, py) and an edge list -> ``(K,)`` bool: odd crossing parity and farther
-    than ``eps_m`` from every listed edge. Pair k's edges are ``edge_ids[starts[k]:starts[k] + counts[k]]``
-    (edge_ids None: the edge numbers themselves, as for whole polygons); a pair with no edge is outside.
+    than ``eps_m`` from every listed edge. Pair k's edges are ``edge_ids[starts[k]:starts[k] + counts[k]]``;
+    a pair with no edge is outside.
     ``edges`` = (x0, y0, y1, dx, dy, len2), each ``(E,)``. The list may leave out edges whose y-range
     misses the point's y by more than eps_m: they neither cross its ray nor come near it."""
     out = np.zeros(px.shape[0], bool)
@@ -47,8 +47,7 @@ def even_odd_inside(px: np.ndarray, py: np.ndarray, starts: np.ndarray, counts: 
     x0_all, y0_all, y1_all, dx_all, dy_all, len2_all = edges
     n_e = counts[some]
     pair, e = ragged_arange(starts[some], n_e)
-    if edge_ids is not None:
-        e = edge_ids[e]
+    e = edge_ids[e]
     pair = some[pair]
     qx, qy = px[pair], py[pair]
     x0, y0, y1 = x0_all[e], y0_all[e], y1_all[e]
