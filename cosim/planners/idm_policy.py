@@ -89,6 +89,22 @@ def forecast_obstacles(route: Route, agents: AgentStates, obs: Observation, step
     return Obstacles(s, lat, 0.5 * (length * c + width * sn), 0.5 * (length * sn + width * c), speed * np.cos(d))
 
 
+def _may_reach(route: Route, agents: AgentStates, window: tuple[float, float], horizon_s: float, reach_m: float) -> np.ndarray:
+    """(N,) bool: the agent's constant-velocity path over horizon_s can come within reach_m plus its own half
+    extent of the route's centre line in the arc-length window. The others are farther than that from every
+    window segment at every instant, so no proposal's corridor (|lateral offset| + half ego width) ever holds
+    them, nor do they overlap the ego now: leaving them out changes no proposal."""
+    line = route.centerline
+    i0 = max(int(np.searchsorted(line.s_m, window[0], side="right")) - 1, 0)
+    i1 = min(max(int(np.searchsorted(line.s_m, window[1])), i0 + 1), len(line.points) - 1)
+    pts = line.points[i0:i1 + 1]
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    end = agents.xy_m + horizon_s * agents.speed_mps[:, None] * np.stack([np.cos(agents.yaw_rad), np.sin(agents.yaw_rad)], 1)
+    a_lo, a_hi = np.minimum(agents.xy_m, end), np.maximum(agents.xy_m, end)
+    margin = reach_m + 0.5 * (agents.length_m + agents.width_m) + 1.0  # + 1 m: rounding never decides
+    return ((a_lo <= hi + margin[:, None]) & (a_hi >= lo - margin[:, None])).all(axis=1)
+
+
 def idm_proposals(route: Route, obs: Observation, s_start_m: float, lateral_offsets_m: np.ndarray,
                   speed_fractions: np.ndarray, steps: int = 40, dt_s: float = 0.1,
                   cfg: IDMConfig = IDMConfig()) -> np.ndarray:
@@ -113,9 +129,12 @@ def idm_proposals_many(route: Route, observations: list[Observation], s_starts_m
     s_starts = np.asarray(s_starts_m, float).reshape(F)
     v0s = np.array([max(float(o.ego_state[3]), 0.0) for o in observations])
     obs_list = []
+    reach_m = float(np.max(np.abs(offs1))) + PACIFICA.width_m / 2 + cfg.corridor_margin_m
     for o, s0, v00 in zip(observations, s_starts, v0s):
         horizon_m = max(v00, 15.0) * steps * dt_s + 60.0
-        obs_list.append(forecast_obstacles(route, o.agents, o, steps, dt_s, (max(s0 - 20.0, 0.0), s0 + horizon_m)))
+        window = (max(s0 - 20.0, 0.0), s0 + horizon_m)
+        agents = o.agents.select(_may_reach(route, o.agents, window, steps * dt_s, reach_m)) if len(o.agents) else o.agents
+        obs_list.append(forecast_obstacles(route, agents, o, steps, dt_s, window))
     n_max = max(ob.s_m.shape[1] for ob in obs_list)
     T1 = steps + 1
 
