@@ -47,6 +47,21 @@ def _dense_starts(keys: np.ndarray, n_cells: int) -> np.ndarray:
     return np.concatenate([[0], np.cumsum(np.bincount(keys, minlength=n_cells))]).astype(np.int32)
 
 
+def _csr_slots(dense_start: np.ndarray, keys_sorted: np.ndarray, offsets: np.ndarray, keys: np.ndarray
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """Keys ``(n,)`` -> CSR ``(start (n,), count (n,))`` (count 0 for a key with no entry): two gathers from
+    the dense table where there is one, else a sorted search of the occupied keys."""
+    if dense_start.shape[0]:
+        start = dense_start[keys]
+        return start, dense_start[keys + 1] - start
+    if keys_sorted.shape[0] == 0:
+        return np.zeros(keys.shape[0], np.int64), np.zeros(keys.shape[0], np.int64)
+    slot = np.minimum(np.searchsorted(keys_sorted, keys), keys_sorted.shape[0] - 1)
+    hit = keys_sorted[slot] == keys
+    start = offsets[slot]
+    return start, np.where(hit, offsets[slot + 1] - start, 0)
+
+
 def _auto_cell_m(bbox: np.ndarray) -> float:
     """The smallest cell from AUTO_CELL_M up (x 1.5 steps) at which the ``(P, 4)`` boxes cover <= MAX_BBOX_CELLS."""
     w, h = bbox[:, 2] - bbox[:, 0], bbox[:, 3] - bbox[:, 1]
@@ -272,15 +287,7 @@ class PolygonIndex:
     # ---------------------------------------------------------------- query
     def _cell_slots(self, keys: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Keys ``(n,)`` -> CSR ``(start (n,), count (n,))`` into ``cell_polys`` (count 0 if empty)."""
-        if self.cell_start.shape[0]:  # dense grid: two gathers
-            start = self.cell_start[keys]
-            return start, self.cell_start[keys + 1] - start
-        slot = np.searchsorted(self.cell_keys, keys)
-        slot_c = np.minimum(slot, self.cell_keys.shape[0] - 1)
-        hit = (slot < self.cell_keys.shape[0]) & (self.cell_keys[slot_c] == keys)
-        start = self.cell_offsets[slot_c]
-        count = np.where(hit, self.cell_offsets[slot_c + 1] - start, 0)
-        return start, count
+        return _csr_slots(self.cell_start, self.cell_keys, self.cell_offsets, keys)
 
     def _candidates(self, pts: np.ndarray, poly_mask: np.ndarray | None
                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -315,14 +322,7 @@ class PolygonIndex:
         row = np.floor((py - self.origin[1]) / self.cell_m)
         ok = (row >= 0) & (row < self.n_rows)  # a point off the grid is inside nothing
         key = cand_poly * self.n_rows + np.where(ok, row, 0).astype(np.int64)
-        if self.band_start.shape[0]:
-            start = self.band_start[key]
-            count = self.band_start[key + 1] - start
-        else:
-            slot = np.minimum(np.searchsorted(self.band_keys, key), max(self.band_keys.shape[0] - 1, 0))
-            hit = (self.band_keys[slot] == key) if self.band_keys.shape[0] else np.zeros(key.shape[0], bool)
-            start = self.band_offsets[slot] if self.band_keys.shape[0] else np.zeros(key.shape[0], np.int64)
-            count = np.where(hit, self.band_offsets[np.minimum(slot + 1, self.band_offsets.shape[0] - 1)] - start, 0)
+        start, count = _csr_slots(self.band_start, self.band_keys, self.band_offsets, key)
         count = np.where(ok, count, 0)
         return even_odd_inside(px, py, start, count, self.band_edges, edges, self.boundary_eps_m)
 

@@ -289,3 +289,19 @@ def test_project_network_answers_equal_the_unclassified_index(net):
     assert not ref.cell_full.any()
     for a, b in zip(fine.query(pts), ref.query(pts)):
         np.testing.assert_array_equal(a, b)
+
+
+def test_sparse_tables_answer_like_the_dense_ones(monkeypatch):
+    # a grid above DENSE_CELLS keeps only its occupied cells and row bands (a sorted search): same answers
+    import cosim.geometry.polygons as mod
+
+    rng = np.random.default_rng(11)
+    polys = _lane_strips(rng, 30) + [_star(rng, rng.uniform(0, 150, 2), 9) for _ in range(8)]
+    pts = np.vstack([rng.uniform(-10, 220, (4000, 2)), np.vstack(polys) + rng.normal(0, 0.05, (sum(map(len, polys)), 2))])
+    dense = PolygonIndex.build(polys)
+    monkeypatch.setattr(mod, "DENSE_CELLS", 0)
+    sparse = PolygonIndex.build(polys)
+    assert dense.cell_start.size and dense.band_start.size and not sparse.cell_start.size and not sparse.band_start.size
+    for a, b in zip(dense.query(pts), sparse.query(pts)):
+        np.testing.assert_array_equal(a, b)
+    assert PolygonIndex.build([]).query(pts)[0].size == 0
