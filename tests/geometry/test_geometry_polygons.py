@@ -305,3 +305,17 @@ def test_sparse_tables_answer_like_the_dense_ones(monkeypatch):
     for a, b in zip(dense.query(pts), sparse.query(pts)):
         np.testing.assert_array_equal(a, b)
     assert PolygonIndex.build([]).query(pts)[0].size == 0
+
+
+def test_csr_lookup_of_absent_keys_is_empty():
+    # the query never asks for an absent key whose neighbour is filled (a filled cell's neighbours are all
+    # registered), so the lookup itself is held: absent keys have no entries, dense or sparse
+    from cosim.geometry.polygons import _csr_slots
+
+    keys_sorted, offsets = np.array([2, 5, 9]), np.array([0, 3, 4, 6])
+    dense = np.array([0, 0, 0, 3, 3, 3, 4, 4, 4, 4, 6])  # per key 0..9
+    q = np.array([0, 2, 3, 5, 8, 9])
+    for table in (dense, np.zeros(0, np.int64)):
+        start, count = _csr_slots(table, keys_sorted, offsets, q)
+        assert count.tolist() == [0, 3, 0, 1, 0, 2]
+        assert start[count > 0].tolist() == [0, 3, 4]
