@@ -45,6 +45,12 @@ class Polyline:
         heading = np.arctan2(seg[..., 1], seg[..., 0])
         return np.concatenate([xy, heading[..., None]], axis=-1)
 
+    def window(self, s_range_m: tuple[float, float]) -> tuple[int, int]:
+        """(i0, i1): the vertices ``points[i0:i1 + 1]`` of the segments overlapping that arc-length window."""
+        i0 = max(int(np.searchsorted(self.s_m, s_range_m[0], side="right")) - 1, 0)
+        i1 = min(max(int(np.searchsorted(self.s_m, s_range_m[1])), i0 + 1), len(self.points) - 1)
+        return i0, i1
+
     def project(self, xy: np.ndarray, s_range_m: tuple[float, float] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """(..., 2) points -> (arc length (...,), signed lateral offset (...,), left positive).
 
@@ -53,10 +59,7 @@ class Polyline:
         """
         q = np.asarray(xy, dtype=float)
         flat = q.reshape(-1, 2)
-        i0, i1 = 0, len(self.points) - 1
-        if s_range_m is not None:
-            i0 = max(int(np.searchsorted(self.s_m, s_range_m[0], side="right")) - 1, 0)
-            i1 = min(max(int(np.searchsorted(self.s_m, s_range_m[1])), i0 + 1), len(self.points) - 1)
+        i0, i1 = (0, len(self.points) - 1) if s_range_m is None else self.window(s_range_m)
         a = self.points[i0:i1]
         d = self.points[i0 + 1:i1 + 1] - a
         dd = np.maximum((d * d).sum(-1), 1e-12)

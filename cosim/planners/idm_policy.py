@@ -94,10 +94,8 @@ def _may_reach(route: Route, agents: AgentStates, window: tuple[float, float], h
     extent of the route's centre line in the arc-length window. The others are farther than that from every
     window segment at every instant, so no proposal's corridor (|lateral offset| + half ego width) ever holds
     them, nor do they overlap the ego now: leaving them out changes no proposal."""
-    line = route.centerline
-    i0 = max(int(np.searchsorted(line.s_m, window[0], side="right")) - 1, 0)
-    i1 = min(max(int(np.searchsorted(line.s_m, window[1])), i0 + 1), len(line.points) - 1)
-    pts = line.points[i0:i1 + 1]
+    i0, i1 = route.centerline.window(window)  # the segments forecast_obstacles projects onto
+    pts = route.centerline.points[i0:i1 + 1]
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     end = agents.xy_m + horizon_s * agents.speed_mps[:, None] * np.stack([np.cos(agents.yaw_rad), np.sin(agents.yaw_rad)], 1)
     a_lo, a_hi = np.minimum(agents.xy_m, end), np.maximum(agents.xy_m, end)
