@@ -43,10 +43,8 @@ def _bare_sumo(net: str, routes: list[str], additional: list[str], seed: int, wa
     numbers between steps, as much memory traffic as an evaluator's step, so SUMO steps with cold caches."""
     from cosim.world import bare_stepping
 
-    rng = np.random.default_rng(0)
-    data = rng.random(400_000)
-    return bare_stepping(net, routes, additional, seed, warmup_s, seconds,
-                         (lambda: np.sort(data)) if cold else None)
+    data = np.random.default_rng(0).random(400_000) if cold else None
+    return bare_stepping(net, routes, additional, seed, warmup_s, seconds, (lambda: np.sort(data)) if cold else None)
 
 
 def _median_spread(runs: list[dict]) -> dict:
