@@ -12,7 +12,9 @@ Options:
   K=1..8               memory length (temporal=mlp|transformer: K <= 4, their trained window);
                        solver=euler|heun;  S=steps (default 2)
   retime=on|off        re-time each mode from the ego's speed (planner.postprocess; off: the modes as predicted)
-  snap=center|lanes|off  pull re-timed waypoints onto the route centre line / the nearest on-route lane
+  snap=center|blend|lanes|off  put re-timed waypoints on the route centre line, starting from the ego's own
+                       offset (default) / pull them onto it keeping a fading share of the network's offset
+                       (blend, the earlier default) / onto the nearest on-route lane
   select=rules|learned choose with the NAVSIM rules + 0.3 p + a consistency bonus (PLUTO-style,
                        planner.select; default), or by the learned score alone (with `rescore`)
   rescore=on|off       with select=learned: SparseDrive's collision rescore (CV agent forecasts) + a route penalty
@@ -35,7 +37,7 @@ from cosim.types import Observation, Plan
 from planner.features import DT, build_features, collate
 from planner.fmref import cumsum
 from planner.model import ModelConfig, MomADv2Model
-from planner.postprocess import brake_along, on_route_lines, retime, snap_to_lanes
+from planner.postprocess import brake_along, on_route_lines, retime, snap_to_center, snap_to_lanes
 from planner.select import RuleSelector
 from planner.selective_ssm import TEMPORAL_MODELS
 from planner.ssmq import MEMORY_STRATEGIES, SSMQ, MemoryEntry, PlanningMemory
@@ -94,8 +96,8 @@ def parse_opts(opts: str) -> dict:
                 raise InputError(f"momadv2 solver must be euler or heun, not '{v}'")
             out[k] = v
         elif k == "snap":
-            if v not in ("center", "lanes", "off"):
-                raise InputError(f"momadv2 snap must be center, lanes or off, not '{v}'")
+            if v not in ("center", "blend", "lanes", "off"):
+                raise InputError(f"momadv2 snap must be center, blend, lanes or off, not '{v}'")
             out[k] = v
         elif k == "select":
             if v not in ("rules", "learned"):
@@ -263,6 +265,8 @@ class MomADv2Planner:
         if self.retime:  # each mode re-timed from the ego's speed, then pulled onto the route's lanes
             cands = retime(cands, v0, a0, center=center)
             if self.snap == "center" and center is not None:
+                cands = snap_to_center(cands, center)
+            elif self.snap == "blend" and center is not None:
                 cands = snap_to_lanes(cands, center.points[None])
             elif self.snap == "lanes":
                 cands = snap_to_lanes(cands, on_route_lines(feats))

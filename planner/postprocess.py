@@ -157,6 +157,31 @@ def snap_to_lanes(paths: np.ndarray, lines: np.ndarray | None, cfg: SnapConfig =
     return (q + w[:, None] * (near - q)).reshape(M, T, 2)
 
 
+def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig = SnapConfig()) -> np.ndarray:
+    """(M,T,2) ego-frame plans -> (M,T,2) on the route centre line, starting from the ego's own offset.
+
+    Each waypoint keeps its arc length along `center` (ego frame); its lateral offset becomes the ego's
+    current offset l0 fading out over ramp_s (l0 (1 - w(t))) instead of the network's (which snap_to_lanes
+    keeps a share of: (1 - w(t)) e(t)). Why: the network's lateral error grows with the horizon (one-sided
+    in long curves: the plans under-turn), so keeping part of it in the first 1.5 s of every plan still
+    drifts outward on curved single-lane ramps and roundabouts. Waypoints farther than max_dist_m from the
+    centre line are an intended manoeuvre and are left alone.
+    """
+    if center is None:
+        return paths
+    paths = np.asarray(paths, float)
+    M, T, _ = paths.shape
+    s_ego, l0 = (float(v) for v in center.project(np.zeros(2)))
+    # only the part of the centre line the plans can reach (a route may pass the same place twice)
+    reach = float(np.hypot(*np.diff(np.concatenate([np.zeros((M, 1, 2)), paths], 1), axis=1).transpose(2, 0, 1)).sum(1).max())
+    s_q, lat_q = center.project(paths, (0.0, s_ego + reach + 10.0))
+    w = np.minimum(1.0, cfg.dt_s * np.arange(1, T + 1) / cfg.ramp_s)[None]
+    poses = center.interpolate(s_q)
+    nrm = np.stack([-np.sin(poses[..., 2]), np.cos(poses[..., 2])], -1)
+    snapped = poses[..., :2] + (l0 * (1.0 - w))[..., None] * nrm
+    return np.where((np.abs(lat_q) <= cfg.max_dist_m)[..., None], snapped, paths)
+
+
 def on_route_lines(feats: dict) -> np.ndarray | None:
     """The on-route lane centre lines and connectors of one frame's features, (P,K,2) or None."""
     pm, at = feats["poly_mask"], feats["poly_attrs"]

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from cosim.map.polyline import Polyline
-from planner.postprocess import RetimeConfig, SnapConfig, brake_along, extend_along, retime, snap_to_lanes
+from planner.postprocess import RetimeConfig, SnapConfig, brake_along, extend_along, retime, snap_to_center, snap_to_lanes
 
 
 def _straight(speed, T=12, dt=0.5, y=0.0):
@@ -68,6 +68,34 @@ def test_snap_pulls_onto_the_line_with_a_ramp_and_ignores_far_points():
     far = _straight(10.0, y=3.0)[None]
     np.testing.assert_allclose(snap_to_lanes(far, line, cfg), far)
     np.testing.assert_allclose(snap_to_lanes(p, None, cfg), p)
+
+
+def test_snap_to_center_starts_from_the_egos_offset_not_the_networks():
+    cfg = SnapConfig(ramp_s=1.5, max_dist_m=2.5)
+    # the ego 0.6 m left of the centre line (y = -0.6 in its own frame); the plan drifts right by 0.3 m/s
+    center = Polyline.from_points(np.column_stack([np.linspace(-10, 150, 81), np.full(81, -0.6)]))
+    p = _straight(10.0)
+    p[:, 1] -= 0.3 * 0.5 * np.arange(1, 13)
+    out = snap_to_center(p[None], center, cfg)[0]
+    np.testing.assert_allclose(out[:, 0], p[:, 0], atol=1e-9)  # arc length along the line kept
+    # lateral: the ego's offset (+0.6 from the line) fading over 1.5 s, whatever the plan's drift
+    np.testing.assert_allclose(out[:3, 1] + 0.6, [0.6 * 2 / 3, 0.6 / 3, 0.0], atol=1e-9)
+    np.testing.assert_allclose(out[3:, 1], -0.6, atol=1e-9)
+    far = _straight(10.0, y=3.5)[None]  # an intended manoeuvre: left alone
+    np.testing.assert_allclose(snap_to_center(far, center, cfg), far)
+
+
+def test_snap_to_center_ignores_the_far_side_of_a_u_turn():
+    # a U-shaped centre line: the return leg passes 4 m beside the start, out of the plans' reach
+    th = np.linspace(-np.pi / 2, np.pi / 2, 60)
+    arc = np.column_stack([40 + 2 * np.cos(th), 2 + 2 * np.sin(th)])
+    pts = np.vstack([np.column_stack([np.linspace(-5, 40, 20), np.zeros(20)]), arc[1:],
+                     np.column_stack([np.linspace(40, -5, 20), np.full(20, 4.0)])[1:]])
+    center = Polyline.from_points(pts)
+    p = _straight(4.0, T=8)  # 16 m straight ahead: never reaches the curve
+    p[:, 1] += 2.2  # 2.2 m left of the line, 1.8 m from the return leg
+    out = snap_to_center(p[None], center, cfg=SnapConfig())[0]
+    assert np.abs(out[:, 1]).max() < 1e-9  # onto the near leg (the ego's offset is 0), not the return leg
 
 
 def test_brake_along_stops_within_the_decel_bound():
