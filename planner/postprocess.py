@@ -129,6 +129,7 @@ def brake_along(path: np.ndarray, speed_mps: float, decel_mps2: float = 4.0, dt_
 class SnapConfig:
     ramp_s: float = 1.5      # the correction grows linearly to full over this time (the ego starts where it is)
     max_dist_m: float = 2.5  # farther from every on-route centre line: an intended manoeuvre, left alone
+    max_slope: float = 0.25  # snap_to_center: at most this many metres sideways per metre of progress
     dt_s: float = 0.5
 
 
@@ -160,9 +161,10 @@ def snap_to_lanes(paths: np.ndarray, lines: np.ndarray | None, cfg: SnapConfig =
 def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig = SnapConfig()) -> np.ndarray:
     """(M,T,2) ego-frame plans -> (M,T,2) on the route centre line, starting from the ego's own offset.
 
-    Each waypoint keeps its arc length along `center` (ego frame); its lateral offset becomes the ego's
-    current offset l0 fading out over ramp_s (l0 (1 - w(t))) instead of the network's (which snap_to_lanes
-    keeps a share of: (1 - w(t)) e(t)). Why: the network's lateral error grows with the horizon (one-sided
+    Each waypoint keeps its arc length along `center` (ego frame; never behind the ego or the waypoint
+    before it); its lateral offset becomes the ego's current offset l0 fading out with the progress made
+    (l0 (1 - w), w = progress / the progress at ramp_s, at most max_slope sideways per metre) instead of
+    the network's (which snap_to_lanes keeps a share of: (1 - w(t)) e(t)). Why: the network's lateral error grows with the horizon (one-sided
     in long curves: the plans under-turn), so keeping part of it in the first 1.5 s of every plan still
     drifts outward on curved single-lane ramps and roundabouts. Waypoints farther than max_dist_m from the
     centre line are an intended manoeuvre and are left alone.
@@ -175,7 +177,15 @@ def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig =
     # only the part of the centre line the plans can reach (a route may pass the same place twice)
     reach = float(np.hypot(*np.diff(np.concatenate([np.zeros((M, 1, 2)), paths], 1), axis=1).transpose(2, 0, 1)).sum(1).max())
     s_q, lat_q = center.project(paths, (0.0, s_ego + reach + 10.0))
-    w = np.minimum(1.0, cfg.dt_s * np.arange(1, T + 1) / cfg.ramp_s)[None]
+    # a forward planner's waypoints only advance: never behind the ego, never back along the plan
+    s_q = np.maximum.accumulate(np.maximum(s_q, s_ego), axis=1)
+    # the offset fades with the progress made: over the plan's first ramp_s, and by at most max_slope
+    # metres sideways per metre ahead (a standing plan is not moved sideways: the tracker would answer
+    # a sideways step by rolling backwards; measured in the roundabout, into the car behind)
+    prog = s_q - s_ego
+    k_ramp = min(max(int(round(cfg.ramp_s / cfg.dt_s)) - 1, 0), T - 1)
+    span = np.maximum(np.maximum(prog[:, k_ramp:k_ramp + 1], abs(l0) / cfg.max_slope), 1e-9)
+    w = np.minimum(1.0, prog / span)
     poses = center.interpolate(s_q)
     nrm = np.stack([-np.sin(poses[..., 2]), np.cos(poses[..., 2])], -1)
     snapped = poses[..., :2] + (l0 * (1.0 - w))[..., None] * nrm

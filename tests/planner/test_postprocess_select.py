@@ -85,6 +85,21 @@ def test_snap_to_center_starts_from_the_egos_offset_not_the_networks():
     np.testing.assert_allclose(snap_to_center(far, center, cfg), far)
 
 
+def test_snap_to_center_never_moves_a_standing_plan_sideways_or_back():
+    cfg = SnapConfig(ramp_s=1.5, max_dist_m=2.5, max_slope=0.25)
+    center = Polyline.from_points(np.column_stack([np.linspace(-10, 150, 81), np.full(81, -0.6)]))
+    standing = np.zeros((1, 12, 2))
+    standing[0, :, 0] = -0.05 * np.arange(1, 13)  # the network's standing mode creeps back a little
+    out = snap_to_center(standing, center, cfg)[0]
+    np.testing.assert_allclose(out, 0.0, atol=1e-9)  # the ego's own place: no sideways step, no reversing
+    slow = _straight(0.4)[None]  # 2.4 m in 6 s
+    out = snap_to_center(slow, center, cfg)[0]
+    lat = out[:, 1] + 0.6  # offset from the line
+    ds = np.diff(np.concatenate([[0.0], out[:, 0]]))
+    assert np.all(np.diff(np.concatenate([[0.6], lat])) >= -0.25 * ds - 1e-9)  # <= 0.25 m sideways per m
+    assert np.all(ds >= 0.0)
+
+
 def test_snap_to_center_ignores_the_far_side_of_a_u_turn():
     # a U-shaped centre line: the return leg passes 4 m beside the start, out of the plans' reach
     th = np.linspace(-np.pi / 2, np.pi / 2, 60)
