@@ -28,6 +28,7 @@ class RetimeConfig:
     jerk_max_mps3: float = 4.0   # NAVSIM lon. jerk bound 4.13
     stop_speed_mps: float = 1.0  # a plan whose last segment is slower than this ends in a stop
     hard_decel_mps2: float = 8.0  # braking allowed to honour a plan's stop point
+    creep_m: float = 1.0         # a re-timed plan that advances less than this in its first 4 s stands still
 
 
 def _arc(paths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -111,6 +112,10 @@ def retime(paths: np.ndarray, speed_mps: float, accel_mps2: float, cfg: RetimeCo
             a = np.where(v <= 0.0, 0.0, a)
         s = np.where(stops, np.minimum(s, s_end), s)
         out_s[:, k] = s
+    # go or stand, never creep: a plan that makes less than creep_m in 4 s holds the ego where it is (tracked
+    # literally, a creeping plan is collision-free for its 4 s at a time and inches the ego into a queue)
+    k4 = min(int(round(4.0 / cfg.dt_s)) - 1, T - 1)
+    out_s[out_s[:, k4] < cfg.creep_m] = 0.0
     return _along(pts, s_cum, out_s)
 
 

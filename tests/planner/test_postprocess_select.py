@@ -57,6 +57,15 @@ def test_extend_along_continues_parallel_to_the_route():
     assert np.abs(lat).max() < 1.5  # follows the curve instead of the tangent
 
 
+def test_retime_goes_or_stands_but_never_creeps():
+    creep = _straight(0.2)[None]  # the mode inches forward: 0.8 m in 4 s
+    out = retime(creep, 0.15, 0.0, RetimeConfig(creep_m=1.0))[0]
+    np.testing.assert_allclose(out, 0.0, atol=1e-12)  # held where it is
+    start = _straight(5.0)[None]  # a real start from standstill
+    out = retime(start, 0.0, 0.0, RetimeConfig(creep_m=1.0))[0]
+    assert out[7, 0] > 5.0 and np.all(np.diff(out[:, 0]) > 0)
+
+
 def test_snap_pulls_onto_the_line_with_a_ramp_and_ignores_far_points():
     cfg = SnapConfig(ramp_s=1.5, max_dist_m=2.5)
     line = np.column_stack([np.linspace(-10, 100, 50), np.zeros(50)])[None]
