@@ -75,6 +75,27 @@ def extend_along(paths: np.ndarray, center: Polyline | None, length_m: float = 2
     return np.concatenate([paths, ext], 1)
 
 
+def forward_start(paths: np.ndarray) -> np.ndarray:
+    """(M,T,2) ego-frame plans -> (M,T,2): a mode whose first waypoints lie behind the ego (the network's
+    reverse-then-forward artefact) starts at its first waypoint ahead, continued past its end at its last
+    segment's step. Why: re-timed literally it drives back first, and the snapping holds that part at the
+    ego: a plan that waits 2 s, then goes, chosen again at every frame (measured: t_junction, routes file,
+    seed 2000, the ego standing 36 s at the junction; there the going modes it leaves all cut across the
+    kerb, so the ego still waits, now with a standing plan)."""
+    paths = np.asarray(paths, float)
+    ahead = paths[..., 0] > 0.0
+    first = np.where(ahead.any(1), ahead.argmax(1), 0)
+    if not first.any():
+        return paths
+    out = paths.copy()
+    for i in np.flatnonzero(first):  # M <= 18 modes
+        j = int(first[i])
+        keep = paths[i, j:]
+        step = keep[-1] - keep[-2] if len(keep) >= 2 else np.zeros(2)
+        out[i] = np.vstack([keep, keep[-1] + step * np.arange(1, j + 1)[:, None]])
+    return out
+
+
 def retime(paths: np.ndarray, speed_mps: float, accel_mps2: float, cfg: RetimeConfig = RetimeConfig(),
            center: Polyline | None = None) -> np.ndarray:
     """(M,T,2) ego-frame plans -> (M,T,2) the same paths with a feasible speed profile from the ego's state.
@@ -83,7 +104,7 @@ def retime(paths: np.ndarray, speed_mps: float, accel_mps2: float, cfg: RetimeCo
     and a plan that ends in a stop is never driven past its last point (braking up to hard_decel_mps2).
     Past a path's end it continues along `center` (the route centre line, ego frame) when given.
     """
-    paths = np.asarray(paths, float)
+    paths = forward_start(paths)
     M, T, _ = paths.shape
     pts, s_cum = _arc(paths)
     v_seg = np.diff(s_cum, axis=1) / cfg.dt_s                           # (M,T) the mode's speeds

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from cosim.map.polyline import Polyline
-from planner.postprocess import RetimeConfig, SnapConfig, brake_along, extend_along, retime, snap_to_center, snap_to_lanes
+from planner.postprocess import (RetimeConfig, SnapConfig, brake_along, extend_along, forward_start, retime, snap_to_center,
+                                 snap_to_lanes)
 
 
 def _straight(speed, T=12, dt=0.5, y=0.0):
@@ -64,6 +65,17 @@ def test_retime_goes_or_stands_but_never_creeps():
     start = _straight(5.0)[None]  # a real start from standstill
     out = retime(start, 0.0, 0.0, RetimeConfig(creep_m=1.0))[0]
     assert out[7, 0] > 5.0 and np.all(np.diff(out[:, 0]) > 0)
+
+
+def test_a_mode_that_reverses_first_is_retimed_from_its_first_waypoint_ahead():
+    back = np.column_stack([[-0.5, -1.0, -0.6, 0.2, 1.7, 3.6, 5.7, 8.0, 10.3, 12.6, 14.9, 17.2], np.zeros(12)])
+    fwd = _straight(5.0)
+    out = retime(np.stack([back, fwd]), 0.0, 0.0, RetimeConfig())
+    assert np.all(np.diff(np.concatenate([[0.0], out[0, :, 0]])) >= 0.0)  # never backwards
+    assert out[0, 3, 0] > 0.5  # under way at 2 s (driven literally: back, then forward)
+    np.testing.assert_array_equal(forward_start(fwd[None]), fwd[None])  # a plain mode is untouched
+    np.testing.assert_allclose(forward_start(back[None])[0, :9, 0], back[3:, 0])
+    np.testing.assert_allclose(forward_start(back[None])[0, 9:, 0], 17.2 + 2.3 * np.arange(1, 4))
 
 
 def test_snap_pulls_onto_the_line_with_a_ramp_and_ignores_far_points():
