@@ -190,10 +190,10 @@ def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig =
     Each waypoint keeps its arc length along `center` (ego frame; never behind the ego or the waypoint
     before it); its lateral offset becomes the ego's current offset l0 fading out with the progress made
     (l0 (1 - w), w = progress / the progress at ramp_s, at most max_slope sideways per metre) instead of
-    the network's (which snap_to_lanes keeps a share of: (1 - w(t)) e(t)). Why: the network's lateral error grows with the horizon (one-sided
-    in long curves: the plans under-turn), so keeping part of it in the first 1.5 s of every plan still
-    drifts outward on curved single-lane ramps and roundabouts. Waypoints farther than max_dist_m from the
-    centre line are an intended manoeuvre and are left alone.
+    the network's (which snap_to_lanes keeps a share of: (1 - w(t)) e(t)). Why: the network's lateral
+    error grows with the horizon (one-sided in long curves), so keeping part of it in the first 1.5 s of
+    every plan still drifts outward on curved single-lane ramps and roundabouts. Waypoints farther than
+    max_dist_m from the centre line are an intended manoeuvre and are left alone.
     """
     if center is None:
         return paths
@@ -201,7 +201,7 @@ def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig =
     M, T, _ = paths.shape
     s_ego, l0 = (float(v) for v in center.project(np.zeros(2)))
     # only the part of the centre line the plans can reach (a route may pass the same place twice)
-    reach = float(np.hypot(*np.diff(np.concatenate([np.zeros((M, 1, 2)), paths], 1), axis=1).transpose(2, 0, 1)).sum(1).max())
+    reach = float(_arc(paths)[1][:, -1].max())
     s_q, lat_q = center.project(paths, (0.0, s_ego + reach + 10.0))
     # a forward planner's waypoints only advance: never behind the ego, never back along the plan
     s_q = np.maximum.accumulate(np.maximum(s_q, s_ego), axis=1)
