@@ -173,6 +173,23 @@ class World:
     # ---- lifecycle -------------------------------------------------------------------------
     def start(self) -> None:
         ego_types = self._ego_types_file()
+        try:
+            self._start_sumo(ego_types)
+        finally:  # SUMO has read it (or failed): one file per start would pile up in the temp folder
+            with contextlib.suppress(OSError):
+                os.remove(ego_types)
+        self._running = True
+        self._taken_over = False
+        self.ego_id = EGO_ID
+        self._uids.clear()
+        self._static.clear()
+        self._props.clear()
+        self._pending.clear()
+        self._braking_for_prop = False
+        self._teleports = self._collisions = 0
+        self._last_road = ""
+
+    def _start_sumo(self, ego_types: str) -> None:
         args = self.cfg.sumo_args([*self.cfg.additional_files, ego_types])
         if self._running:
             self.close()
@@ -186,16 +203,6 @@ class World:
                     traci.close()
                     raise InputError(f"SUMO rejects the additional file {f}: {err}")
             raise InputError(f"SUMO refused the scenario: {err}")
-        self._running = True
-        self._taken_over = False
-        self.ego_id = EGO_ID
-        self._uids.clear()
-        self._static.clear()
-        self._props.clear()
-        self._pending.clear()
-        self._braking_for_prop = False
-        self._teleports = self._collisions = 0
-        self._last_road = ""
 
     @staticmethod
     def _ego_types_file() -> str:

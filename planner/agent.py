@@ -19,6 +19,8 @@ Options:
                        planner.select; default), or by the learned score alone (with `rescore`)
   rescore=on|off       with select=learned: SparseDrive's collision rescore (CV agent forecasts) + a route penalty
   ckpt=PATH            another planner file
+  jit=on|off           run the network as frozen TorchScript traces (planner.traced; default on: the same
+                       outputs to float32 rounding, ~2 ms faster per plan) or eagerly
 Pure network output, as the paper evaluates it: `momadv2:select=learned,retime=off`.
 """
 
@@ -41,6 +43,7 @@ from planner.postprocess import brake_along, on_route_lines, retime, snap_to_cen
 from planner.select import RuleSelector
 from planner.selective_ssm import TEMPORAL_MODELS
 from planner.ssmq import MEMORY_STRATEGIES, SSMQ, MemoryEntry, PlanningMemory
+from planner.traced import TracedNetwork, file_digest
 
 DEFAULT_CKPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "checkpoints", "momadv2.pt")
 _ONOFF = {"on": True, "off": False, "1": True, "0": False, "true": True, "false": False}
@@ -75,7 +78,7 @@ def parse_opts(opts: str) -> dict:
         k, v = k.strip(), v.strip()
         if not eq or not v:
             raise InputError(f"bad momadv2 option '{part}' (expected key=value)")
-        if k in ("ssmq", "fmref", "rescore", "retime"):
+        if k in ("ssmq", "fmref", "rescore", "retime", "jit"):
             if v.lower() not in _ONOFF:
                 raise InputError(f"momadv2 option {k} must be on or off, not '{v}'")
             out[k] = _ONOFF[v.lower()]
@@ -106,7 +109,7 @@ def parse_opts(opts: str) -> dict:
         elif k == "ckpt":
             out[k] = v
         else:
-            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, select, ckpt)")
+            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, select, ckpt, jit)")
     return out
 
 
@@ -180,7 +183,8 @@ class MomADv2Planner:
 
     def __init__(self, ckpt: str | None = None, ssmq: bool = True, fmref: bool = True, memory: str | None = None,
                  temporal: str | None = None, K: int | None = None, solver: str | None = None, S: int | None = None,
-                 rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules"):
+                 rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules",
+                 jit: bool = True):
         torch.set_num_threads(1)
         self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
         cfg = self.model.cfg
@@ -210,6 +214,10 @@ class MomADv2Planner:
         strategy = self.model.ssmq.cfg.strategy
         self.memory = PlanningMemory(self.K, cfg.ssmq.dt_frame, check_continuity=strategy in ("continuity", "alignment", "full"))
         self.model.freeze_queries()
+        self.traced = None
+        if jit:  # the weights as loaded: the file, with the temporal variant swapped in
+            weights = f"{file_digest(ckpt or DEFAULT_CKPT)}:{temporal or ''}"
+            self.traced = TracedNetwork(self.model, self.use_ssmq, self.K, self.S, self.solver, weights)
         self.last_info: dict = {}
         self.trace = False  # True: plan_local keeps its intermediates in last_trace (planner.diagnose)
         self.last_trace: dict = {}
@@ -239,17 +247,24 @@ class MomADv2Planner:
         model, cfg = self.model, self.model.cfg
         b = collate([compact(feats)])
         cmd = b["command"]
-        Q, cls, Yb, st = model.base(b)
+        net = None if self.trace else self.traced  # the diagnostics need SSM-Q's intermediates: eager
+        Q, cls, Yb, st = (net or model).base(b)
         Qc, Ybc = model.cmd_slice(Q, cmd), model.cmd_slice(Yb, cmd)
         hist = None
         if self.use_ssmq:  # read before write
             hist = self.memory.read(frame_id, prev_id, time_s, feats["pose"], Q.shape[1], cfg.d, cfg.T)
         if self.baseline_only:
             Qt, cls_s, Ys, info = Qc, model.cmd_slice(cls, cmd), Ybc, {}
+        elif net is not None and self.use_ssmq:
+            Qt, cls_s, Ys, n_valid = net.stage2(Qc, Ybc, cmd, hist)
+            info = {"n_valid": n_valid}
         else:
             Qt, cls_s, Ys, st_s, info = model.stage2(Qc, Ybc, cmd, hist, use_ssmq=self.use_ssmq, K=self.K)
         if self.use_fmref:  # refine every mode (one batched call), so the choice is among executable plans
-            _, yc = model.fmref.refine(Qt[0], Ys[0], S=self.S, solver=self.solver)
+            if net is not None:
+                yc = net.refine(Qt[0], Ys[0])
+            else:
+                yc = model.fmref.refine(Qt[0], Ys[0], S=self.S, solver=self.solver)[1]
             cands = yc.numpy()
         else:
             cands = cumsum(Ys)[0].numpy()

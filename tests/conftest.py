@@ -62,3 +62,15 @@ def nets(tmp_path_factory) -> dict[str, str]:
         "cross": _build(d, "cross", NODES_CROSS, EDGES_CROSS),
         "footpath": _build(d, "footpath", NODES_STRAIGHT, EDGES_FOOTPATH),
     }
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _trace_cache(tmp_path_factory):
+    """MomADv2's traced network is cached per test session, not in the user's ~/.cache (planner.traced)."""
+    old = os.environ.get("COSIM_CACHE_DIR")
+    os.environ["COSIM_CACHE_DIR"] = str(tmp_path_factory.mktemp("cosim-cache"))
+    yield
+    if old is None:
+        os.environ.pop("COSIM_CACHE_DIR", None)
+    else:
+        os.environ["COSIM_CACHE_DIR"] = old

@@ -107,3 +107,19 @@ def test_ego_leaving_the_network_ends_the_rollout_with_a_reason(nets, tmp_path):
     _, _, log = _rollout(nets["straight"], None, VeerOffRoad(), 30.0, tmp_path)
     assert log.end_reason.startswith("ego left the road network")
     assert log.times_s[-1] - log.times_s[0] < 20.0
+
+
+def test_world_leaves_no_temporary_files(nets, tmp_path, monkeypatch):
+    """The ego's vType file is SUMO's to read at start; it must not outlive the start (one per run piled up)."""
+    import tempfile
+
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    m = load_map(nets["straight"])
+    w = World(WorldConfig(nets["straight"], (), seed=0, warmup_s=0.0), m.tls_ids)
+    w.start()
+    try:
+        w.insert_ego(("ab",))
+        w.step(np.array([5.0, -1.6, 0.0, 0.0]))
+    finally:
+        w.close()
+    assert os.listdir(tmp_path) == []
