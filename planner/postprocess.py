@@ -118,20 +118,24 @@ def retime(paths: np.ndarray, speed_mps: float, accel_mps2: float, cfg: RetimeCo
     a = np.full(M, float(np.clip(accel_mps2, -cfg.decel_max_mps2, cfg.accel_max_mps2)))
     s = np.zeros(M)
     out_s = np.empty((M, T))
+    # np.minimum(np.maximum(.)) is np.clip without its Python wrapper (48 calls a plan); same values
+    lo_a, hi_a, jh = -cfg.decel_max_mps2, cfg.accel_max_mps2, cfg.jerk_max_mps3 * h
+    any_stop = bool(stops.any())
     for k in range(T):
         target = v_seg[:, k]
         for _ in range(n_sub):
-            a_des = np.clip((target - v) / cfg.tau_s, -cfg.decel_max_mps2, cfg.accel_max_mps2)
-            a = np.clip(a_des, a - cfg.jerk_max_mps3 * h, a + cfg.jerk_max_mps3 * h)
-            # honour the stop point: brake at least as hard as needed to stop there
-            gap = np.maximum(s_end - s, 0.05)
-            need = -(v * v) / (2.0 * gap)
-            a = np.where(stops & (need < a), np.maximum(need, -cfg.hard_decel_mps2), a)
+            a_des = np.minimum(np.maximum((target - v) / cfg.tau_s, lo_a), hi_a)
+            a = np.minimum(np.maximum(a_des, a - jh), a + jh)
+            if any_stop:  # honour the stop point: brake at least as hard as needed to stop there
+                gap = np.maximum(s_end - s, 0.05)
+                need = -(v * v) / (2.0 * gap)
+                a = np.where(stops & (need < a), np.maximum(need, -cfg.hard_decel_mps2), a)
             v_new = np.maximum(v + a * h, 0.0)
             s = s + 0.5 * (v + v_new) * h
             v = v_new
             a = np.where(v <= 0.0, 0.0, a)
-        s = np.where(stops, np.minimum(s, s_end), s)
+        if any_stop:
+            s = np.where(stops, np.minimum(s, s_end), s)
         out_s[:, k] = s
     # go or stand, never creep: a plan that makes less than creep_m in 4 s holds the ego where it is (tracked
     # literally, a creeping plan is collision-free for its 4 s at a time and inches the ego into a queue)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cosim.control.bicycle import BicycleConfig, propagate
+from cosim.control.bicycle import BicycleConfig
 from cosim.control.lqr import LQRConfig, TrackingReference, fit_reference_profiles
 from cosim.control.state import N_STATE
 from cosim.control.state import StateIndex as S
@@ -33,12 +33,78 @@ def simulate(
     init = np.broadcast_to(np.asarray(initial_states, dtype=np.float64), (b, N_STATE))
     profiles = fit_reference_profiles(ref, dt_s, lqr)
     tracking = TrackingReference(ref, profiles, lqr)  # the reference's share of every step, once
-    step_s = bicycle_step_s(dt_s)
-    out = np.empty((b, t1, N_STATE))
-    out[:, 0] = init
+    return _track(tracking, init, bicycle_step_s(dt_s), lqr, bicycle)
+
+
+def _track(tr: TrackingReference, init: np.ndarray, h: float, lqr: LQRConfig, bic: BicycleConfig) -> np.ndarray:
+    """TrackingReference.control, then bicycle.propagate, at every step: the same operations in the same
+    order (so the same bits, tests/control/test_simulate.py), fused into one loop over the state's columns.
+
+    Why: the step is ~60 numpy calls on arrays of a few proposals, so its cost is per call, not per element;
+    the separate functions' (B, 11) row indexing, wrappers and per-step row writes were a quarter of it."""
+    b, t1 = init.shape[0], tr.x.shape[0]
+    dt, n_h = tr.dt, tr.steps.shape[0]
+    stop_v, kp, gain_lon = lqr.stopping_velocity_mps, lqr.stopping_proportional_gain, tr.gain_lon
+    L, (q0, q1, q2), r_lat, beta2 = lqr.wheel_base_m, lqr.q_lateral, lqr.r_lateral, tr.beta2
+    steps, steps_dt = tr.steps, tr.steps_dt
+    lag_a = h / (h + bic.accel_time_constant_s)  # bicycle.propagate's lag factors, grouped as there
+    lag_d = h / (h + bic.steering_angle_time_constant_s)
+    wb, dmax = bic.wheel_base_m, bic.max_steering_angle_rad
+    pi, two_pi = np.pi, 2.0 * np.pi  # wrap_angle: (a + pi) % 2pi - pi
+    add_reduce, where = np.add.reduce, np.where
+    x, y, th, v = (init[:, c].copy() for c in (S.X, S.Y, S.HEADING, S.VELOCITY_X))
+    a_old, delta, omega = (init[:, c].copy() for c in (S.ACCELERATION_X, S.STEERING_ANGLE, S.ANGULAR_VELOCITY))
+    psi_before = np.zeros((b, n_h))  # column 0 stays 0: e_psi before the first step
+    beta1_before = np.zeros((b, n_h))
+    cols = {c: [] for c in (S.X, S.Y, S.HEADING, S.VELOCITY_X, S.ACCELERATION_X, S.STEERING_ANGLE, S.STEERING_RATE,
+                            S.ANGULAR_VELOCITY, S.ANGULAR_ACCELERATION)}
     for k in range(t1 - 1):
-        accel, steer_rate = tracking.control(out[:, k], k)
-        out[:, k + 1] = propagate(out[:, k], accel, steer_rate, step_s, bicycle)
+        # --- TrackingReference.control
+        dx = x - tr.x[k]
+        dy = y - tr.y[k]
+        e_lat = -dx * tr.sin[k] + dy * tr.cos[k]
+        e_psi = (th - tr.heading[k] + pi) % two_pi - pi
+        v_ref, kappa = tr.v_ref[k], tr.kappa[k]
+        stop = (v_ref <= stop_v) & (v <= stop_v)
+        any_stop = stop.any()
+        accel_lqr = gain_lon * (v - v_ref)
+        accel_cmd = where(stop, -kp * (v - v_ref), accel_lqr) if any_stop else accel_lqr
+        v_i = v[:, None] + (accel_lqr * dt)[:, None] * steps
+        a_i = v_i * dt
+        b_i = a_i / L
+        dpsi = b_i * delta[:, None] - v_i * kappa * dt
+        dpsi[:, :-1].cumsum(axis=1, out=psi_before[:, 1:])
+        pb = psi_before + e_psi[:, None]
+        z0 = e_lat + add_reduce(a_i * pb, axis=1)
+        z1 = (pb[:, -1] + dpsi[:, -1] + pi) % two_pi - pi
+        z2 = (delta + pi) % two_pi - pi
+        db1 = b_i * steps_dt
+        db1[:, :-1].cumsum(axis=1, out=beta1_before[:, 1:])
+        beta0 = add_reduce(a_i * beta1_before, axis=1)
+        beta1 = beta1_before[:, -1] + db1[:, -1]
+        num = q0 * beta0 * z0 + q1 * beta1 * z1 + q2 * beta2 * z2
+        den = q0 * beta0 * beta0 + q1 * beta1 * beta1 + q2 * beta2 * beta2 + r_lat
+        steer_cmd = where(stop, 0.0, -num / den) if any_stop else -num / den
+        # --- bicycle.propagate
+        accel = a_old + lag_a * (accel_cmd - a_old)
+        delta_lag = delta + lag_d * (delta + h * steer_cmd - delta)
+        steer_rate = (delta_lag - delta) / h
+        x = x + v * np.cos(th) * h
+        y = y + v * np.sin(th) * h
+        th = (th + v * np.tan(delta) / wb * h + pi) % two_pi - pi
+        v = v + accel * h
+        delta = np.minimum(np.maximum(delta + steer_rate * h, -dmax), dmax)
+        om = v * np.tan(delta) / wb
+        for c, val in ((S.X, x), (S.Y, y), (S.HEADING, th), (S.VELOCITY_X, v), (S.ACCELERATION_X, accel),
+                       (S.STEERING_ANGLE, delta), (S.STEERING_RATE, steer_rate), (S.ANGULAR_VELOCITY, om),
+                       (S.ANGULAR_ACCELERATION, (om - omega) / h)):
+            cols[c].append(val)
+        a_old, omega = accel, om
+    out = np.zeros((b, t1, N_STATE))  # VELOCITY_Y and ACCELERATION_Y stay 0, as the bicycle sets them
+    out[:, 0] = init
+    if t1 > 1:
+        for c, seq in cols.items():
+            out[:, 1:, c] = np.stack(seq, axis=1)
     return out
 
 

@@ -130,3 +130,36 @@ def test_plan_to_reference():
     short = plan_to_reference(ego, plan[:4], dt_plan_s=0.5)
     assert short.shape == (T + 1, 3)
     np.testing.assert_allclose(short[20:], np.broadcast_to(plan[3], (21, 3)))
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_simulate_is_bit_identical_to_stepping_the_tracker_and_the_bicycle(seed):
+    """simulate's fused loop = TrackingReference.control then bicycle.propagate at every step, to the bit,
+    for curves, lane offsets, steering and the stopping controller (some proposals standing)."""
+    from cosim.control import fit_reference_profiles, propagate
+    from cosim.control.lqr import TrackingReference
+    from cosim.control.simulate import bicycle_step_s
+
+    rng = np.random.default_rng(seed)
+    B = 24
+    t = 0.1 * np.arange(41)
+    v = rng.uniform(0.0, 14.0, B)
+    v[:6] = rng.uniform(0.0, 0.25, 6)  # around the 0.2 m/s stopping threshold
+    hd = rng.uniform(-3, 3, B)[:, None] + rng.uniform(-0.1, 0.1, B)[:, None] * v[:, None] * t
+    ref = np.zeros((B, 41, 3))
+    ref[:, :, 2] = hd
+    ref[:, 1:, 0] = np.cumsum(v[:, None] * 0.1 * np.cos(hd[:, :-1]), 1)
+    ref[:, 1:, 1] = np.cumsum(v[:, None] * 0.1 * np.sin(hd[:, :-1]), 1)
+    init = make_states(rng.normal(0, 0.5, B), rng.normal(0, 0.5, B), hd[:, 0] + rng.normal(0, 0.05, B),
+                       np.maximum(v + rng.normal(0, 1.0, B), 0.0), rng.uniform(-1, 1, B))
+    init[:, S.STEERING_ANGLE] = rng.uniform(-0.2, 0.2, B)
+    init[:, S.ANGULAR_VELOCITY] = rng.uniform(-0.1, 0.1, B)
+    init[:6, S.VELOCITY_X] = rng.uniform(0.0, 0.3, 6)
+    tr = TrackingReference(ref, fit_reference_profiles(ref, 0.1))
+    want = np.empty((B, 41, 11))
+    want[:, 0] = init
+    for k in range(40):
+        acc, sr = tr.control(want[:, k], k)
+        want[:, k + 1] = propagate(want[:, k], acc, sr, bicycle_step_s(0.1))
+    got = simulate(ref, init)
+    np.testing.assert_array_equal(got, want)
