@@ -235,17 +235,24 @@ class PlanningMemory:
         rel = torch.zeros(1, K, 3)
         want = prev  # prev^k(chi_t)
         ok = True
-        pc = torch.as_tensor(pose, dtype=torch.float32)
+        slots, used, links = [], [], []
         for i, e in enumerate(self.entries[:K]):
             if e.chi == chi:  # the current frame never retrieves itself
                 ok = False
                 continue
             ok = ok and e.chi == want
             want = e.prev
-            hQ[0, i], hY[0, i], hc[0, i] = e.Q_raw, e.Y_base, e.cmd
-            present[0, i] = True
-            chain[0, i] = ok
-            rel[0, i] = relative_pose(torch.as_tensor(e.pose, dtype=torch.float32), pc)
+            slots.append(i)
+            used.append(e)
+            links.append(ok)
+        if slots:  # one copy per tensor, not one per entry (the read ran ~0.35 ms a frame)
+            hQ[0, slots] = torch.stack([e.Q_raw for e in used])
+            hY[0, slots] = torch.stack([e.Y_base for e in used])
+            hc[0, slots] = torch.tensor([e.cmd for e in used])
+            present[0, slots] = True
+            chain[0, slots] = torch.tensor(links)
+            poses = torch.as_tensor(np.stack([np.asarray(e.pose, float) for e in used]), dtype=torch.float32)
+            rel[0, slots] = relative_pose(poses, torch.as_tensor(pose, dtype=torch.float32))
         return dict(hist_Q=hQ, hist_Y=hY, hist_cmd=hc, hist_present=present, hist_chain=chain, rel=rel)
 
     def write(self, entry: MemoryEntry) -> None:

@@ -62,15 +62,19 @@ class Polyline:
         i0, i1 = (0, len(self.points) - 1) if s_range_m is None else self.window(s_range_m)
         a = self.points[i0:i1]
         d = self.points[i0 + 1:i1 + 1] - a
-        dd = np.maximum((d * d).sum(-1), 1e-12)
-        rel = flat[:, None, :] - a[None]
-        t = np.minimum(np.maximum((rel * d[None]).sum(-1) / dd[None], 0.0), 1.0)
-        foot = a[None] + t[..., None] * d[None]
-        dist2 = ((flat[:, None, :] - foot) ** 2).sum(-1)
+        # x and y as separate (points, segments) planes: the same arithmetic as on (points, segments, 2)
+        # arrays summed over the last axis (a sum of two is one addition), without the 3-D temporaries
+        ax, ay, dx, dy = a[:, 0], a[:, 1], d[:, 0], d[:, 1]
+        qx, qy = flat[:, 0:1], flat[:, 1:2]
+        dd = np.maximum(dx * dx + dy * dy, 1e-12)
+        rx, ry = qx - ax, qy - ay
+        t = np.minimum(np.maximum((rx * dx + ry * dy) / dd, 0.0), 1.0)
+        ex, ey = qx - (ax + t * dx), qy - (ay + t * dy)
+        dist2 = ex * ex + ey * ey
         k = np.argmin(dist2, axis=1)
         rows = np.arange(len(flat))
         s = self.s_m[i0 + k] + t[rows, k] * np.sqrt(dd[k])
-        cross = d[k, 0] * rel[rows, k, 1] - d[k, 1] * rel[rows, k, 0]
+        cross = dx[k] * ry[rows, k] - dy[k] * rx[rows, k]
         lat = np.sign(cross) * np.sqrt(dist2[rows, k])
         return s.reshape(q.shape[:-1]), lat.reshape(q.shape[:-1])
 
