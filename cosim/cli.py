@@ -62,18 +62,18 @@ def _sim_parser(sub) -> None:
                    help="also run the navhard-style two-stage protocol: perturbed restarts near the end, re-scored")
     p.add_argument("--no-human", action="store_true",
                    help="skip the expert run of the same scenario (the human for the penalty filter, EP/L2 references)")
+    p.add_argument("--serial", action="store_true",
+                   help="drive the expert reference after the rollout, not beside it in a second process (the "
+                        "default where this process may use two cores; the same expert either way)")
     p.add_argument("--human", choices=("expert", "rebased", "none"), default="expert",
                    help="the penalty filter's human: the expert's own rollout at the same route progress (default), "
                         "the expert's future rebased onto the ego (the pre-0.2 rule), or none (docs/scoring.md)")
 
 
 def cmd_sim(a: argparse.Namespace) -> int:
-    from cosim.evaluation.report import evaluate, format_table
     from cosim.map import load_map
     from cosim.planners import make_planner
-    from cosim.runio import save_rollout, write_json
-    from cosim.session import ScenarioSpec, run_scenario
-    from cosim.summary import format_summary, summarize
+    from cosim.session import ScenarioSpec
 
     if a.seconds <= 0:
         raise InputError("--seconds must be positive")
@@ -96,6 +96,27 @@ def cmd_sim(a: argparse.Namespace) -> int:
           + (f", scenario {a.scenario}" if a.scenario else "") + (f", ego: vehicle {a.ego_id}" if a.ego_id else ""),
           flush=True)
     observers = () if a.quiet or not sys.stderr.isatty() else (_progress(a.seconds),)
+    wants_expert = not a.no_score and a.planner != "expert" and not a.no_human
+    beside = None  # the expert reference, driven in a forked child while the planner drives here
+    if wants_expert and not a.serial:
+        from cosim.expert_reference import ExpertReference, spare_core
+
+        beside = ExpertReference(spec, m) if spare_core() else None
+    try:
+        return _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, observers, planner_controls,
+                                      wants_expert, beside)
+    finally:
+        if beside is not None:
+            beside.cancel()
+
+
+def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, observers, planner_controls,
+                           wants_expert, beside) -> int:
+    from cosim.evaluation.report import evaluate, format_table
+    from cosim.runio import save_rollout, write_json
+    from cosim.session import run_scenario
+    from cosim.summary import format_summary, summarize
+
     # --- recording (issue #5): cosim/recording writes <out>/rollout.mcap while the rollout runs ---
     from cosim.recording import NullRecorder, make_recorder
     rec = NullRecorder() if a.no_record else make_recorder(os.path.join(out, "rollout.mcap"), m, spec, a.planner)
@@ -119,10 +140,14 @@ def cmd_sim(a: argparse.Namespace) -> int:
     print(format_summary(summary))
     if not a.no_score:  # a failed run is scored too: its missing frames count as failed
         expert = None
-        if a.planner != "expert" and not a.no_human:
+        if wants_expert:  # the human reference of the same scenario
             t0 = time.perf_counter()
-            _, _, expert = run_scenario(spec, "expert", out, m)  # the human reference of the same scenario
-            phase["expert reference"] = time.perf_counter() - t0
+            if beside is not None:
+                expert = beside.result()
+                phase["expert reference (beside the rollout, waited)"] = time.perf_counter() - t0
+            else:
+                _, _, expert = run_scenario(spec, "expert", out, m)
+                phase["expert reference"] = time.perf_counter() - t0
             rec.add_expert(expert)  # recording (issue #5)
         artefacts: dict = {}
         t0 = time.perf_counter()

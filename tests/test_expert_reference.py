@@ -1,0 +1,84 @@
+"""The expert reference driven beside the rollout (cosim.expert_reference) is the expert a sequential run
+drives, its failures come back as one line, and `cosim sim` scores the same either way."""
+
+import json
+import math
+import os
+
+import numpy as np
+import pytest
+
+from cosim.cli import main
+from cosim.errors import InputError
+from cosim.expert_reference import ExpertReference
+from cosim.map import load_map
+from cosim.session import ScenarioSpec, run_scenario
+
+ROUTES = '<routes><route id="ego" edges="w_in c_n"/></routes>'
+
+
+@pytest.fixture
+def spec(nets, tmp_path):
+    routes = tmp_path / "lt.rou.xml"
+    routes.write_text(ROUTES)
+    return ScenarioSpec(nets["cross"], str(routes), seconds=12.0, seed=3, warmup_s=5.0)
+
+
+def test_the_forked_expert_is_the_sequential_expert(spec, nets, tmp_path, monkeypatch):
+    import tempfile
+
+    scratch = tmp_path / "scratch"
+    scratch.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(scratch))  # inherited by the fork
+    m = load_map(nets["cross"])
+    beside = ExpertReference(spec, m)  # forked before this process starts SUMO, as cosim sim does
+    _, _, here = run_scenario(spec, "expert", str(tmp_path / "seq"), m)
+    there = beside.result()
+    assert len(here.times_s) == len(there.times_s) > 100
+    np.testing.assert_array_equal(np.asarray(there.ego), np.asarray(here.ego))
+    np.testing.assert_array_equal(there.progress_m, here.progress_m)
+    assert [len(a) for a in there.agents] == [len(a) for a in here.agents]
+    assert os.listdir(scratch) == []  # the child's generated traffic is removed with its folder
+
+
+def test_a_failing_expert_is_one_line_in_the_parent(spec, nets, tmp_path):
+    bad = tmp_path / "bad.rou.xml"
+    bad.write_text('<routes><route id="ego" edges="no_such_edge"/></routes>')
+    beside = ExpertReference(ScenarioSpec(nets["cross"], str(bad), 5.0, 0, 0.0), load_map(nets["cross"]))
+    with pytest.raises(InputError, match="the expert reference failed: ") as e:
+        beside.result()
+    assert "\n" not in str(e.value)
+
+
+def test_cancel_stops_the_child(spec, nets):
+    beside = ExpertReference(ScenarioSpec(spec.net, spec.routes, 600.0, 0, 5.0), load_map(nets["cross"]))
+    beside.cancel()
+    assert not beside._proc.is_alive()
+
+
+def _scores(path):
+    with open(path) as f:
+        s = json.load(f)
+    s.pop("summary", None)  # wall-clock figures
+    return s
+
+
+def _same(a, b) -> bool:
+    if isinstance(a, dict):
+        return a.keys() == b.keys() and all(_same(a[k], b[k]) for k in a)
+    if isinstance(a, list):
+        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+    return a == b or (isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b))
+
+
+def test_cosim_sim_scores_the_same_beside_and_serial(spec, tmp_path, capsys):
+    runs = {}
+    for mode in ("beside", "serial"):
+        out = tmp_path / mode
+        argv = ["sim", "--net", spec.net, "--routes", spec.routes, "--planner", "idm", "--seconds", "12", "--warmup", "5",
+                "--seed", "3", "--no-record", "--out", str(out)] + (["--serial"] if mode == "serial" else [])
+        assert main(argv) == 0
+        runs[mode] = _scores(out / "scores.json")
+    text = capsys.readouterr().out
+    assert "expert reference (beside the rollout" in text and "expert reference " in text
+    assert runs["beside"]["human_filter"] and _same(runs["beside"], runs["serial"])
