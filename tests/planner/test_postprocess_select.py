@@ -166,3 +166,20 @@ def test_rules_prefer_the_candidate_that_brakes_for_a_stopped_car(nets):
     rank, rule = RuleSelector(m, route).rank(obs, np.stack([keep, brake, off]), np.array([0.6, 0.2, 0.2]))
     assert int(np.argmax(rank)) == 1 and rule[1] > 0
     assert rule[0] == 0.0 and rule[2] == 0.0  # collision, off-road
+
+
+def test_waypoint_headings_are_the_path_tangent_not_the_lagging_chord():
+    """On an arc the heading at a waypoint is the tangent there; the incoming chord lags by half a segment's
+    turn (0.05 rad at 20 m/s on a 100 m radius), which the tracker follows to the outside of the curve."""
+    from planner.agent import headings
+
+    R, v = 100.0, 20.0
+    th = v * 0.5 * np.arange(1, 13) / R
+    for sign in (1.0, -1.0):  # left and right curves
+        xy = np.stack([R * np.sin(th), sign * R * (1 - np.cos(th))], -1)
+        np.testing.assert_allclose(headings(xy)[:-1], sign * th[:-1], atol=1e-9)
+    # a plan that stops keeps its last moving heading; a standing plan keeps the ego's (0)
+    stop = np.array([[1.0, 0.5], [2.0, 1.0], [2.05, 1.02], [2.05, 1.02]])
+    h = headings(stop)
+    assert h[2] == pytest.approx(h[1]) and h[3] == pytest.approx(h[1])
+    np.testing.assert_array_equal(headings(np.zeros((5, 2))), 0.0)
