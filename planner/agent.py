@@ -245,7 +245,7 @@ class MomADv2Planner:
 
     @torch.inference_mode()
     def plan_local(self, feats: dict, frame_id: int, prev_id: int, time_s: float,
-                   select=None, center=None) -> tuple[np.ndarray, np.ndarray]:
+                   select=None, center=None, off_road=None) -> tuple[np.ndarray, np.ndarray]:
         """Ego-frame (T,2) plan and the (N,T,2) candidates it was chosen from, from one frame's features.
 
         select(cands (N,T,2), prob (N,)) -> (N,) ranking (<= 0 everywhere: brake) replaces the default
@@ -288,7 +288,7 @@ class MomADv2Planner:
         if self.retime:  # each mode re-timed from the ego's speed, then pulled onto the route's lanes
             cands = retime(cands, v0, a0, center=center)
             if self.snap == "center" and center is not None:
-                cands = snap_to_center(cands, center)
+                cands = snap_to_center(cands, center, off_road=None if off_road is None else off_road(cands))
             elif self.snap == "blend" and center is not None:
                 cands = snap_to_lanes(cands, center.points[None])
             elif self.snap == "lanes":
@@ -330,7 +330,9 @@ class MomADv2Planner:
             s0 = obs.route_progress_m
             ahead = self.route.centerline.interpolate(s0 - 5.0 + 2.0 * np.arange(130))[:, :2]
             center = Polyline.from_points(obs.to_local(ahead))
-        xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s, select, center)
+        off_road = None if self.selector is None else (  # (M,T,2) local waypoints -> (M,T) outside the road
+            lambda c: self.selector.off_road(obs.to_world(np.concatenate([c, np.zeros_like(c[..., :1])], -1))))
+        xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s, select, center, off_road)
         self.network_ms[-1] += t_feat
         poses = np.column_stack([xy, headings(xy)])
         cp = np.concatenate([cands, headings(cands)[..., None]], -1)

@@ -188,7 +188,8 @@ def snap_to_lanes(paths: np.ndarray, lines: np.ndarray | None, cfg: SnapConfig =
     return (q + w[:, None] * (near - q)).reshape(M, T, 2)
 
 
-def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig = SnapConfig()) -> np.ndarray:
+def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig = SnapConfig(),
+                   off_road: np.ndarray | None = None) -> np.ndarray:
     """(M,T,2) ego-frame plans -> (M,T,2) on the route centre line, starting from the ego's own offset.
 
     Each waypoint keeps its arc length along `center` (ego frame; never behind the ego or the waypoint
@@ -197,7 +198,10 @@ def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig =
     the network's (which snap_to_lanes keeps a share of: (1 - w(t)) e(t)). Why: the network's lateral
     error grows with the horizon (one-sided in long curves), so keeping part of it in the first 1.5 s of
     every plan still drifts outward on curved single-lane ramps and roundabouts. Waypoints farther than
-    max_dist_m from the centre line are an intended manoeuvre and are left alone.
+    max_dist_m from the centre line are an intended manoeuvre (another lane, another branch) and are left
+    alone, unless `off_road` (M,T) says they lie outside the drivable area: then they are the network's
+    error, not a manoeuvre (measured on the highway ramp: modes 3-9 m off the single lane at 3-4 s, every
+    one off the road in the rule scoring, so the planner braked for a DAC failure of its own making).
     """
     if center is None:
         return paths
@@ -219,7 +223,10 @@ def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig =
     poses = center.interpolate(s_q)
     nrm = np.stack([-np.sin(poses[..., 2]), np.cos(poses[..., 2])], -1)
     snapped = poses[..., :2] + (l0 * (1.0 - w))[..., None] * nrm
-    return np.where((np.abs(lat_q) <= cfg.max_dist_m)[..., None], snapped, paths)
+    on = np.abs(lat_q) <= cfg.max_dist_m
+    if off_road is not None:
+        on |= off_road
+    return np.where(on[..., None], snapped, paths)
 
 
 def on_route_lines(feats: dict) -> np.ndarray | None:

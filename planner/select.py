@@ -37,6 +37,15 @@ class RuleSelector:
         self.layers = scoring_map(m, route)
         self.last_scores: dict | None = None
 
+    def off_road(self, points_world: np.ndarray) -> np.ndarray:
+        """(..., 2) world points -> (...) bool: inside no drivable polygon (lane, connector, junction area)."""
+        pts = np.asarray(points_world, float)
+        smap = self.layers.smap
+        q_pt, _ = smap.index.query(pts[..., :2].reshape(-1, 2), smap.drivable_mask)
+        inside = np.zeros(int(np.prod(pts.shape[:-1])), bool)
+        inside[q_pt] = True
+        return ~inside.reshape(pts.shape[:-1])
+
     def rank(self, obs: Observation, poses_world: np.ndarray, prob: np.ndarray,
              prev: tuple[float, np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """poses_world (N,T,3) plans at plan_dt_s, prob (N,) learned mode probabilities, prev = (time_s,

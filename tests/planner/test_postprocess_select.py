@@ -106,6 +106,21 @@ def test_snap_to_center_starts_from_the_egos_offset_not_the_networks():
     np.testing.assert_allclose(snap_to_center(far, center, cfg), far)
 
 
+def test_snap_to_center_takes_far_waypoints_off_the_road_as_errors_not_manoeuvres():
+    """Far from the centre line on another lane: a manoeuvre, kept. Far and outside the drivable area (the
+    network running straight off a curved single-lane ramp): its error, put on the line."""
+    cfg = SnapConfig(ramp_s=1.5, max_dist_m=2.5)
+    center = Polyline.from_points(np.column_stack([np.linspace(-10, 150, 81), np.zeros(81)]))
+    p = _straight(10.0)
+    p[6:, 1] -= 3.0 + 1.0 * np.arange(6)  # 3-8 m right of the line from 3.5 s on
+    off = np.zeros((1, 12), bool)
+    np.testing.assert_allclose(snap_to_center(p[None], center, cfg, off_road=off)[0, 6:], p[6:])  # on a lane
+    off[0, 6:] = True
+    out = snap_to_center(p[None], center, cfg, off_road=off)[0]
+    np.testing.assert_allclose(out[:, 1], 0.0, atol=1e-9)
+    assert (np.diff(out[:, 0]) >= 0).all()
+
+
 def test_snap_to_center_never_moves_a_standing_plan_sideways_or_back():
     cfg = SnapConfig(ramp_s=1.5, max_dist_m=2.5, max_slope=0.25)
     center = Polyline.from_points(np.column_stack([np.linspace(-10, 150, 81), np.full(81, -0.6)]))
@@ -166,6 +181,10 @@ def test_rules_prefer_the_candidate_that_brakes_for_a_stopped_car(nets):
     rank, rule = RuleSelector(m, route).rank(obs, np.stack([keep, brake, off]), np.array([0.6, 0.2, 0.2]))
     assert int(np.argmax(rank)) == 1 and rule[1] > 0
     assert rule[0] == 0.0 and rule[2] == 0.0  # collision, off-road
+    # the map's drivable area: on the lane (and its edge zone inside it) no, 12 m off it and past its end yes
+    sel = RuleSelector(m, route)
+    pts = np.array([[[150.0, y], [150.0, y + 1.2], [150.0, y + 12.0], [1200.0, y]]])
+    np.testing.assert_array_equal(sel.off_road(pts), [[False, False, True, True]])
 
 
 def test_waypoint_headings_are_the_path_tangent_not_the_lagging_chord():
