@@ -288,7 +288,7 @@ class MomADv2Planner:
         if self.retime:  # each mode re-timed from the ego's speed, then pulled onto the route's lanes
             cands = retime(cands, v0, a0, center=center)
             if self.snap == "center" and center is not None:
-                cands = snap_to_center(cands, center, off_road=None if off_road is None else off_road(cands))
+                cands = snap_to_center(cands, center, off_road=off_road)
             elif self.snap == "blend" and center is not None:
                 cands = snap_to_lanes(cands, center.points[None])
             elif self.snap == "lanes":
@@ -330,7 +330,7 @@ class MomADv2Planner:
             s0 = obs.route_progress_m
             ahead = self.route.centerline.interpolate(s0 - 5.0 + 2.0 * np.arange(130))[:, :2]
             center = Polyline.from_points(obs.to_local(ahead))
-        off_road = None if self.selector is None else (  # (M,T,2) local waypoints -> (M,T) outside the road
+        off_road = None if self.selector is None else (  # (...,2) local waypoints -> (...) outside the road
             lambda c: self.selector.off_road(obs.to_world(np.concatenate([c, np.zeros_like(c[..., :1])], -1))))
         xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s, select, center, off_road)
         self.network_ms[-1] += t_feat

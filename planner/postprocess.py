@@ -189,7 +189,7 @@ def snap_to_lanes(paths: np.ndarray, lines: np.ndarray | None, cfg: SnapConfig =
 
 
 def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig = SnapConfig(),
-                   off_road: np.ndarray | None = None) -> np.ndarray:
+                   off_road=None) -> np.ndarray:
     """(M,T,2) ego-frame plans -> (M,T,2) on the route centre line, starting from the ego's own offset.
 
     Each waypoint keeps its arc length along `center` (ego frame; never behind the ego or the waypoint
@@ -199,7 +199,8 @@ def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig =
     error grows with the horizon (one-sided in long curves), so keeping part of it in the first 1.5 s of
     every plan still drifts outward on curved single-lane ramps and roundabouts. Waypoints farther than
     max_dist_m from the centre line are an intended manoeuvre (another lane, another branch) and are left
-    alone, unless `off_road` (M,T) says they lie outside the drivable area: then they are the network's
+    alone, unless `off_road` ((K,2) ego-frame points -> (K,) bool, asked about the far waypoints only) says
+    they lie outside the drivable area: then they are the network's
     error, not a manoeuvre (measured on the highway ramp: modes 3-9 m off the single lane at 3-4 s, every
     one off the road in the rule scoring, so the planner braked for a DAC failure of its own making).
     """
@@ -224,8 +225,9 @@ def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig =
     nrm = np.stack([-np.sin(poses[..., 2]), np.cos(poses[..., 2])], -1)
     snapped = poses[..., :2] + (l0 * (1.0 - w))[..., None] * nrm
     on = np.abs(lat_q) <= cfg.max_dist_m
-    if off_road is not None:
-        on |= off_road
+    if off_road is not None and not on.all():
+        far = ~on
+        on[far] = off_road(paths[far])
     return np.where(on[..., None], snapped, paths)
 
 

@@ -113,10 +113,15 @@ def test_snap_to_center_takes_far_waypoints_off_the_road_as_errors_not_manoeuvre
     center = Polyline.from_points(np.column_stack([np.linspace(-10, 150, 81), np.zeros(81)]))
     p = _straight(10.0)
     p[6:, 1] -= 3.0 + 1.0 * np.arange(6)  # 3-8 m right of the line from 3.5 s on
-    off = np.zeros((1, 12), bool)
-    np.testing.assert_allclose(snap_to_center(p[None], center, cfg, off_road=off)[0, 6:], p[6:])  # on a lane
-    off[0, 6:] = True
-    out = snap_to_center(p[None], center, cfg, off_road=off)[0]
+    asked = []
+
+    def on_a_lane(pts):
+        asked.append(len(pts))
+        return np.zeros(len(pts), bool)
+
+    np.testing.assert_allclose(snap_to_center(p[None], center, cfg, off_road=on_a_lane)[0, 6:], p[6:])
+    assert asked == [6]  # only the far waypoints are looked up
+    out = snap_to_center(p[None], center, cfg, off_road=lambda pts: np.ones(len(pts), bool))[0]
     np.testing.assert_allclose(out[:, 1], 0.0, atol=1e-9)
     assert (np.diff(out[:, 0]) >= 0).all()
 
