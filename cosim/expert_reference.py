@@ -29,7 +29,7 @@ def spare_core() -> bool:
         return (os.cpu_count() or 1) >= 2
 
 
-def _child(spec, m, conn) -> None:
+def _child(spec, m, tmp: str, conn) -> None:
     try:  # the child dies with cosim sim (Ctrl-C, a kill), never outlives it
         import ctypes
 
@@ -37,7 +37,6 @@ def _child(spec, m, conn) -> None:
     except Exception:  # noqa: BLE001 - not Linux: the parent still terminates it
         pass
     signal.signal(signal.SIGINT, signal.SIG_IGN)
-    tmp = tempfile.mkdtemp(prefix="cosim-expert-")
     try:
         from cosim.session import run_scenario
 
@@ -47,8 +46,6 @@ def _child(spec, m, conn) -> None:
         msg = ("input", str(e))
     except Exception as e:  # noqa: BLE001 - reported in the parent as one line
         msg = ("error", f"{type(e).__name__}: {e}")
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
     conn.send_bytes(pickle.dumps(msg, protocol=pickle.HIGHEST_PROTOCOL))
     conn.close()
 
@@ -58,13 +55,16 @@ class ExpertReference:
 
     def __init__(self, spec, m):
         ctx = mp.get_context("fork")
+        self._tmp = tempfile.mkdtemp(prefix="cosim-expert-")  # the child's generated traffic; removed here
         self._recv, send = ctx.Pipe(duplex=False)
-        self._proc = ctx.Process(target=_child, args=(spec, m, send), name="cosim-expert", daemon=True)
+        self._proc = ctx.Process(target=_child, args=(spec, m, self._tmp, send), name="cosim-expert", daemon=True)
         self._proc.start()
         send.close()
+        self._done = False
 
     def result(self):
         """The expert's RolloutLog; InputError with the child's one-line reason if it failed."""
+        self._done = True
         try:
             kind, value = pickle.loads(self._recv.recv_bytes())
         except (EOFError, OSError):
@@ -72,14 +72,19 @@ class ExpertReference:
             raise InputError(f"the expert reference's process ended without a result (exit status {self._proc.exitcode})") from None
         finally:
             self._recv.close()
-        self._proc.join(5.0)
+            shutil.rmtree(self._tmp, ignore_errors=True)  # the child is done with it once it has answered
+        # not joined: the child's exit (SUMO's and a forked process's teardown) is multiprocessing's to reap
         if kind != "ok":
             raise InputError(f"the expert reference failed: {value}")
         return value
 
     def cancel(self) -> None:
-        """Stop the child (the planner's rollout failed before the expert was needed)."""
+        """Stop the child unless its result was taken (the planner's rollout failed, or no scoring)."""
+        if self._done:
+            return
+        self._done = True
         if self._proc.is_alive():
             self._proc.kill()
         self._proc.join(5.0)
         self._recv.close()
+        shutil.rmtree(self._tmp, ignore_errors=True)

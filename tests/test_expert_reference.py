@@ -53,7 +53,7 @@ def test_a_failing_expert_is_one_line_in_the_parent(spec, nets, tmp_path):
 def test_cancel_stops_the_child(spec, nets):
     beside = ExpertReference(ScenarioSpec(spec.net, spec.routes, 600.0, 0, 5.0), load_map(nets["cross"]))
     beside.cancel()
-    assert not beside._proc.is_alive()
+    assert not beside._proc.is_alive() and not os.path.exists(beside._tmp)
 
 
 def _scores(path):
