@@ -101,7 +101,10 @@ def cmd_sim(a: argparse.Namespace) -> int:
     if wants_expert and not a.serial:
         from cosim.expert_reference import ExpertReference, spare_core
 
-        beside = ExpertReference(spec, m) if spare_core() else None
+        try:
+            beside = ExpertReference(spec, m) if spare_core() else None
+        except OSError:  # no process to be had (limits): the expert runs after the rollout, as with --serial
+            beside = None
     try:
         return _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, observers, planner_controls,
                                       wants_expert, beside)

@@ -72,7 +72,14 @@ _MEMO: dict[str, torch.jit.ScriptModule] = {}  # key -> trace, for every planner
 
 
 def cache_dir() -> str:
-    return os.environ.get("COSIM_CACHE_DIR") or os.path.join(os.path.expanduser("~"), ".cache", "cosim")
+    if os.environ.get("COSIM_CACHE_DIR"):
+        return os.environ["COSIM_CACHE_DIR"]
+    home = os.path.expanduser("~")
+    if home.startswith("~"):  # no home directory: not a folder named "~" in the working directory
+        import tempfile
+
+        home = tempfile.gettempdir()
+    return os.path.join(home, ".cache", "cosim")
 
 
 def trace_key(ckpt_digest: str, *options) -> str:
