@@ -67,5 +67,5 @@ def score_executed_many(observations: list, poses: np.ndarray, layers, num_lanes
         scene = ScoringScene(layers.smap, constant_velocity_agents(obs.agents, red, scorer.n_samples))
         # the map pass stays per frame: one pass over every frame's footprints is slower (its
         # temporaries outgrow the caches: measured 4.4 s against 0.8 s for a 60 s rollout)
-        out.append(score_proposals(states[f * N:(f + 1) * N], scene, scorer))
+        out.append(score_proposals(states[f * N:(f + 1) * N], scene, scorer, v1=False))  # ranking: v2 only
     return out

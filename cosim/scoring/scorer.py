@@ -61,6 +61,7 @@ def score_proposals(
     scene: ScoringScene,
     cfg: ScorerConfig = ScorerConfig(),
     history: np.ndarray | None = None,
+    v1: bool = True,
 ) -> dict[str, np.ndarray]:
     """Score B simulated proposals together.
 
@@ -68,6 +69,8 @@ def score_proposals(
         states: ``(B, 41, 11)`` simulated rear-axle states.
         scene: map, objects and red lights.
         history: ``(H, 11)`` past ego states for HC (None: HC = 1).
+        v1: also the PDMS v1.1 entries (False: the v2 entries only, all a ranking by ``pdm_score_v2``
+            needs; v1's comfort check is a tenth of the call).
 
     Returns: ``(B,)`` float64 arrays: ``nc dac ddc tlc ep ttc lk hc`` (EPDMS subscores),
     ``multiplicative`` (NC·DAC·DDC·TLC), ``pdm_score_v2`` (= multiplicative·(5EP+5TTC+2LK+2HC)/14),
@@ -98,6 +101,8 @@ def score_proposals(
     w = (cfg.v2_weight_ep, cfg.v2_weight_ttc, cfg.v2_weight_lk, cfg.v2_weight_hc)
     weighted = w[0] * out["ep"] + w[1] * out["ttc"] + w[2] * out["lk"] + w[3] * out["hc"]
     out["pdm_score_v2"] = out["multiplicative"] * weighted / sum(w)
+    if not v1:
+        return out
 
     out["c"] = comfort_v1(states, cfg)
     out["multiplicative_v1"] = out["nc"] * out["dac"]

@@ -189,3 +189,15 @@ def test_known_mismatch_is_only_the_boundary_band():
     assert diff[(corner, "v2.2", "dac")] == (1.0, 0.0) and diff[(corner, "v1.1", "dac")] == (1.0, 0.0)
     allowed = {"ddc", "ddc_v1", "dac", "multiplicative", "multiplicative_v1", "pdm_score_v2", "pdm_score_v1", "ep_v1"}
     assert {k for _, _, k in diff} <= allowed, diff
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_v2_only_scoring_is_the_full_scoring_less_the_v1_entries(name):
+    """The ranking path (score_proposals(v1=False): PDM-Closed's and MomADv2's selection) gives every v2
+    entry bit for bit as the full call does, and no v1-only entry."""
+    inp, states = _inputs(CASES[name])
+    full = score_proposals(states, inp.scene, inp.cfg, inp.history)
+    v2 = score_proposals(states, inp.scene, inp.cfg, inp.history, v1=False)
+    assert set(full) - set(v2) == {"c", "ep_v1", "multiplicative_v1", "pdm_score_v1"}
+    for k, v in v2.items():
+        np.testing.assert_array_equal(v, full[k], err_msg=k)
