@@ -41,9 +41,7 @@ class RuleSelector:
         """(..., 2) world points -> (...) bool: inside no drivable polygon (lane, connector, junction area)."""
         pts = np.asarray(points_world, float)
         smap = self.layers.smap
-        q_pt, _ = smap.index.query(pts[..., :2].reshape(-1, 2), smap.drivable_mask)
-        inside = np.zeros(int(np.prod(pts.shape[:-1])), bool)
-        inside[q_pt] = True
+        inside = smap.index.membership(pts[..., :2], smap.drivable_mask).any()
         return ~inside.reshape(pts.shape[:-1])
 
     def rank(self, obs: Observation, poses_world: np.ndarray, prob: np.ndarray,
