@@ -125,6 +125,8 @@ def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, obse
     rec = NullRecorder() if a.no_record else make_recorder(os.path.join(out, "rollout.mcap"), m, spec, a.planner)
     observers += (rec,)
     # --- end recording ---
+    if beside is not None and planner_controls:  # the EP reference is planned beside the rollout as frames complete
+        observers += (beside.observer,)
     phase = {"start-up": _process_age_s()}  # imports, the map, the recorder: everything before the rollout
     t0 = time.perf_counter()
     _, scenario, log = run_scenario(spec, a.planner, out, m, observers)
@@ -154,7 +156,8 @@ def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, obse
             rec.add_expert(expert)  # recording (issue #5)
         artefacts: dict = {}
         t0 = time.perf_counter()
-        scores = evaluate(log, m, expert, artefacts=artefacts, human=a.human)
+        scores = evaluate(log, m, expert, artefacts=artefacts, human=a.human,
+                          references=beside.references if beside is not None else None)
         phase["scoring"] = time.perf_counter() - t0
         rec.add_references(artefacts.get("reference_plans"))  # recording (issue #5): re-scoring reuses them
         if a.robust and planner_controls and not log.error:

@@ -12,6 +12,7 @@ from cosim.cli import main
 from cosim.errors import InputError
 from cosim.expert_reference import ExpertReference
 from cosim.map import load_map
+from cosim.scoring.config import ScorerConfig
 from cosim.session import ScenarioSpec, run_scenario
 
 ROUTES = '<routes><route id="ego" edges="w_in c_n"/></routes>'
@@ -39,6 +40,22 @@ def test_the_forked_expert_is_the_sequential_expert(spec, nets, tmp_path, monkey
     np.testing.assert_array_equal(there.progress_m, here.progress_m)
     assert [len(a) for a in there.agents] == [len(a) for a in here.agents]
     assert os.listdir(scratch) == []  # the child's generated traffic is removed with its folder
+
+
+def test_the_ep_reference_planned_beside_is_the_scorings_own(spec, nets, tmp_path):
+    """Frames streamed to the child as their windows complete come back as the EP reference plans that the
+    scoring would plan itself, bit for bit, one per scored frame."""
+    from cosim.evaluation.frames import _reference_plans
+
+    m = load_map(nets["cross"])
+    beside = ExpertReference(spec, m)
+    _, _, log = run_scenario(spec, "idm", str(tmp_path / "r"), m, observers=(beside.observer,))
+    beside.result()
+    frames = [f for f in log.frames if f.step + 40 < len(log.ego)]
+    assert beside.references is not None and len(beside.references) == len(frames) > 10
+    want = _reference_plans(log, m, frames, np.array([f.step for f in frames]), ScorerConfig())
+    for got, w in zip(beside.references, want):
+        np.testing.assert_array_equal(got, w)
 
 
 def test_a_failing_expert_is_one_line_in_the_parent(spec, nets, tmp_path):

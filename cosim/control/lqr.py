@@ -39,8 +39,8 @@ Implementation notes (same numbers as NAVSIM's tracker, to ~1e-13 on the states;
   feeds no threshold and is only equal to rounding (~1e-15 rad/s per step).
 * Curvature fit. The design matrix is diag(v) @ L0 with the same lower-triangular L0, so the
   normal matrix L0^T diag(v^2) L0 + Q is assembled directly and solved batched.
-* Lateral LQR. The 10-step products of the sparse 3x3 step matrices are expanded into
-  cumulative sums instead of 10 batched matrix products.
+* Lateral LQR. The 10-step products of the sparse 3x3 step matrices are expanded in closed form:
+  polynomials in (speed, acceleration) whose coefficients are horizon sums (TrackingReference).
 """
 
 from __future__ import annotations
@@ -239,9 +239,31 @@ def lqr_control(
     return TrackingReference(ref_poses, profiles, cfg).control(states, k)
 
 
+@lru_cache(maxsize=8)
+def lateral_sums(n_h: int) -> tuple[float, ...]:
+    """The lateral LQR's horizon sums that do not depend on the reference: (S1, S2, GA, GB, GC, HA, HB, HC)
+    and the weights (5, n_h) of the reference's curvature sums (see TrackingReference). Integers, exact."""
+    m = np.arange(n_h, dtype=np.float64)
+    s1 = float(m.sum())
+    a = n_h - 1 - m  # steps after m
+    t = s1 - m * (m + 1) / 2  # sum of the step indices after m
+    b, c = m * a + t, m * t
+    w = np.stack([np.ones(n_h), m, a, b, c])
+    w.setflags(write=False)
+    return (s1, float((m * m).sum()), float(a.sum()), float(b.sum()), float(c.sum()), float((m * a).sum()),
+            float((m * b).sum()), float((m * c).sum())), w
+
+
 class TrackingReference:
     """What lqr_control needs of the reference at every step k, computed once for the whole horizon (the
-    per-step commands then only combine it with the state; the same operations, the same values)."""
+    per-step commands then only combine it with the state).
+
+    The lateral problem in closed form. Over the horizon i = 0..n-1 the speed is v_i = v + c i (c = a dt),
+    e_psi advances by dt v_i (delta / L - kappa_i) and e_lat by dt v_i e_psi, so the affine map's state and
+    input columns are polynomials in (v, c) whose coefficients are sums over the horizon: constants of n
+    (:func:`lateral_sums`) and five curvature sums of the reference per step (kappa weighted by 1, i, n-1-i,
+    ...), fitted here once. The same numbers as NAVSIM's 10 step products to rounding (~1e-16), in ~25
+    operations on (B,) arrays a step instead of ~40 on (B, n) arrays with two cumulative sums."""
 
     def __init__(self, ref_poses: np.ndarray, profiles: ReferenceProfiles, cfg: LQRConfig = LQRConfig()):
         self.cfg, self.dt = cfg, profiles.dt_s
@@ -256,11 +278,15 @@ class TrackingReference:
         ref_idx = np.minimum(ks + n_h, t - 1)
         self.v_ref = vel_prof[:, ref_idx].T.copy()  # (T, B)
         win = np.minimum(ks[:, None] + np.arange(n_h)[None, :], ref_idx[:, None])  # (T, n_h)
-        self.kappa = np.ascontiguousarray(curv_prof[:, win].transpose(1, 0, 2))  # (T, B, n_h)
+        kappa = curv_prof[:, win].transpose(2, 1, 0)  # (n_h, T, B)
+        self.sums, w = lateral_sums(n_h)
+        # (5, T, B): sum_i kappa_i w_i, accumulated in index order (elementwise, so any batch gives the same bits)
+        acc = kappa[0][None] * w[:, 0, None, None]
+        for i in range(1, n_h):
+            acc = acc + kappa[i][None] * w[:, i, None, None]
+        self.k0, self.k1, self.ka, self.kb, self.kc = acc
         b_lon = n_h * self.dt
         self.gain_lon = -1.0 / (b_lon * cfg.q_longitudinal * b_lon + cfg.r_longitudinal) * b_lon * cfg.q_longitudinal
-        self.steps = np.arange(n_h)
-        self.steps_dt = self.steps * self.dt
         self.beta2 = n_h * self.dt
 
     def control(self, states: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
@@ -269,41 +295,41 @@ class TrackingReference:
         # initial errors relative to reference pose k
         dx = states[:, S.X] - self.x[k]
         dy = states[:, S.Y] - self.y[k]
-        sin_r, cos_r = self.sin[k], self.cos[k]
-        e_lat = -dx * sin_r + dy * cos_r
+        e_lat = -dx * self.sin[k] + dy * self.cos[k]
         e_psi = wrap_angle(states[:, S.HEADING] - self.heading[k])
         delta = states[:, S.STEERING_ANGLE]
         v = states[:, S.VELOCITY_X]
-        v_ref, kappa = self.v_ref[k], self.kappa[k]
+        v_ref = self.v_ref[k]
 
         # longitudinal one-step LQR, or P stopping controller; gain grouped as ((-1/(B q B + r)) B) q
         stop = (v_ref <= cfg.stopping_velocity_mps) & (v <= cfg.stopping_velocity_mps)
         accel_lqr = self.gain_lon * (v - v_ref)
         accel = np.where(stop, -cfg.stopping_proportional_gain * (v - v_ref), accel_lqr)
+        steer_rate = lateral_command(self, k, e_lat, e_psi, delta, v, accel_lqr)
+        return accel, np.where(stop, 0.0, steer_rate)
 
-        # lateral: affine map over the horizon, linearised along v_i = v + a*dt*i
-        v_i = v[:, None] + (accel_lqr * dt)[:, None] * self.steps  # (B, N)
-        a_i = v_i * dt  # d e_lat / d e_psi per step
-        b_i = a_i / cfg.wheel_base_m  # d e_psi / d delta per step
-        # zero-input propagation (delta stays delta0)
-        dpsi = b_i * delta[:, None] - v_i * kappa * dt
-        psi_before = np.empty_like(v_i)  # e_psi before step i
-        psi_before[:, 0] = 0.0
-        dpsi[:, :-1].cumsum(axis=1, out=psi_before[:, 1:])  # methods: no dispatch wrapper
-        psi_before += e_psi[:, None]
-        z0 = e_lat + (a_i * psi_before).sum(axis=1)
-        z1 = wrap_angle(psi_before[:, -1] + dpsi[:, -1])
-        z2 = wrap_angle(delta)
-        # input column: delta after i steps = i*dt*u
-        db1 = b_i * self.steps_dt
-        beta1_before = np.empty_like(v_i)
-        beta1_before[:, 0] = 0.0
-        db1[:, :-1].cumsum(axis=1, out=beta1_before[:, 1:])
-        beta0 = (a_i * beta1_before).sum(axis=1)
-        beta1 = beta1_before[:, -1] + db1[:, -1]
-        beta2 = self.beta2
-        q0, q1, q2 = cfg.q_lateral
-        num = q0 * beta0 * z0 + q1 * beta1 * z1 + q2 * beta2 * z2
-        den = q0 * beta0 * beta0 + q1 * beta1 * beta1 + q2 * beta2 * beta2 + cfg.r_lateral
-        steer_rate = np.where(stop, 0.0, -num / den)
-        return accel, steer_rate
+
+def lateral_command(tr: TrackingReference, k: int, e_lat, e_psi, delta, v, accel_lqr):
+    """The lateral LQR's steering-rate command at step k (arrays (B,) or floats: the same operations, in the
+    same order, so the same bits either way; cosim.control.single runs it on floats)."""
+    cfg, dt = tr.cfg, tr.dt
+    s1, s2, ga, gb, gc, ha, hb, hc = tr.sums
+    L, (q0, q1, q2) = cfg.wheel_base_m, cfg.q_lateral
+    c = accel_lqr * dt
+    p2, pc, c2 = v * v, v * c, c * c
+    lin = cfg.tracking_horizon * v + s1 * c  # sum of v_i
+    dl = delta / L
+    dt2 = dt * dt
+    # e_lat after the horizon with no input: e_lat + sum_i dt v_i e_psi_i
+    z0 = e_lat + dt * (e_psi * lin) + dt2 * (dl * (ga * p2 + gb * pc + gc * c2) - (tr.ka[k] * p2 + tr.kb[k] * pc + tr.kc[k] * c2))
+    z1 = e_psi + dt * (dl * lin - (tr.k0[k] * v + tr.k1[k] * c))
+    z1 = (z1 + np.pi) % (2.0 * np.pi) - np.pi  # wrap_angle
+    # the input column: delta after i steps = i dt u
+    beta0 = (dt2 * dt / L) * (ha * p2 + hb * pc + hc * c2)
+    beta1 = (dt2 / L) * (s1 * v + s2 * c)
+    w0, w1 = q0 * beta0, q1 * beta1
+    num = w0 * z0 + w1 * z1
+    den = w0 * beta0 + w1 * beta1 + (q2 * tr.beta2 * tr.beta2 + cfg.r_lateral)
+    if q2 != 0.0:
+        num = num + q2 * tr.beta2 * ((delta + np.pi) % (2.0 * np.pi) - np.pi)
+    return -num / den

@@ -40,51 +40,52 @@ def _track(tr: TrackingReference, init: np.ndarray, h: float, lqr: LQRConfig, bi
     """TrackingReference.control, then bicycle.propagate, at every step: the same operations in the same
     order (so the same bits, tests/control/test_simulate.py), fused into one loop over the state's columns.
 
-    Why: the step is ~60 numpy calls on arrays of a few proposals, so its cost is per call, not per element;
+    Why: the step is ~100 numpy calls on arrays of a few proposals, so its cost is per call, not per element;
     the separate functions' (B, 11) row indexing, wrappers and per-step row writes were a quarter of it."""
     b, t1 = init.shape[0], tr.x.shape[0]
-    dt, n_h = tr.dt, tr.steps.shape[0]
+    dt = tr.dt
     stop_v, kp, gain_lon = lqr.stopping_velocity_mps, lqr.stopping_proportional_gain, tr.gain_lon
     L, (q0, q1, q2), r_lat, beta2 = lqr.wheel_base_m, lqr.q_lateral, lqr.r_lateral, tr.beta2
-    steps, steps_dt = tr.steps, tr.steps_dt
+    s1, s2, ga, gb, gc, ha, hb, hc = tr.sums
+    n_h, dt2 = float(lqr.tracking_horizon), dt * dt
+    c_b0, c_b1, den_c = dt2 * dt / L, dt2 / L, q2 * beta2 * beta2 + r_lat
     lag_a = h / (h + bic.accel_time_constant_s)  # bicycle.propagate's lag factors, grouped as there
     lag_d = h / (h + bic.steering_angle_time_constant_s)
     wb, dmax = bic.wheel_base_m, bic.max_steering_angle_rad
     pi, two_pi = np.pi, 2.0 * np.pi  # wrap_angle: (a + pi) % 2pi - pi
-    add_reduce, where = np.add.reduce, np.where
+    where = np.where
     x, y, th, v = (init[:, c].copy() for c in (S.X, S.Y, S.HEADING, S.VELOCITY_X))
     a_old, delta, omega = (init[:, c].copy() for c in (S.ACCELERATION_X, S.STEERING_ANGLE, S.ANGULAR_VELOCITY))
-    psi_before = np.zeros((b, n_h))  # column 0 stays 0: e_psi before the first step
-    beta1_before = np.zeros((b, n_h))
     cols = {c: [] for c in (S.X, S.Y, S.HEADING, S.VELOCITY_X, S.ACCELERATION_X, S.STEERING_ANGLE, S.STEERING_RATE,
                             S.ANGULAR_VELOCITY, S.ANGULAR_ACCELERATION)}
     for k in range(t1 - 1):
-        # --- TrackingReference.control
+        # --- TrackingReference.control (lqr.lateral_command inlined)
         dx = x - tr.x[k]
         dy = y - tr.y[k]
         e_lat = -dx * tr.sin[k] + dy * tr.cos[k]
         e_psi = (th - tr.heading[k] + pi) % two_pi - pi
-        v_ref, kappa = tr.v_ref[k], tr.kappa[k]
+        v_ref = tr.v_ref[k]
         stop = (v_ref <= stop_v) & (v <= stop_v)
         any_stop = stop.any()
         accel_lqr = gain_lon * (v - v_ref)
         accel_cmd = where(stop, -kp * (v - v_ref), accel_lqr) if any_stop else accel_lqr
-        v_i = v[:, None] + (accel_lqr * dt)[:, None] * steps
-        a_i = v_i * dt
-        b_i = a_i / L
-        dpsi = b_i * delta[:, None] - v_i * kappa * dt
-        dpsi[:, :-1].cumsum(axis=1, out=psi_before[:, 1:])
-        pb = psi_before + e_psi[:, None]
-        z0 = e_lat + add_reduce(a_i * pb, axis=1)
-        z1 = (pb[:, -1] + dpsi[:, -1] + pi) % two_pi - pi
-        z2 = (delta + pi) % two_pi - pi
-        db1 = b_i * steps_dt
-        db1[:, :-1].cumsum(axis=1, out=beta1_before[:, 1:])
-        beta0 = add_reduce(a_i * beta1_before, axis=1)
-        beta1 = beta1_before[:, -1] + db1[:, -1]
-        num = q0 * beta0 * z0 + q1 * beta1 * z1 + q2 * beta2 * z2
-        den = q0 * beta0 * beta0 + q1 * beta1 * beta1 + q2 * beta2 * beta2 + r_lat
-        steer_cmd = where(stop, 0.0, -num / den) if any_stop else -num / den
+        c = accel_lqr * dt
+        p2, pc, c2 = v * v, v * c, c * c
+        lin = n_h * v + s1 * c
+        dl = delta / L
+        z0 = e_lat + dt * (e_psi * lin) + dt2 * (dl * (ga * p2 + gb * pc + gc * c2) - (tr.ka[k] * p2 + tr.kb[k] * pc + tr.kc[k] * c2))
+        z1 = e_psi + dt * (dl * lin - (tr.k0[k] * v + tr.k1[k] * c))
+        z1 = (z1 + pi) % two_pi - pi
+        beta0 = c_b0 * (ha * p2 + hb * pc + hc * c2)
+        beta1 = c_b1 * (s1 * v + s2 * c)
+        w0, w1 = q0 * beta0, q1 * beta1
+        num = w0 * z0 + w1 * z1
+        den = w0 * beta0 + w1 * beta1 + den_c
+        if q2 != 0.0:
+            num = num + q2 * beta2 * ((delta + pi) % two_pi - pi)
+        steer_cmd = -num / den
+        if any_stop:
+            steer_cmd = where(stop, 0.0, steer_cmd)
         # --- bicycle.propagate
         accel = a_old + lag_a * (accel_cmd - a_old)
         delta_lag = delta + lag_d * (delta + h * steer_cmd - delta)

@@ -2,10 +2,11 @@
 
 The closed loop tracks one plan at 10 Hz; numpy's per-call overhead on arrays of one vehicle cost
 ~0.2 ms a step. :class:`SingleTracker` holds one plan's reference (fitted once per plan by the
-batched :func:`~cosim.control.lqr.fit_reference_profiles`) as floats and runs
-:func:`~cosim.control.lqr.lqr_control` and :func:`~cosim.control.bicycle.propagate` with the same
-operations in the same order — numpy's 8-way pairwise summation of the horizon sums included — so
-its states are bit-identical to the batched tracker's (tests/control/test_single.py).
+batched :func:`~cosim.control.lqr.fit_reference_profiles`, its per-step share by
+:class:`~cosim.control.lqr.TrackingReference`) as floats and runs the lateral command
+(:func:`~cosim.control.lqr.lateral_command`, the same function on floats) and
+:func:`~cosim.control.bicycle.propagate` with the same operations in the same order, so its states are
+bit-identical to the batched tracker's (tests/control/test_single.py).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ import math
 import numpy as np
 
 from cosim.control.bicycle import BicycleConfig
-from cosim.control.lqr import LQRConfig, ReferenceProfiles
+from cosim.control.lqr import LQRConfig, ReferenceProfiles, TrackingReference, lateral_command
 from cosim.control.state import StateIndex as S
 
 _PI = math.pi
@@ -26,95 +27,37 @@ def _wrap(a: float) -> float:
     return (a + _PI) % _TWO_PI - _PI  # cosim.vehicle.wrap_angle on a float
 
 
-def _np_sum(xs: list[float]) -> float:
-    """numpy's float64 sum of a short contiguous array: 8 partial sums for n >= 8, then the rest."""
-    n = len(xs)
-    if n < 8:
-        r = -0.0
-        for x in xs:
-            r += x
-        return r
-    r = xs[:8]
-    i = 8
-    while i + 8 <= n:
-        r = [r[j] + xs[i + j] for j in range(8)]
-        i += 8
-    res = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]))
-    for x in xs[i:]:
-        res += x
-    return res
-
-
 class SingleTracker:
     """One plan's reference (T+1 poses at dt_s) and its fitted profiles, tracked step by step."""
 
     def __init__(self, ref_poses: np.ndarray, profiles: ReferenceProfiles, lqr: LQRConfig = LQRConfig(),
                  bicycle: BicycleConfig = BicycleConfig()):
-        self.ref = np.asarray(ref_poses, dtype=np.float64).reshape(-1, 3).tolist()
-        self.vel = profiles.velocity_mps[0].tolist()
-        self.curv = profiles.curvature_1pm[0].tolist()
+        ref = np.asarray(ref_poses, dtype=np.float64).reshape(-1, 3)
+        tr = TrackingReference(ref[None], profiles, lqr)  # the reference's share, as the batched tracker has it
+        self.ref = ref.tolist()
+        self.sin, self.cos, self.v_ref = tr.sin[:, 0].tolist(), tr.cos[:, 0].tolist(), tr.v_ref[:, 0].tolist()
+        # floats for lateral_command, which reads them like the batched reference's arrays
+        self.k0, self.k1, self.ka, self.kb, self.kc = (a[:, 0].tolist() for a in (tr.k0, tr.k1, tr.ka, tr.kb, tr.kc))
+        self.sums, self.beta2, self.gain_lon = tr.sums, tr.beta2, tr.gain_lon
         self.dt = float(profiles.dt_s)
-        self.lqr, self.bic = lqr, bicycle
-        n_h = lqr.tracking_horizon
-        b_lon = n_h * self.dt
-        self.gain_lon = -1.0 / (b_lon * lqr.q_longitudinal * b_lon + lqr.r_longitudinal) * b_lon * lqr.q_longitudinal
-        # the input column of the lateral affine map does not depend on the state: db1_i = b_i * i dt
-        self.steps_dt = [i * self.dt for i in range(n_h)]
+        self.cfg = self.lqr = lqr
+        self.bic = bicycle
 
     def control(self, state: np.ndarray, k: int) -> tuple[float, float]:
         """(accel_cmd, steer_rate_cmd) for step k, as lqr_control computes them."""
-        cfg, dt, n_h = self.lqr, self.dt, self.lqr.tracking_horizon
+        cfg = self.lqr
         x, y, heading, v = float(state[S.X]), float(state[S.Y]), float(state[S.HEADING]), float(state[S.VELOCITY_X])
         delta = float(state[S.STEERING_ANGLE])
         rx, ry, rh = self.ref[k]
         dx, dy = x - rx, y - ry
-        sin_r, cos_r = math.sin(rh), math.cos(rh)
-        e_lat = -dx * sin_r + dy * cos_r
+        e_lat = -dx * self.sin[k] + dy * self.cos[k]
         e_psi = _wrap(heading - rh)
-        t = len(self.vel)
-        ref_idx = min(k + n_h, t - 1)
-        v_ref = self.vel[ref_idx]
-        n_avail = ref_idx - k
-        kappa = self.curv[k:k + n_h] if n_avail >= n_h else self.curv[k:ref_idx] + [self.curv[ref_idx]] * (n_h - n_avail)
-
+        v_ref = self.v_ref[k]
         stop = v_ref <= cfg.stopping_velocity_mps and v <= cfg.stopping_velocity_mps
         accel_lqr = self.gain_lon * (v - v_ref)
-        accel = -cfg.stopping_proportional_gain * (v - v_ref) if stop else accel_lqr
         if stop:
-            return accel, 0.0
-
-        adt = accel_lqr * dt
-        L = cfg.wheel_base_m
-        a_i, b_i, dpsi = [], [], []
-        for i in range(n_h):
-            vi = v + adt * i
-            ai = vi * dt
-            bi = ai / L
-            a_i.append(ai)
-            b_i.append(bi)
-            dpsi.append(bi * delta - vi * kappa[i] * dt)
-        psi_before = [0.0] * n_h
-        acc = 0.0
-        for i in range(1, n_h):  # np.cumsum, then + e_psi
-            acc += dpsi[i - 1]
-            psi_before[i] = acc
-        psi_before = [p + e_psi for p in psi_before]
-        z0 = e_lat + _np_sum([a * p for a, p in zip(a_i, psi_before)])
-        z1 = _wrap(psi_before[-1] + dpsi[-1])
-        z2 = _wrap(delta)
-        db1 = [b * s for b, s in zip(b_i, self.steps_dt)]
-        beta1_before = [0.0] * n_h
-        acc = 0.0
-        for i in range(1, n_h):
-            acc += db1[i - 1]
-            beta1_before[i] = acc
-        beta0 = _np_sum([a * b for a, b in zip(a_i, beta1_before)])
-        beta1 = beta1_before[-1] + db1[-1]
-        beta2 = n_h * dt
-        q0, q1, q2 = cfg.q_lateral
-        num = q0 * beta0 * z0 + q1 * beta1 * z1 + q2 * beta2 * z2
-        den = q0 * beta0 * beta0 + q1 * beta1 * beta1 + q2 * beta2 * beta2 + cfg.r_lateral
-        return accel, -num / den
+            return -cfg.stopping_proportional_gain * (v - v_ref), 0.0
+        return accel_lqr, lateral_command(self, k, e_lat, e_psi, delta, v, accel_lqr)
 
     def propagate(self, state: np.ndarray, accel_cmd: float, steer_rate_cmd: float, dt_s: float) -> np.ndarray:
         """One bicycle step, as cosim.control.bicycle.propagate computes it."""

@@ -148,15 +148,34 @@ def _pairwise_progress(view: dict, i: int, out: dict, j: int, cfg: ScorerConfig)
     view["pdm_score_v1"][i] = out["multiplicative_v1"][j] * weighted / sum(w)
 
 
+REFERENCE_CHUNK = 16  # frames planned per PDM-Closed call for the EP reference (here and beside the rollout)
+
+
+def frame_inputs(log: RolloutLog, frame, k: int) -> tuple:
+    """What an observation of planning frame `frame` (at step k) is built from, as the rollout built it."""
+    ego = log.ego
+    return (frame.frame_id, frame.prev_frame_id, log.times_s[k], np.asarray(ego[k]),
+            np.asarray(ego[max(0, k - 19):k + 1]), log.agents[k], log.tls[k], log.progress_m[k])
+
+
+def reference_plans(m: MapData, route, seed: int, inputs: list, cfg: ScorerConfig = ScorerConfig()) -> list:
+    """PDM-Closed's 4 s plan from each frame's inputs (:func:`frame_inputs`), REFERENCE_CHUNK frames per call.
+
+    Chunked so that the same frames give the same bits whether they are planned here at once or streamed
+    to the expert reference's process as the rollout goes (cosim.expert_reference): a chunk is one batch."""
+    pdm = PDMClosedPlanner(scorer=cfg, plan_steps=cfg.horizon_steps)
+    pdm.reset(m, route, seed)
+    builder = ObservationBuilder(m, route)
+    out = []
+    for i in range(0, len(inputs), REFERENCE_CHUNK):
+        obs = [builder.build(*x) for x in inputs[i:i + REFERENCE_CHUNK]]
+        out += [p.poses for p in pdm.plan_many(obs)]  # every frame's proposals tracked and mapped at once
+    return out
+
+
 def _reference_plans(log: RolloutLog, m: MapData, frames: list, steps: np.ndarray, cfg: ScorerConfig) -> list:
     """PDM-Closed's 4 s plan re-planned from each recorded frame (the EP normaliser)."""
-    ego = np.asarray(log.ego)
-    pdm = PDMClosedPlanner(scorer=cfg, plan_steps=cfg.horizon_steps)
-    pdm.reset(m, log.route, log.seed)
-    builder = ObservationBuilder(m, log.route)
-    obs = [builder.build(f.frame_id, f.prev_frame_id, log.times_s[k], ego[k], ego[max(0, k - 19):k + 1],
-                         log.agents[k], log.tls[k], log.progress_m[k]) for f, k in zip(frames, steps)]
-    return [p.poses for p in pdm.plan_many(obs)]  # every frame's proposals tracked and mapped at once
+    return reference_plans(m, log.route, log.seed, [frame_inputs(log, f, int(k)) for f, k in zip(frames, steps)], cfg)
 
 
 def _append_failed(view: dict, n: int) -> None:

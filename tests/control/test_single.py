@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from cosim.control import fit_reference_profiles, lqr_control, make_state, plan_to_reference, propagate
-from cosim.control.single import SingleTracker, _np_sum
+from cosim.control.single import SingleTracker
 
 
 def _plan(rng, st, v, curv, noise):
@@ -33,11 +33,3 @@ def test_single_tracker_is_bit_identical_to_the_batched_tracker(case):
             a = propagate(a[None], acc, sr, 0.1)[0]
             b = tracker.step(b, k, 0.1)
             np.testing.assert_array_equal(b, a)
-
-
-def test_the_horizon_sum_is_numpys_pairwise_sum():
-    rng = np.random.default_rng(3)
-    for n in (3, 8, 10, 17):
-        for _ in range(200):
-            x = rng.normal(size=n) * 10.0 ** rng.integers(-8, 8, n)
-            assert _np_sum(x.tolist()) == np.sum(x[None], axis=1)[0]
