@@ -157,7 +157,8 @@ def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, obse
         artefacts: dict = {}
         t0 = time.perf_counter()
         scores = evaluate(log, m, expert, artefacts=artefacts, human=a.human,
-                          references=beside.references if beside is not None else None)
+                          references=beside.references if beside is not None else None,
+                          verdicts=beside.verdicts if beside is not None else None)
         phase["scoring"] = time.perf_counter() - t0
         rec.add_references(artefacts.get("reference_plans"))  # recording (issue #5): re-scoring reuses them
         if a.robust and planner_controls and not log.error:

@@ -9,10 +9,11 @@ never write the same path; its log comes back pickled, as a batch worker's does.
 expert: the log equals a sequential run's (tests/test_expert_reference.py).
 
 Once the expert is done the child has a core to spare while the planner still drives, so it also plans the
-scoring's EP reference (PDM-Closed from every recorded frame, the largest share of the scoring): `observer`
-streams each frame's inputs down a pipe as soon as its 4 s window is complete, and the child plans them in
-the scoring's own chunks (cosim.evaluation.frames.reference_plans), so the plans are the bits an in-process
-scoring would compute; scores.json is the same either way.
+scoring's EP reference (PDM-Closed from every recorded frame, the largest share of the scoring) and scores
+the expert's own windows at the frames' route progress (the human filter's verdicts): `observer` streams each
+frame's inputs down a pipe as soon as its 4 s window is complete, and the child plans them in the scoring's
+own chunks (cosim.evaluation.frames.reference_plans), so the plans are the bits an in-process scoring would
+compute; scores.json is the same either way.
 """
 
 from __future__ import annotations
@@ -27,6 +28,8 @@ import shutil
 import signal
 import tempfile
 import threading
+
+import numpy as np
 
 from cosim.errors import InputError
 from cosim.scoring.config import ScorerConfig
@@ -61,13 +64,11 @@ def _child(spec, m, tmp: str, conn, frames_conn, parent_ends) -> None:
                 return
 
     threading.Thread(target=drain, daemon=True).start()
-    refs = None
     try:
         from cosim.session import run_scenario
 
         _, _, log = run_scenario(spec, "expert", tmp, m)
-        refs = _plan_references(m, inbox)
-        msg = ("ok", log, refs)
+        msg = ("ok", log, _score_beside(m, inbox, log))
     except InputError as e:
         msg = ("input", str(e), None)
     except Exception as e:  # noqa: BLE001 - reported in the parent as one line
@@ -76,27 +77,36 @@ def _child(spec, m, tmp: str, conn, frames_conn, parent_ends) -> None:
     conn.close()
 
 
-def _plan_references(m, inbox) -> list | None:
-    """The streamed frames' EP reference plans, chunk by chunk as they come; None when the stream broke off."""
-    from cosim.evaluation.frames import REFERENCE_CHUNK, reference_plans
+def _score_beside(m, inbox, expert) -> tuple:
+    """The streamed frames' EP reference plans and the expert's verdicts at their route progress, chunk by chunk
+    as the frames come; (None, None) when the stream broke off."""
+    from cosim.evaluation.frames import REFERENCE_CHUNK, ExpertVerdicts, concat_verdicts, reference_plans
 
-    route = seed = None
-    pending, refs = [], []
+    route = seed = verdicts = None
+    pending, refs, parts = [], [], []
+
+    def chunk() -> None:
+        refs.extend(reference_plans(m, route, seed, pending))
+        parts.append(verdicts.at(np.array([x[-1] for x in pending], float)))  # x[-1]: the frame's route progress
+        pending.clear()
+
     while True:
         msg = inbox.get()
         if msg is None:  # the rollout's process closed the stream without an end: nothing to trust
-            return None
+            return None, None
         if msg[0] == "route":
             _, route, seed = msg
+            verdicts = ExpertVerdicts(expert, m, route)
         elif msg[0] == "frame":
             pending.append(msg[1])
             if len(pending) == REFERENCE_CHUNK:
-                refs += reference_plans(m, route, seed, pending)
-                pending = []
+                chunk()
         else:  # "end", with the number of frames sent
             if pending:
-                refs += reference_plans(m, route, seed, pending)
-            return refs if len(refs) == msg[1] else None
+                chunk()
+            if len(refs) != msg[1]:
+                return None, None
+            return refs, concat_verdicts(parts)
 
 
 class ExpertReference:
@@ -122,7 +132,10 @@ class ExpertReference:
         self._route_sent = False
         self._window = ScorerConfig().n_samples  # a frame is scored over this many instants from its own
         self._stream_ok = True
-        self.references: list | None = None  # the EP reference plans of the streamed frames, after result()
+        # after result(): the streamed frames' EP reference plans and the expert's verdicts there (None: the
+        # scoring computes them)
+        self.references: list | None = None
+        self.verdicts: tuple | None = None
 
     def _send(self, *msg) -> None:
         if not self._stream_ok:
@@ -147,13 +160,13 @@ class ExpertReference:
 
     def result(self):
         """The expert's RolloutLog; InputError with the child's one-line reason if it failed. Afterwards
-        `references` holds the streamed frames' EP reference plans (None: plan them in the scoring)."""
+        `references` and `verdicts` hold what was scored beside the rollout (None: the scoring computes them)."""
         self._done = True
         self._send("end", self._sent)
         with contextlib.suppress(OSError):
             self._frames.close()
         try:
-            kind, value, refs = pickle.loads(self._recv.recv_bytes())
+            kind, value, beside = pickle.loads(self._recv.recv_bytes())
         except (EOFError, OSError):
             self._proc.join(5.0)
             raise InputError(f"the expert reference's process ended without a result (exit status {self._proc.exitcode})") from None
@@ -163,7 +176,8 @@ class ExpertReference:
         # not joined: the child's exit (SUMO's and a forked process's teardown) is multiprocessing's to reap
         if kind != "ok":
             raise InputError(f"the expert reference failed: {value}")
-        self.references = refs if self._stream_ok else None
+        if self._stream_ok:
+            self.references, self.verdicts = beside
         return value
 
     def cancel(self) -> None:

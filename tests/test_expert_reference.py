@@ -43,19 +43,25 @@ def test_the_forked_expert_is_the_sequential_expert(spec, nets, tmp_path, monkey
 
 
 def test_the_ep_reference_planned_beside_is_the_scorings_own(spec, nets, tmp_path):
-    """Frames streamed to the child as their windows complete come back as the EP reference plans that the
-    scoring would plan itself, bit for bit, one per scored frame."""
-    from cosim.evaluation.frames import _reference_plans
+    """Frames streamed to the child as their windows complete come back as the EP reference plans and the
+    expert's verdicts that the scoring would compute itself, bit for bit, one per scored frame."""
+    from cosim.evaluation.frames import _reference_plans, expert_verdicts
 
     m = load_map(nets["cross"])
     beside = ExpertReference(spec, m)
     _, _, log = run_scenario(spec, "idm", str(tmp_path / "r"), m, observers=(beside.observer,))
-    beside.result()
+    expert = beside.result()
     frames = [f for f in log.frames if f.step + 40 < len(log.ego)]
+    steps = np.array([f.step for f in frames])
     assert beside.references is not None and len(beside.references) == len(frames) > 10
-    want = _reference_plans(log, m, frames, np.array([f.step for f in frames]), ScorerConfig())
+    want = _reference_plans(log, m, frames, steps, ScorerConfig())
     for got, w in zip(beside.references, want):
         np.testing.assert_array_equal(got, w)
+    hum, has = expert_verdicts(log, expert, m, steps, ScorerConfig())
+    assert has.sum() > 10
+    np.testing.assert_array_equal(beside.verdicts[1], has)
+    for k, v in hum.items():
+        np.testing.assert_array_equal(beside.verdicts[0][k], v, err_msg=k)
 
 
 def test_a_failing_expert_is_one_line_in_the_parent(spec, nets, tmp_path):

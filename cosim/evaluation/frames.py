@@ -99,33 +99,54 @@ def red_mask(log: RolloutLog, m: MapData, layers) -> np.ndarray:
     return layers.red_light_mask(np.stack([lights.lane_states(t) for t in log.tls]))
 
 
+class ExpertVerdicts:
+    """What the expert itself scored at a route progress: its own executed 4 s window in its own world,
+    scored alone and without a past (NAVSIM's human: EP = HC = 1). Each expert instant is scored once
+    (the ego often waits where the expert passed once), so frames may be asked for in any number of calls."""
+
+    def __init__(self, expert: RolloutLog, m: MapData, route, cfg: ScorerConfig = ScorerConfig()):
+        self.expert, self.m, self.route, self.cfg = expert, m, route, cfg
+        self.ee = np.asarray(expert.ego)
+        self._scene = None
+        self._cache: dict[int, dict] = {}
+
+    def at(self, progress_m: np.ndarray) -> tuple[dict, np.ndarray]:
+        """(F,) subscores at these route progresses and (F,) whether the expert had a whole window there
+        (elsewhere nothing is forgiven)."""
+        T, ee = self.cfg.n_samples, self.ee
+        j = np.searchsorted(np.asarray(self.expert.progress_m), np.asarray(progress_m))  # as expert_index
+        has = j + T - 1 < len(ee)
+        hum = {k: np.ones(len(j)) for k in EPDMS_KEYS}
+        if not has.any():
+            return hum, has
+        if self._scene is None:  # a salvaged recording may lack the expert's route
+            layers = scoring_map(self.m, self.expert.route or self.route)
+            self._scene = (layers, red_mask(self.expert, self.m, layers), RolloutAgents(self.expert.agents))
+        layers, red, table = self._scene
+        for i in np.flatnonzero(has):
+            k = int(j[i])
+            if k not in self._cache:
+                scene = ScoringScene(layers.smap, table.window(k, red[k:k + T], T))
+                out = score_proposals(ee[k:k + T][None], scene, self.cfg, None)
+                self._cache[k] = {key: float(out[key][0]) for key in EPDMS_KEYS}
+            for key in EPDMS_KEYS:
+                hum[key][i] = self._cache[k][key]
+        hum["ep"][:] = 1.0  # scored alone: its own progress is the normaliser
+        hum["hc"][:] = 1.0  # no past
+        return hum, has
+
+
 def expert_verdicts(log: RolloutLog, expert: RolloutLog, m: MapData, steps: np.ndarray,
                     cfg: ScorerConfig) -> tuple[dict, np.ndarray]:
-    """What the expert itself scored at the ego's route progress: (F,) subscores of its own executed
-    4 s window in its own world, scored alone and without a past (NAVSIM's human: EP = HC = 1), and
-    (F,) whether the expert had a whole window there (elsewhere nothing is forgiven)."""
-    T = cfg.n_samples
-    ee = np.asarray(expert.ego)
-    j = expert_index(log, expert, steps)
-    has = j + T - 1 < len(ee)
-    hum = {k: np.ones(len(steps)) for k in EPDMS_KEYS}
-    if not has.any():
-        return hum, has
-    layers = scoring_map(m, expert.route or log.route)  # a salvaged recording may lack the expert's route
-    red = red_mask(expert, m, layers)
-    table = RolloutAgents(expert.agents)
-    cache: dict[int, dict] = {}
-    for i in np.flatnonzero(has):
-        k = int(j[i])
-        if k not in cache:  # the ego often waits where the expert passed once: score each instant once
-            scene = ScoringScene(layers.smap, table.window(k, red[k:k + T], T))
-            out = score_proposals(ee[k:k + T][None], scene, cfg, None)
-            cache[k] = {key: float(out[key][0]) for key in EPDMS_KEYS}
-        for key in EPDMS_KEYS:
-            hum[key][i] = cache[k][key]
-    hum["ep"][:] = 1.0  # scored alone: its own progress is the normaliser
-    hum["hc"][:] = 1.0  # no past
-    return hum, has
+    """ExpertVerdicts at the ego's route progress of each step: (F,) subscores and (F,) has-a-window."""
+    return ExpertVerdicts(expert, m, log.route, cfg).at(np.asarray(log.progress_m)[steps])
+
+
+def concat_verdicts(parts: list) -> tuple[dict, np.ndarray]:
+    """ExpertVerdicts.at results of consecutive chunks of frames, as one."""
+    if not parts:
+        return {k: np.ones(0) for k in EPDMS_KEYS}, np.zeros(0, bool)
+    return {k: np.concatenate([p[0][k] for p in parts]) for k in EPDMS_KEYS}, np.concatenate([p[1] for p in parts])
 
 
 def _aggregate(sub: dict, ec: np.ndarray, has_ec: np.ndarray, cfg: ScorerConfig) -> np.ndarray:
@@ -185,12 +206,14 @@ def _append_failed(view: dict, n: int) -> None:
 
 def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
                  cfg: ScorerConfig = ScorerConfig(), references: np.ndarray | None = None,
-                 human: str = "expert") -> dict:
+                 human: str = "expert", verdicts: tuple | None = None) -> dict:
     """Both views for every planning frame of the nominal duration (see the module docstring).
 
     references: (F, 8, 3) PDM-Closed plans of the scored frames from an earlier scoring of the same
     rollout (a recording stores them), so that re-scoring need not re-plan; None plans them here.
     human: "expert" | "rebased" | "none" (the penalty filter's human; needs `expert`).
+    verdicts: the expert's (subscores, has-a-window) at the scored frames, already computed (ExpertVerdicts
+    beside the rollout); None or another length: computed here.
     """
     if human not in HUMAN_MODES:
         raise ValueError(f"human must be one of {HUMAN_MODES}, got {human!r}")
@@ -225,7 +248,10 @@ def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
             refs = _reference_plans(log, m, frames, steps, cfg)
         rebased = human_plans(log, expert, steps) if use_human and human == "rebased" else None
         if use_human and human == "expert":
-            hum, has_human = expert_verdicts(log, expert, m, steps, cfg)
+            if verdicts is not None and len(verdicts[1]) == len(frames):
+                hum, has_human = verdicts
+            else:
+                hum, has_human = expert_verdicts(log, expert, m, steps, cfg)
 
         horizon = cfg.horizon_steps * cfg.dt_s
         groups = [refs, plans] + ([list(rebased)] if rebased is not None else [])
