@@ -6,6 +6,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from cosim.control.bicycle import BicycleConfig
@@ -33,7 +35,80 @@ def simulate(
     init = np.broadcast_to(np.asarray(initial_states, dtype=np.float64), (b, N_STATE))
     profiles = fit_reference_profiles(ref, dt_s, lqr)
     tracking = TrackingReference(ref, profiles, lqr)  # the reference's share of every step, once
-    return _track(tracking, init, bicycle_step_s(dt_s), lqr, bicycle)
+    track = _track_floats if b <= FLOAT_LOOP_MAX_BATCH else _track
+    return track(tracking, init, bicycle_step_s(dt_s), lqr, bicycle)
+
+
+# up to this many proposals, each is tracked on Python floats (~2.2 us a step) rather than all on numpy
+# arrays (~50 us a step whatever the batch): the same bits either way (tests/control/test_simulate.py)
+FLOAT_LOOP_MAX_BATCH = 16
+
+
+def _track_floats(tr: TrackingReference, init: np.ndarray, h: float, lqr: LQRConfig, bic: BicycleConfig) -> np.ndarray:
+    """_track's operations in _track's order, one proposal at a time on floats (np.tan on a float: libm's
+    tan rounds differently from numpy's; math.cos and math.sin round as numpy's here)."""
+    b, t1 = init.shape[0], tr.x.shape[0]
+    dt = tr.dt
+    stop_v, kp, gain_lon = lqr.stopping_velocity_mps, lqr.stopping_proportional_gain, tr.gain_lon
+    L, (q0, q1, q2), r_lat, beta2 = lqr.wheel_base_m, lqr.q_lateral, lqr.r_lateral, tr.beta2
+    s1, s2, ga, gb, gc, ha, hb, hc = tr.sums
+    n_h, dt2 = float(lqr.tracking_horizon), dt * dt
+    c_b0, c_b1, den_c = dt2 * dt / L, dt2 / L, q2 * beta2 * beta2 + r_lat
+    lag_a = h / (h + bic.accel_time_constant_s)
+    lag_d = h / (h + bic.steering_angle_time_constant_s)
+    wb, dmax = bic.wheel_base_m, bic.max_steering_angle_rad
+    pi, two_pi = math.pi, 2.0 * math.pi
+    cos, sin, tan = math.cos, math.sin, np.tan
+    cols = [a.T.tolist() for a in (tr.x, tr.y, tr.heading, tr.sin, tr.cos, tr.v_ref, tr.k0, tr.k1, tr.ka, tr.kb, tr.kc)]
+    out = np.zeros((b, t1, N_STATE))  # VELOCITY_Y and ACCELERATION_Y stay 0, as the bicycle sets them
+    out[:, 0] = init
+    for i, st in enumerate(init.tolist()):
+        rx, ry, rh, rs, rc, vref, k0, k1, ka, kb, kc = (c[i] for c in cols)
+        x, y, th, v = st[S.X], st[S.Y], st[S.HEADING], st[S.VELOCITY_X]
+        a_old, delta, omega = st[S.ACCELERATION_X], st[S.STEERING_ANGLE], st[S.ANGULAR_VELOCITY]
+        tan_d = float(tan(delta))
+        rows = []
+        for k in range(t1 - 1):
+            dx = x - rx[k]
+            dy = y - ry[k]
+            e_lat = -dx * rs[k] + dy * rc[k]
+            e_psi = (th - rh[k] + pi) % two_pi - pi
+            v_ref = vref[k]
+            accel_lqr = gain_lon * (v - v_ref)
+            if v_ref <= stop_v and v <= stop_v:
+                accel_cmd, steer_cmd = -kp * (v - v_ref), 0.0
+            else:
+                accel_cmd = accel_lqr
+                c = accel_lqr * dt
+                p2, pc, c2 = v * v, v * c, c * c
+                lin = n_h * v + s1 * c
+                dl = delta / L
+                z0 = e_lat + dt * (e_psi * lin) + dt2 * (dl * (ga * p2 + gb * pc + gc * c2) - (ka[k] * p2 + kb[k] * pc + kc[k] * c2))
+                z1 = e_psi + dt * (dl * lin - (k0[k] * v + k1[k] * c))
+                z1 = (z1 + pi) % two_pi - pi
+                beta0 = c_b0 * (ha * p2 + hb * pc + hc * c2)
+                beta1 = c_b1 * (s1 * v + s2 * c)
+                w0, w1 = q0 * beta0, q1 * beta1
+                num = w0 * z0 + w1 * z1
+                den = w0 * beta0 + w1 * beta1 + den_c
+                if q2 != 0.0:
+                    num = num + q2 * beta2 * ((delta + pi) % two_pi - pi)
+                steer_cmd = -num / den
+            accel = a_old + lag_a * (accel_cmd - a_old)
+            delta_lag = delta + lag_d * (delta + h * steer_cmd - delta)
+            steer_rate = (delta_lag - delta) / h
+            x = x + v * cos(th) * h
+            y = y + v * sin(th) * h
+            th = (th + v * tan_d / wb * h + pi) % two_pi - pi
+            v = v + accel * h
+            delta = min(max(delta + steer_rate * h, -dmax), dmax)
+            tan_d = float(tan(delta))
+            om = v * tan_d / wb
+            rows.append((x, y, th, v, 0.0, accel, 0.0, delta, steer_rate, om, (om - omega) / h))
+            a_old, omega = accel, om
+        if rows:
+            out[i, 1:] = rows
+    return out
 
 
 def _track(tr: TrackingReference, init: np.ndarray, h: float, lqr: LQRConfig, bic: BicycleConfig) -> np.ndarray:

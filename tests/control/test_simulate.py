@@ -163,3 +163,35 @@ def test_simulate_is_bit_identical_to_stepping_the_tracker_and_the_bicycle(seed)
         want[:, k + 1] = propagate(want[:, k], acc, sr, bicycle_step_s(0.1))
     got = simulate(ref, init)
     np.testing.assert_array_equal(got, want)
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_small_batches_on_floats_are_the_numpy_loop_to_the_bit(seed):
+    """simulate tracks up to FLOAT_LOOP_MAX_BATCH proposals one by one on floats: the numpy loop's bits, for
+    curves, offsets, steering and the stopping controller, so a plan's tracked states never depend on the
+    batch it was simulated in."""
+    from cosim.control import fit_reference_profiles
+    from cosim.control.lqr import LQRConfig, TrackingReference
+    from cosim.control.bicycle import BicycleConfig
+    from cosim.control.simulate import FLOAT_LOOP_MAX_BATCH, _track, _track_floats, bicycle_step_s
+
+    rng = np.random.default_rng(10 + seed)
+    B = 24
+    t = 0.1 * np.arange(41)
+    v = rng.uniform(0.0, 14.0, B)
+    v[:6] = rng.uniform(0.0, 0.25, 6)
+    hd = rng.uniform(-3, 3, B)[:, None] + rng.uniform(-0.1, 0.1, B)[:, None] * v[:, None] * t
+    ref = np.zeros((B, 41, 3))
+    ref[:, :, 2] = hd
+    ref[:, 1:, 0] = np.cumsum(v[:, None] * 0.1 * np.cos(hd[:, :-1]), 1)
+    ref[:, 1:, 1] = np.cumsum(v[:, None] * 0.1 * np.sin(hd[:, :-1]), 1)
+    init = make_states(rng.normal(0, 0.5, B), rng.normal(0, 0.5, B), hd[:, 0] + rng.normal(0, 0.05, B),
+                       np.maximum(v + rng.normal(0, 1.0, B), 0.0), rng.uniform(-1, 1, B))
+    init[:, S.STEERING_ANGLE] = rng.uniform(-0.3, 0.3, B)
+    init[:, S.ANGULAR_VELOCITY] = rng.uniform(-0.1, 0.1, B)
+    init[:6, S.VELOCITY_X] = rng.uniform(0.0, 0.3, 6)
+    tr = TrackingReference(ref, fit_reference_profiles(ref, 0.1))
+    args = (tr, init, bicycle_step_s(0.1), LQRConfig(), BicycleConfig())
+    np.testing.assert_array_equal(_track_floats(*args), _track(*args))
+    small = simulate(ref[:FLOAT_LOOP_MAX_BATCH], init[:FLOAT_LOOP_MAX_BATCH])
+    np.testing.assert_array_equal(small, simulate(ref, init)[:FLOAT_LOOP_MAX_BATCH])
