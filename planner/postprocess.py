@@ -114,29 +114,33 @@ def retime(paths: np.ndarray, speed_mps: float, accel_mps2: float, cfg: RetimeCo
         pts, s_cum = _arc(extend_along(paths, center))
     n_sub = int(round(cfg.dt_s / cfg.sub_dt_s))
     h = cfg.sub_dt_s
-    v = np.full(M, max(speed_mps, 0.0))
-    a = np.full(M, float(np.clip(accel_mps2, -cfg.decel_max_mps2, cfg.accel_max_mps2)))
-    s = np.zeros(M)
-    out_s = np.empty((M, T))
-    # np.minimum(np.maximum(.)) is np.clip without its Python wrapper (48 calls a plan); same values
-    lo_a, hi_a, jh = -cfg.decel_max_mps2, cfg.accel_max_mps2, cfg.jerk_max_mps3 * h
-    any_stop = bool(stops.any())
-    for k in range(T):
-        target = v_seg[:, k]
-        for _ in range(n_sub):
-            a_des = np.minimum(np.maximum((target - v) / cfg.tau_s, lo_a), hi_a)
-            a = np.minimum(np.maximum(a_des, a - jh), a + jh)
-            if any_stop:  # honour the stop point: brake at least as hard as needed to stop there
-                gap = np.maximum(s_end - s, 0.05)
-                need = -(v * v) / (2.0 * gap)
-                a = np.where(stops & (need < a), np.maximum(need, -cfg.hard_decel_mps2), a)
-            v_new = np.maximum(v + a * h, 0.0)
-            s = s + 0.5 * (v + v_new) * h
-            v = v_new
-            a = np.where(v <= 0.0, 0.0, a)
-        if any_stop:
-            s = np.where(stops, np.minimum(s, s_end), s)
-        out_s[:, k] = s
+    v0 = max(speed_mps, 0.0)
+    a0 = min(max(float(accel_mps2), -cfg.decel_max_mps2), cfg.accel_max_mps2)
+    lo_a, hi_a, jh, tau, hard = -cfg.decel_max_mps2, cfg.accel_max_mps2, cfg.jerk_max_mps3 * h, cfg.tau_s, cfg.hard_decel_mps2
+    # one mode at a time on floats: M <= 18 modes of T * n_sub steps, ~0.1 us an operation against ~0.5 us
+    # for a numpy call on the M modes together
+    out_s = []
+    for targets, stop, end in zip(v_seg.tolist(), stops.tolist(), s_end.tolist()):
+        v, a, s = v0, a0, 0.0
+        row = []
+        for target in targets:
+            for _ in range(n_sub):
+                a_des = min(max((target - v) / tau, lo_a), hi_a)
+                a = min(max(a_des, a - jh), a + jh)
+                if stop:  # honour the stop point: brake at least as hard as needed to stop there
+                    need = -(v * v) / (2.0 * max(end - s, 0.05))
+                    if need < a:
+                        a = max(need, -hard)
+                v_new = max(v + a * h, 0.0)
+                s = s + 0.5 * (v + v_new) * h
+                v = v_new
+                if v <= 0.0:
+                    a = 0.0
+            if stop:
+                s = min(s, end)
+            row.append(s)
+        out_s.append(row)
+    out_s = np.array(out_s, float).reshape(M, T)
     # go or stand, never creep: a plan that makes less than creep_m in 4 s holds the ego where it is (tracked
     # literally, a creeping plan is collision-free for its 4 s at a time and inches the ego into a queue)
     k4 = min(int(round(4.0 / cfg.dt_s)) - 1, T - 1)
