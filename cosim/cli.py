@@ -125,12 +125,14 @@ def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, obse
     rec = NullRecorder() if a.no_record else make_recorder(os.path.join(out, "rollout.mcap"), m, spec, a.planner)
     observers += (rec,)
     # --- end recording ---
-    if beside is not None and planner_controls:  # the EP reference is planned beside the rollout as frames complete
+    if beside is not None and planner_controls:  # the frames are scored beside the rollout as their windows complete
         observers += (beside.observer,)
     phase = {"start-up": _process_age_s()}  # imports, the map, the recorder: everything before the rollout
     t0 = time.perf_counter()
     _, scenario, log = run_scenario(spec, a.planner, out, m, observers)
     phase["rollout"] = time.perf_counter() - t0
+    if beside is not None and planner_controls:
+        beside.finish(log)  # the rest of the log to the scoring beside the rollout
     write_json(os.path.join(out, "config.json"), {
         "net": os.path.abspath(net), "routes": os.path.abspath(routes[0]) if len(routes) == 1 else
         [os.path.abspath(r) for r in routes] or None, "planner": a.planner,
@@ -156,9 +158,9 @@ def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, obse
             rec.add_expert(expert)  # recording (issue #5)
         artefacts: dict = {}
         t0 = time.perf_counter()
-        scores = evaluate(log, m, expert, artefacts=artefacts, human=a.human,
-                          references=beside.references if beside is not None else None,
-                          verdicts=beside.verdicts if beside is not None else None)
+        done = (beside.beside if beside is not None else None) or {}  # scored beside the rollout
+        scores = evaluate(log, m, expert, artefacts=artefacts, human=a.human, references=done.get("references"),
+                          verdicts=done.get("verdicts"), blocks=done.get("blocks"))
         phase["scoring"] = time.perf_counter() - t0
         rec.add_references(artefacts.get("reference_plans"))  # recording (issue #5): re-scoring reuses them
         if a.robust and planner_controls and not log.error:

@@ -32,6 +32,7 @@ import threading
 import numpy as np
 
 from cosim.errors import InputError
+from cosim.log_stream import LogStream
 from cosim.scoring.config import ScorerConfig
 
 
@@ -77,36 +78,46 @@ def _child(spec, m, tmp: str, conn, frames_conn, parent_ends) -> None:
     conn.close()
 
 
-def _score_beside(m, inbox, expert) -> tuple:
-    """The streamed frames' EP reference plans and the expert's verdicts at their route progress, chunk by chunk
-    as the frames come; (None, None) when the stream broke off."""
-    from cosim.evaluation.frames import REFERENCE_CHUNK, ExpertVerdicts, concat_verdicts, reference_plans
+def _score_beside(m, inbox, expert) -> dict | None:
+    """Score the streamed rollout's frames in the scoring's own blocks as their 4 s windows complete: the EP
+    reference plans, the expert's verdicts at their route progress and both views (score_frame_block); None
+    when the stream broke off."""
+    from cosim.evaluation.frames import (REFERENCE_CHUNK, ExpertVerdicts, concat_blocks, concat_verdicts,
+                                         frame_inputs, reference_plans, score_frame_block)
+    from cosim.log_stream import apply_delta
+    from cosim.scoring.config import ScorerConfig
+    from cosim.scoring.layers import scoring_map
 
-    route = seed = verdicts = None
-    pending, refs, parts = [], [], []
+    cfg = ScorerConfig()
+    log = verdicts = layers = None
+    refs, parts, blocks = [], [], []
 
-    def chunk() -> None:
-        refs.extend(reference_plans(m, route, seed, pending))
-        parts.append(verdicts.at(np.array([x[-1] for x in pending], float)))  # x[-1]: the frame's route progress
-        pending.clear()
+    def score(frames: list) -> None:
+        inputs = [frame_inputs(log, f, f.step) for f in frames]
+        block_refs = reference_plans(m, log.route, log.seed, inputs, cfg)
+        refs.extend(block_refs)
+        parts.append(verdicts.at(np.array([x[-1] for x in inputs], float)))  # x[-1]: the frame's route progress
+        blocks.append(score_frame_block(log, m, layers, frames, [f.plan_poses for f in frames], block_refs, cfg))
 
     while True:
         msg = inbox.get()
         if msg is None:  # the rollout's process closed the stream without an end: nothing to trust
-            return None, None
-        if msg[0] == "route":
-            _, route, seed = msg
-            verdicts = ExpertVerdicts(expert, m, route)
-        elif msg[0] == "frame":
-            pending.append(msg[1])
-            if len(pending) == REFERENCE_CHUNK:
-                chunk()
-        else:  # "end", with the number of frames sent
-            if pending:
-                chunk()
-            if len(refs) != msg[1]:
-                return None, None
-            return refs, concat_verdicts(parts)
+            return None
+        if msg[0] == "data":
+            log = apply_delta(log, msg[1], msg[2])
+            if layers is None:
+                layers, verdicts = scoring_map(m, log.route), ExpertVerdicts(expert, m, log.route, cfg)
+        complete = [f for f in log.frames[len(refs):] if f.step + cfg.n_samples - 1 < len(log.ego)] if log else []
+        while len(complete) >= REFERENCE_CHUNK:  # whole blocks only, as the scoring cuts them
+            score(complete[:REFERENCE_CHUNK])
+            complete = complete[REFERENCE_CHUNK:]
+        if msg[0] == "end":  # the log is whole: the last, shorter block
+            if complete:
+                score(complete)
+            if log is None or len(refs) != msg[1]:
+                return None
+            return {"references": refs, "verdicts": concat_verdicts(parts),
+                    "blocks": concat_blocks(blocks) if blocks else None}
 
 
 class ExpertReference:
@@ -128,14 +139,13 @@ class ExpertReference:
         send.close()
         frames_r.close()
         self._done = False
-        self._sent = 0  # frames streamed
-        self._route_sent = False
+        self._stream = LogStream()
+        self._n_scored = None  # frames with a whole scoring window, once finish() has shipped the whole log
         self._window = ScorerConfig().n_samples  # a frame is scored over this many instants from its own
         self._stream_ok = True
-        # after result(): the streamed frames' EP reference plans and the expert's verdicts there (None: the
-        # scoring computes them)
-        self.references: list | None = None
-        self.verdicts: tuple | None = None
+        # after result(): what was scored beside the rollout (cosim.evaluation.report.evaluate's references,
+        # verdicts, blocks; None: the scoring computes them)
+        self.beside: dict | None = None
 
     def _send(self, *msg) -> None:
         if not self._stream_ok:
@@ -146,23 +156,22 @@ class ExpertReference:
             self._stream_ok = False
 
     def observer(self, log, step: int) -> None:
-        """Rollout observer: stream every frame whose 4 s scoring window has completed."""
-        from cosim.evaluation.frames import frame_inputs
+        """Rollout observer: ship the log's new entries every second of simulation."""
+        if (step + 1) % 10 == 0:
+            self._send("data", *self._stream.delta(log))
 
-        if not self._route_sent:  # the route as the rollout rebuilt it from the ego's start lane
-            self._route_sent = True
-            self._send("route", log.route, log.seed)
-        frames = log.frames
-        while self._sent < len(frames) and frames[self._sent].step + self._window - 1 < len(log.ego):
-            f = frames[self._sent]
-            self._send("frame", frame_inputs(log, f, f.step))
-            self._sent += 1
+    def finish(self, log) -> None:
+        """The rollout has ended: ship the rest of its log (result() then waits for the scoring beside)."""
+        self._send("data", *self._stream.delta(log))
+        self._n_scored = sum(f.step + self._window - 1 < len(log.ego) for f in log.frames)
 
     def result(self):
         """The expert's RolloutLog; InputError with the child's one-line reason if it failed. Afterwards
-        `references` and `verdicts` hold what was scored beside the rollout (None: the scoring computes them)."""
+        `beside` holds what was scored beside the rollout (None: the scoring computes it)."""
         self._done = True
-        self._send("end", self._sent)
+        if self._n_scored is None:  # no rollout was streamed (or it was never finished): nothing beside
+            self._stream_ok = False
+        self._send("end", self._n_scored)
         with contextlib.suppress(OSError):
             self._frames.close()
         try:
@@ -177,7 +186,7 @@ class ExpertReference:
         if kind != "ok":
             raise InputError(f"the expert reference failed: {value}")
         if self._stream_ok:
-            self.references, self.verdicts = beside
+            self.beside = beside
         return value
 
     def cancel(self) -> None:

@@ -42,26 +42,36 @@ def test_the_forked_expert_is_the_sequential_expert(spec, nets, tmp_path, monkey
     assert os.listdir(scratch) == []  # the child's generated traffic is removed with its folder
 
 
-def test_the_ep_reference_planned_beside_is_the_scorings_own(spec, nets, tmp_path):
-    """Frames streamed to the child as their windows complete come back as the EP reference plans and the
-    expert's verdicts that the scoring would compute itself, bit for bit, one per scored frame."""
-    from cosim.evaluation.frames import _reference_plans, expert_verdicts
+def test_the_frames_scored_beside_are_the_scorings_own(spec, nets, tmp_path):
+    """The log streamed to the child as the rollout goes comes back scored: the EP reference plans, the
+    expert's verdicts and both views of every scored frame, bit for bit what the scoring computes itself."""
+    from cosim.evaluation.frames import _reference_plans, expert_verdicts, score_frames
 
     m = load_map(nets["cross"])
     beside = ExpertReference(spec, m)
     _, _, log = run_scenario(spec, "idm", str(tmp_path / "r"), m, observers=(beside.observer,))
+    beside.finish(log)
     expert = beside.result()
     frames = [f for f in log.frames if f.step + 40 < len(log.ego)]
     steps = np.array([f.step for f in frames])
-    assert beside.references is not None and len(beside.references) == len(frames) > 10
+    done = beside.beside
+    assert done is not None and len(done["references"]) == len(frames) > 10
     want = _reference_plans(log, m, frames, steps, ScorerConfig())
-    for got, w in zip(beside.references, want):
+    for got, w in zip(done["references"], want):
         np.testing.assert_array_equal(got, w)
     hum, has = expert_verdicts(log, expert, m, steps, ScorerConfig())
     assert has.sum() > 10
-    np.testing.assert_array_equal(beside.verdicts[1], has)
+    np.testing.assert_array_equal(done["verdicts"][1], has)
     for k, v in hum.items():
-        np.testing.assert_array_equal(beside.verdicts[0][k], v, err_msg=k)
+        np.testing.assert_array_equal(done["verdicts"][0][k], v, err_msg=k)
+    here = score_frames(log, m, expert)
+    there = score_frames(log, m, expert, references=done["references"], verdicts=done["verdicts"], blocks=done["blocks"])
+    assert len(done["blocks"]["ps"]["nc"]) == len(frames)
+    for view in ("pseudo_sim", "closed_loop"):
+        for k, v in here[view].items():
+            if isinstance(v, np.ndarray):
+                np.testing.assert_array_equal(there[view][k], v, err_msg=f"{view} {k}")
+    np.testing.assert_array_equal(done["blocks"]["plan_states"].shape, (len(frames), 41, 11))
 
 
 def test_a_failing_expert_is_one_line_in_the_parent(spec, nets, tmp_path):

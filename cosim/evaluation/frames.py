@@ -204,9 +204,76 @@ def _append_failed(view: dict, n: int) -> None:
         view[k] = np.concatenate([view[k], np.zeros(n)])
 
 
+def score_frame_block(log: RolloutLog, m: MapData, layers, frames: list, plans: list, refs: list, cfg: ScorerConfig,
+                      rebased: np.ndarray | None = None, red: np.ndarray | None = None) -> dict:
+    """Both views of consecutive scored frames (each with its whole 4 s window in `log`): what score_frames
+    computes frame by frame, for REFERENCE_CHUNK frames at a time (the same blocks here and beside the rollout,
+    cosim.expert_reference, so the same bits).
+
+    plans / refs / rebased: the frames' plan poses, EP reference plans and (rebased human) plans at their own
+    spacing; red: (S, P) red connectors of the whole log (None: computed for the block's instants).
+    Returns ps / cl (FRAME_KEYS -> (F,)), human ((F,) rebased human's subscores, or None), plan_states
+    (F, T, 11) the tracked plans (for EC), at_fault (set of agent ids the ego really hit, at fault)."""
+    T, n = cfg.n_samples, len(frames)
+    ego = np.asarray(log.ego)
+    steps = np.array([f.step for f in frames], int)
+    k0, k1 = int(steps[0]), int(steps[-1]) + T  # the block's instants
+    off = 0
+    if red is None:
+        red, off = _red_rows(log, m, layers, k0, k1), k0
+    is_expert = frames[0].plan_poses is None
+    horizon = cfg.horizon_steps * cfg.dt_s
+    groups = [refs, plans] + ([list(rebased)] if rebased is not None else [])
+    init = np.concatenate([ego[steps]] * len(groups))
+    dts = [[PLAN_DT_S] * n, [PLAN_DT_S if is_expert else f.plan_dt_s for f in frames]] + \
+        ([[PLAN_DT_S] * n] if rebased is not None else [])  # each plan at its own spacing
+    ref_poses = np.stack([plan_to_reference(ego[k], p, dt, horizon, cfg.dt_s)
+                          for g, gd in zip(groups, dts) for k, p, dt in zip(steps, g, gd)])
+    sim = simulate(ref_poses, init, cfg.dt_s).reshape(len(groups), n, T, -1)
+    table = RolloutAgents(log.agents[k0:k1])  # one scatter per instant; each window is a slice
+    ps = {k: np.zeros(n) for k in FRAME_KEYS}
+    cl = {k: np.zeros(n) for k in FRAME_KEYS}
+    hum = {k: np.ones(n) for k in EPDMS_KEYS} if rebased is not None else None
+    at_fault: set[str] = set()
+    for i, k in enumerate(steps):
+        scene = ScoringScene(layers.smap, table.window(k - k0, red[k - off:k - off + T], T))
+        hist = ego[max(0, k - HISTORY_STEPS):max(0, k - 1)] if k >= HISTORY_STEPS else None
+        # one scorer call for [reference, tracked plan, executed, (rebased human)]: only EP couples
+        # proposals, so it is re-normalised per pair (reference, candidate) as NAVSIM scores two at a time
+        group = [sim[0, i], sim[1, i], ego[k:k + T]] + ([sim[2, i]] if rebased is not None else [])
+        out = score_proposals(np.stack(group), scene, cfg, hist)
+        for view, j in ((ps, 1), (cl, 2)):
+            for key in FRAME_KEYS:
+                view[key][i] = out[key][j]
+            _pairwise_progress(view, i, out, j, cfg)
+        if out["nc"][2] < 1.0:  # who the ego really hit, at fault
+            at_fault.update(at_fault_objects(ego[k:k + T][None], scene, cfg)[0])
+        if hum is not None:
+            for key in EPDMS_KEYS:
+                hum[key][i] = out[key][3]
+            hum["hc"][i] = 1.0  # the human is scored without a past (NAVSIM): its HC is 1
+    return {"ps": ps, "cl": cl, "human": hum, "plan_states": sim[1], "at_fault": at_fault}
+
+
+def concat_blocks(blocks: list) -> dict:
+    """score_frame_block results of consecutive blocks, as one."""
+    cat = np.concatenate
+    out = {v: {k: cat([b[v][k] for b in blocks]) for k in FRAME_KEYS} for v in ("ps", "cl")}
+    out["human"] = None if blocks[0]["human"] is None else {k: cat([b["human"][k] for b in blocks]) for k in EPDMS_KEYS}
+    out["plan_states"] = cat([b["plan_states"] for b in blocks])
+    out["at_fault"] = set().union(*(b["at_fault"] for b in blocks))
+    return out
+
+
+def _red_rows(log: RolloutLog, m: MapData, layers, k0: int, k1: int) -> np.ndarray:
+    """red_mask's rows for instants k0 .. k1 - 1 (those the log has)."""
+    lights = LaneLights(m)
+    return layers.red_light_mask(np.stack([lights.lane_states(t) for t in log.tls[k0:k1]]))
+
+
 def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
                  cfg: ScorerConfig = ScorerConfig(), references: np.ndarray | None = None,
-                 human: str = "expert", verdicts: tuple | None = None) -> dict:
+                 human: str = "expert", verdicts: tuple | None = None, blocks: dict | None = None) -> dict:
     """Both views for every planning frame of the nominal duration (see the module docstring).
 
     references: (F, 8, 3) PDM-Closed plans of the scored frames from an earlier scoring of the same
@@ -214,6 +281,8 @@ def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
     human: "expert" | "rebased" | "none" (the penalty filter's human; needs `expert`).
     verdicts: the expert's (subscores, has-a-window) at the scored frames, already computed (ExpertVerdicts
     beside the rollout); None or another length: computed here.
+    blocks: both views of the scored frames, already computed (concat_blocks of score_frame_block, beside the
+    rollout, from the same references); None, another length or a rebased human: computed here.
     """
     if human not in HUMAN_MODES:
         raise ValueError(f"human must be one of {HUMAN_MODES}, got {human!r}")
@@ -253,38 +322,21 @@ def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
             else:
                 hum, has_human = expert_verdicts(log, expert, m, steps, cfg)
 
-        horizon = cfg.horizon_steps * cfg.dt_s
-        groups = [refs, plans] + ([list(rebased)] if rebased is not None else [])
-        init = np.concatenate([ego[steps]] * len(groups))
-        dts = [[PLAN_DT_S] * len(frames), [PLAN_DT_S if is_expert else f.plan_dt_s for f in frames]] + \
-            ([[PLAN_DT_S] * len(frames)] if rebased is not None else [])  # each plan at its own spacing
-        ref_poses = np.stack([plan_to_reference(ego[k], p, dt, horizon, cfg.dt_s)
-                              for g, gd in zip(groups, dts) for k, p, dt in zip(steps, g, gd)])
-        sim = simulate(ref_poses, init, cfg.dt_s).reshape(len(groups), len(frames), T, -1)
-        table = RolloutAgents(log.agents)  # one scatter per instant; each window is a slice
-        for i, k in enumerate(steps):
-            scene = ScoringScene(layers.smap, table.window(k, red[k:k + T], T))
-            hist = ego[max(0, k - HISTORY_STEPS):max(0, k - 1)] if k >= HISTORY_STEPS else None
-            # one scorer call for [reference, tracked plan, executed, (rebased human)]: only EP couples
-            # proposals, so it is re-normalised per pair (reference, candidate) as NAVSIM scores two at a time
-            group = [sim[0, i], sim[1, i], ego[k:k + T]] + ([sim[2, i]] if rebased is not None else [])
-            out = score_proposals(np.stack(group), scene, cfg, hist)
-            for view, j in ((ps, 1), (cl, 2)):
-                for key in keys:
-                    view[key][i] = out[key][j]
-                _pairwise_progress(view, i, out, j, cfg)
-            if out["nc"][2] < 1.0:  # who the ego really hit, at fault
-                at_fault.update(at_fault_objects(ego[k:k + T][None], scene, cfg)[0])
-            if rebased is not None:
-                for key in EPDMS_KEYS:
-                    hum[key][i] = out[key][3]
-                hum["hc"][i] = 1.0  # the human is scored without a past (NAVSIM): its HC is 1
-                has_human[i] = True
+        if blocks is not None and rebased is None and len(blocks["ps"]["nc"]) == len(frames):
+            block = blocks
+        else:
+            block = concat_blocks([score_frame_block(
+                log, m, layers, frames[i:i + REFERENCE_CHUNK], plans[i:i + REFERENCE_CHUNK], refs[i:i + REFERENCE_CHUNK],
+                cfg, None if rebased is None else rebased[i:i + REFERENCE_CHUNK], red)
+                for i in range(0, len(frames), REFERENCE_CHUNK)])
+        ps, cl, plan_states, at_fault = block["ps"], block["cl"], block["plan_states"], block["at_fault"]
+        if rebased is not None:
+            hum, has_human = block["human"], np.ones(len(frames), bool)
         # EC between consecutive frames' simulated plans (both views share it: the executed trajectory
         # of two overlapping windows is one trajectory, so its own EC would always be 1)
         if consecutive.any():
             i = np.flatnonzero(consecutive)
-            ec[i] = extended_comfort(sim[1, i], sim[1, i - 1], PLAN_STRIDE, cfg)
+            ec[i] = extended_comfort(plan_states[i], plan_states[i - 1], PLAN_STRIDE, cfg)
 
     n_failed = len(failed_steps)
     all_steps = np.r_[steps, failed_steps].astype(int)

@@ -56,13 +56,14 @@ def off_road_events(log: RolloutLog, layers, cfg: ScorerConfig = ScorerConfig())
 def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
              cfg: ScorerConfig = ScorerConfig(), cl_cfg: ClosedLoopConfig = ClosedLoopConfig(),
              references: np.ndarray | None = None, artefacts: dict | None = None, human: str = "expert",
-             verdicts: tuple | None = None) -> dict:
+             verdicts: tuple | None = None, blocks: dict | None = None) -> dict:
     """scores.json of a finished rollout. references: the EP reference plans of an earlier scoring
     (see score_frames); artefacts, when given, receives them ("reference_plans") for the recording;
     human: the penalty filter's human ("expert" | "rebased" | "none", see cosim.evaluation.frames);
-    verdicts: the expert's verdicts at the scored frames, computed beside the rollout (see score_frames)."""
+    verdicts, blocks: the expert's verdicts and both views of the scored frames, computed beside the rollout
+    (see score_frames)."""
     route = log.route
-    fr = score_frames(log, m, expert, cfg, references, human, verdicts)
+    fr = score_frames(log, m, expert, cfg, references, human, verdicts, blocks)
     if artefacts is not None and "reference_plans" in fr:
         artefacts["reference_plans"] = fr["reference_plans"]
     summary = summarize(log, route)

@@ -3,7 +3,8 @@
 Why: encoding the per-step Foxglove scene and the MCAP records is pure Python (~0.1 ms per 0.1 s
 step), 20 % of the fastest rollouts (the `expert`). SUMO and the planner use one core; the child
 encodes, compresses and writes on the other. Every `flush_every_steps` the rollout's process packs the
-log's new entries into a few arrays and sends them down a pipe (~0.1 ms per second of simulation).
+log's new entries into a few arrays (cosim.log_stream) and sends them down a pipe (~0.2 ms per second of
+simulation).
 
 Same file as the in-process Recorder (the child runs one), same crash safety: a flush in the rollout
 is a flush in the child; if the rollout's process is killed the child writes what it received and
@@ -14,7 +15,6 @@ from __future__ import annotations
 
 import atexit
 import contextlib
-import dataclasses
 import fcntl
 import multiprocessing
 import os
@@ -22,36 +22,11 @@ import pickle
 import queue
 import threading
 
-import numpy as np
-
-from cosim.rollout_log import FrameRecord, RolloutLog
-from cosim.types import AgentStates
+from cosim.log_stream import LogStream, apply_delta
+from cosim.rollout_log import RolloutLog
 
 CLOSE_TIMEOUT_S = 120.0
 PIPE_BYTES = 1 << 20  # Linux's default pipe-max-size
-_FLOATS = ("yaw_rad", "speed_mps", "accel_mps2", "length_m", "width_m")
-
-
-def _pack_agents(agents: list) -> tuple:
-    """AgentStates per instant -> (counts, uid, kind, (N, 7) floats): few, large arrays pickle fast."""
-    counts = np.array([len(a) for a in agents], np.int64)
-    if not len(agents):
-        return counts, None, None, None
-    cat = np.concatenate
-    f = np.empty((int(counts.sum()), 7))
-    f[:, :2] = cat([a.xy_m for a in agents])
-    for k, name in enumerate(_FLOATS, 2):
-        f[:, k] = cat([getattr(a, name) for a in agents])
-    return counts, cat([a.uid for a in agents]), cat([a.kind for a in agents]), f
-
-
-def _unpack_agents(counts: np.ndarray, uid, kind, f) -> list:
-    if uid is None:
-        return []
-    cuts = np.cumsum(counts)[:-1]
-    u, k, fs = np.split(uid, cuts), np.split(kind, cuts), np.split(f, cuts)
-    return [AgentStates(u[i], fs[i][:, :2].copy(), *(fs[i][:, j].copy() for j in range(2, 7)), k[i])
-            for i in range(len(counts))]
 
 
 def _serve(conn, reply, parent_ends, path: str, m, spec, planner_spec: str, kw: dict) -> None:
@@ -85,16 +60,7 @@ def _serve(conn, reply, parent_ends, path: str, m, spec, planner_spec: str, kw: 
             op = msg[0]
             if op == "data":
                 _, head, d, flush = msg
-                if head is not None:
-                    log = RolloutLog(**head)
-                log.times_s += d["times_s"]
-                log.ego += list(d["ego"])
-                log.progress_m += d["progress_m"]
-                log.tls += d["tls"]
-                log.sumo_pose_error_m += d["pose_err"]
-                log.agents += _unpack_agents(*d["agents"])
-                log.frames += [FrameRecord(*fr) for fr in d["frames"]]
-                log.teleports, log.sumo_collisions = d["teleports"], d["sumo_collisions"]
+                log = apply_delta(log, head, d)
                 rec.update(log, flush)
             elif op == "end_rollout":
                 for k, v in msg[1].items():
@@ -118,10 +84,6 @@ def _serve(conn, reply, parent_ends, path: str, m, spec, planner_spec: str, kw: 
             pass
 
 
-def astuple_shallow(fr: FrameRecord) -> tuple:
-    return tuple(getattr(fr, f.name) for f in dataclasses.fields(fr))
-
-
 class BackgroundRecorder:
     """Drop-in for Recorder (observer, end_rollout, add_expert, add_references, add_scores, close)."""
 
@@ -143,8 +105,7 @@ class BackgroundRecorder:
         self.closed = False
         self.error: str | None = None
         self.n_messages, self.flush_points, self.flush_s = 0, [], 0.0
-        self._n_inst = self._n_frames = self._n_err = 0
-        self._head_sent = False
+        self._stream = LogStream()
         atexit.register(self.close)
 
     def _send(self, *msg) -> None:
@@ -156,18 +117,7 @@ class BackgroundRecorder:
             self._fail("the recorder process stopped")
 
     def _ship(self, log: RolloutLog, flush: bool) -> None:
-        head = None
-        if not self._head_sent:
-            head = dict(planner=log.planner, seed=log.seed, network=log.network, route_edges=tuple(log.route_edges),
-                        route=log.route, nominal_s=log.nominal_s)
-            self._head_sent = True
-        i0, i1 = self._n_inst, len(log.times_s)
-        d = {"times_s": log.times_s[i0:i1], "ego": np.array(log.ego[i0:i1], float).reshape(i1 - i0, 11),
-             "progress_m": log.progress_m[i0:i1], "tls": log.tls[i0:i1],
-             "pose_err": log.sumo_pose_error_m[self._n_err:], "agents": _pack_agents(log.agents[i0:i1]),
-             "frames": [astuple_shallow(fr) for fr in log.frames[self._n_frames:]], "teleports": log.teleports,
-             "sumo_collisions": log.sumo_collisions}
-        self._n_inst, self._n_frames, self._n_err = i1, len(log.frames), len(log.sumo_pose_error_m)
+        head, d = self._stream.delta(log)
         self._send("data", head, d, flush)
 
     def __call__(self, log: RolloutLog, step: int) -> None:
