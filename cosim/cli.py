@@ -72,7 +72,7 @@ def _sim_parser(sub) -> None:
 
 def cmd_sim(a: argparse.Namespace) -> int:
     from cosim.map import load_map
-    from cosim.planners import make_planner
+    from cosim.planners import check_name, make_planner
     from cosim.session import ScenarioSpec
 
     if a.seconds <= 0:
@@ -81,7 +81,7 @@ def cmd_sim(a: argparse.Namespace) -> int:
         raise InputError("--takeover-s needs --ego-id")
     if a.scenario and a.ego_id:
         raise InputError("--scenario places its own ego; it cannot be combined with --ego-id")
-    planner_controls = make_planner(a.planner).controls_ego  # fail fast on an unknown planner
+    check_name(a.planner)  # fail fast; the planner itself is built once the expert's process is forked
     net, routes, additional, begin = _sumo_inputs(a)
     m = load_map(net)
     net_name = inputs.net_name(net)
@@ -101,25 +101,27 @@ def cmd_sim(a: argparse.Namespace) -> int:
     if wants_expert and not a.serial:
         from cosim.expert_reference import ExpertReference, spare_core
 
-        try:
+        try:  # forked before the planner is built: the child needs no torch, and drives while it is imported
             beside = ExpertReference(spec, m) if spare_core() else None
         except OSError:  # no process to be had (limits): the expert runs after the rollout, as with --serial
             beside = None
     try:
-        return _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, observers, planner_controls,
+        planner = make_planner(a.planner)  # an unknown planner or a bad checkpoint: one line (the child is stopped)
+        return _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, observers, planner,
                                       wants_expert, beside)
     finally:
         if beside is not None:
             beside.cancel()
 
 
-def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, observers, planner_controls,
+def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, observers, planner,
                            wants_expert, beside) -> int:
     from cosim.evaluation.report import evaluate, format_table
     from cosim.runio import save_rollout, write_json
     from cosim.session import run_scenario
     from cosim.summary import format_summary, summarize
 
+    planner_controls = planner.controls_ego
     # --- recording (issue #5): cosim/recording writes <out>/rollout.mcap while the rollout runs ---
     from cosim.recording import NullRecorder, make_recorder
     rec = NullRecorder() if a.no_record else make_recorder(os.path.join(out, "rollout.mcap"), m, spec, a.planner)
@@ -129,7 +131,7 @@ def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, obse
         observers += (beside.observer,)
     phase = {"start-up": _process_age_s()}  # imports, the map, the recorder: everything before the rollout
     t0 = time.perf_counter()
-    _, scenario, log = run_scenario(spec, a.planner, out, m, observers)
+    _, scenario, log = run_scenario(spec, planner, out, m, observers)
     phase["rollout"] = time.perf_counter() - t0
     if beside is not None and planner_controls:
         beside.finish(log)  # the rest of the log to the scoring beside the rollout

@@ -37,6 +37,13 @@ def _load_user_planner(spec: str) -> Planner:
     return planner
 
 
+def check_name(spec: str) -> None:
+    """InputError for a planner name make_planner would not know, without building (or importing) anything."""
+    name = spec.partition(":")[0]
+    if not ("." in name or "/" in name or name in available()):
+        raise InputError(f"unknown planner '{name}'; choose one of: {', '.join(available())}")
+
+
 def make_planner(spec: str) -> Planner:
     """Build a planner from its name, optionally with ':'-separated options (MomADv2 ablations),
     or a researcher's own class given as `package.module:Class` or `file.py:Class`."""
@@ -58,4 +65,5 @@ def make_planner(spec: str) -> Planner:
     if name == "momadv2":
         from planner.agent import MomADv2Planner  # the learned planner lives in the top-level `planner` package
         return MomADv2Planner.from_spec(opts)
-    raise InputError(f"unknown planner '{name}'; choose one of: {', '.join(available())}")
+    check_name(spec)
+    raise AssertionError(f"planner '{name}' is in available() but not built here")
