@@ -54,6 +54,8 @@ def _child(spec, m, tmp: str, conn, frames_conn, parent_ends) -> None:
     except Exception:  # noqa: BLE001 - not Linux: the parent still terminates it
         pass
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    with contextlib.suppress(OSError):
+        os.nice(10)  # the planner's process comes first where they share a core (its start-up, its rollout)
     inbox: queue.SimpleQueue = queue.SimpleQueue()
 
     def drain() -> None:  # from the start: the rollout must never find the pipe full while the expert drives
