@@ -63,8 +63,8 @@ def _sim_parser(sub) -> None:
     p.add_argument("--no-human", action="store_true",
                    help="skip the expert run of the same scenario (the human for the penalty filter, EP/L2 references)")
     p.add_argument("--serial", action="store_true",
-                   help="drive the expert reference after the rollout, not beside it in a second process (the "
-                        "default where this process may use two cores; the same expert either way)")
+                   help="drive the expert reference after the rollout and score here, not beside the rollout in a "
+                        "second process (the default where this process may use two cores; the same scores either way)")
     p.add_argument("--human", choices=("expert", "rebased", "none"), default="expert",
                    help="the penalty filter's human: the expert's own rollout at the same route progress (default), "
                         "the expert's future rebased onto the ego (the pre-0.2 rule), or none (docs/scoring.md)")
