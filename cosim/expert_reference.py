@@ -8,12 +8,13 @@ its own scratch folder for the generated traffic (the same files, from the same 
 never write the same path; its log comes back pickled, as a batch worker's does. Same seed, same
 expert: the log equals a sequential run's (tests/test_expert_reference.py).
 
-Once the expert is done the child has a core to spare while the planner still drives, so it also plans the
-scoring's EP reference (PDM-Closed from every recorded frame, the largest share of the scoring) and scores
-the expert's own windows at the frames' route progress (the human filter's verdicts): `observer` streams each
-frame's inputs down a pipe as soon as its 4 s window is complete, and the child plans them in the scoring's
-own chunks (cosim.evaluation.frames.reference_plans), so the plans are the bits an in-process scoring would
-compute; scores.json is the same either way.
+Once the expert is done the child has a core to spare while the planner still drives, so it also scores the
+planner's rollout as it goes: `observer` ships the log's new entries every second (cosim.log_stream), and
+the child scores each block of FRAME_BLOCK frames whose 4 s windows are complete
+(cosim.evaluation.frames.score_frame_block: the EP reference planned by PDM-Closed, the expert's verdicts at
+the frames' route progress, both views). The in-process scoring cuts the same blocks, so the numbers are the
+bits it would compute; scores.json is the same either way (tests/test_expert_reference.py). The child runs
+at nice 10: the planner's process comes first where the two share a core.
 """
 
 from __future__ import annotations
@@ -84,10 +85,9 @@ def _score_beside(m, inbox, expert) -> dict | None:
     """Score the streamed rollout's frames in the scoring's own blocks as their 4 s windows complete: the EP
     reference plans, the expert's verdicts at their route progress and both views (score_frame_block); None
     when the stream broke off."""
-    from cosim.evaluation.frames import (REFERENCE_CHUNK, ExpertVerdicts, concat_blocks, concat_verdicts,
+    from cosim.evaluation.frames import (FRAME_BLOCK, ExpertVerdicts, concat_blocks, concat_verdicts,
                                          frame_inputs, reference_plans, score_frame_block)
     from cosim.log_stream import apply_delta
-    from cosim.scoring.config import ScorerConfig
     from cosim.scoring.layers import scoring_map
 
     cfg = ScorerConfig()
@@ -110,9 +110,9 @@ def _score_beside(m, inbox, expert) -> dict | None:
             if layers is None:
                 layers, verdicts = scoring_map(m, log.route), ExpertVerdicts(expert, m, log.route, cfg)
         complete = [f for f in log.frames[len(refs):] if f.step + cfg.n_samples - 1 < len(log.ego)] if log else []
-        while len(complete) >= REFERENCE_CHUNK:  # whole blocks only, as the scoring cuts them
-            score(complete[:REFERENCE_CHUNK])
-            complete = complete[REFERENCE_CHUNK:]
+        while len(complete) >= FRAME_BLOCK:  # whole blocks only, as the scoring cuts them
+            score(complete[:FRAME_BLOCK])
+            complete = complete[FRAME_BLOCK:]
         if msg[0] == "end":  # the log is whole: the last, shorter block
             if complete:
                 score(complete)
@@ -131,7 +131,7 @@ class ExpertReference:
         self._tmp = tempfile.mkdtemp(prefix="cosim-expert-")  # the child's generated traffic; removed here
         self._recv, send = ctx.Pipe(duplex=False)
         frames_r, self._frames = ctx.Pipe(duplex=False)
-        try:  # room for a minute of frames: the rollout never waits while the expert still drives
+        try:  # room for a minute of the log: the rollout never waits while the expert still drives
             fcntl.fcntl(self._frames.fileno(), fcntl.F_SETPIPE_SZ, 1 << 20)
         except OSError:
             pass

@@ -291,7 +291,7 @@ class TrackingReference:
 
     def control(self, states: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
         """(accel_cmd (B,), steer_rate_cmd (B,)) for states (B, 11) at step k."""
-        cfg, dt = self.cfg, self.dt
+        cfg = self.cfg
         # initial errors relative to reference pose k
         dx = states[:, S.X] - self.x[k]
         dy = states[:, S.Y] - self.y[k]

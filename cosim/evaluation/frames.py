@@ -169,7 +169,7 @@ def _pairwise_progress(view: dict, i: int, out: dict, j: int, cfg: ScorerConfig)
     view["pdm_score_v1"][i] = out["multiplicative_v1"][j] * weighted / sum(w)
 
 
-REFERENCE_CHUNK = 16  # frames planned per PDM-Closed call for the EP reference (here and beside the rollout)
+FRAME_BLOCK = 16  # frames scored together (one PDM-Closed call for their EP reference): here and beside the rollout
 
 
 def frame_inputs(log: RolloutLog, frame, k: int) -> tuple:
@@ -180,7 +180,7 @@ def frame_inputs(log: RolloutLog, frame, k: int) -> tuple:
 
 
 def reference_plans(m: MapData, route, seed: int, inputs: list, cfg: ScorerConfig = ScorerConfig()) -> list:
-    """PDM-Closed's 4 s plan from each frame's inputs (:func:`frame_inputs`), REFERENCE_CHUNK frames per call.
+    """PDM-Closed's 4 s plan from each frame's inputs (:func:`frame_inputs`), FRAME_BLOCK frames per call.
 
     Chunked so that the same frames give the same bits whether they are planned here at once or streamed
     to the expert reference's process as the rollout goes (cosim.expert_reference): a chunk is one batch."""
@@ -188,8 +188,8 @@ def reference_plans(m: MapData, route, seed: int, inputs: list, cfg: ScorerConfi
     pdm.reset(m, route, seed)
     builder = ObservationBuilder(m, route)
     out = []
-    for i in range(0, len(inputs), REFERENCE_CHUNK):
-        obs = [builder.build(*x) for x in inputs[i:i + REFERENCE_CHUNK]]
+    for i in range(0, len(inputs), FRAME_BLOCK):
+        obs = [builder.build(*x) for x in inputs[i:i + FRAME_BLOCK]]
         out += [p.poses for p in pdm.plan_many(obs)]  # every frame's proposals tracked and mapped at once
     return out
 
@@ -207,7 +207,7 @@ def _append_failed(view: dict, n: int) -> None:
 def score_frame_block(log: RolloutLog, m: MapData, layers, frames: list, plans: list, refs: list, cfg: ScorerConfig,
                       rebased: np.ndarray | None = None, red: np.ndarray | None = None) -> dict:
     """Both views of consecutive scored frames (each with its whole 4 s window in `log`): what score_frames
-    computes frame by frame, for REFERENCE_CHUNK frames at a time (the same blocks here and beside the rollout,
+    computes frame by frame, for FRAME_BLOCK frames at a time (the same blocks here and beside the rollout,
     cosim.expert_reference, so the same bits).
 
     plans / refs / rebased: the frames' plan poses, EP reference plans and (rebased human) plans at their own
@@ -326,9 +326,9 @@ def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
             block = blocks
         else:
             block = concat_blocks([score_frame_block(
-                log, m, layers, frames[i:i + REFERENCE_CHUNK], plans[i:i + REFERENCE_CHUNK], refs[i:i + REFERENCE_CHUNK],
-                cfg, None if rebased is None else rebased[i:i + REFERENCE_CHUNK], red)
-                for i in range(0, len(frames), REFERENCE_CHUNK)])
+                log, m, layers, frames[i:i + FRAME_BLOCK], plans[i:i + FRAME_BLOCK], refs[i:i + FRAME_BLOCK],
+                cfg, None if rebased is None else rebased[i:i + FRAME_BLOCK], red)
+                for i in range(0, len(frames), FRAME_BLOCK)])
         ps, cl, plan_states, at_fault = block["ps"], block["cl"], block["plan_states"], block["at_fault"]
         if rebased is not None:
             hum, has_human = block["human"], np.ones(len(frames), bool)
