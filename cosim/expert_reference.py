@@ -33,7 +33,7 @@ import threading
 import numpy as np
 
 from cosim.errors import InputError
-from cosim.log_stream import LogStream
+from cosim.log_stream import LogStream, drain
 from cosim.scoring.config import ScorerConfig
 
 
@@ -59,15 +59,7 @@ def _child(spec, m, tmp: str, conn, frames_conn, parent_ends) -> None:
         os.nice(10)  # the planner's process comes first where they share a core (its start-up, its rollout)
     inbox: queue.SimpleQueue = queue.SimpleQueue()
 
-    def drain() -> None:  # from the start: the rollout must never find the pipe full while the expert drives
-        while True:
-            try:
-                inbox.put(pickle.loads(frames_conn.recv_bytes()))
-            except (EOFError, OSError):
-                inbox.put(None)
-                return
-
-    threading.Thread(target=drain, daemon=True).start()
+    threading.Thread(target=drain, args=(frames_conn, inbox), daemon=True).start()
     try:
         from cosim.session import run_scenario
 

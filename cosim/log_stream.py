@@ -8,6 +8,7 @@ equal to the original (the floats are copied, never recomputed).
 from __future__ import annotations
 
 import dataclasses
+import pickle
 
 import numpy as np
 
@@ -80,3 +81,14 @@ def apply_delta(log: RolloutLog | None, head: dict | None, d: dict) -> RolloutLo
     log.frames += [FrameRecord(*fr) for fr in d["frames"]]
     log.teleports, log.sumo_collisions = d["teleports"], d["sumo_collisions"]
     return log
+
+
+def drain(conn, inbox) -> None:
+    """A child's reading thread: unpickle every message of `conn` into `inbox` at once (None at EOF), so that
+    the writing process never finds the pipe full, however far behind the child's own work is."""
+    while True:
+        try:
+            inbox.put(pickle.loads(conn.recv_bytes()))
+        except (EOFError, OSError):
+            inbox.put(None)
+            return

@@ -22,7 +22,7 @@ import pickle
 import queue
 import threading
 
-from cosim.log_stream import LogStream, apply_delta
+from cosim.log_stream import LogStream, apply_delta, drain
 from cosim.rollout_log import RolloutLog
 
 CLOSE_TIMEOUT_S = 120.0
@@ -40,15 +40,7 @@ def _serve(conn, reply, parent_ends, path: str, m, spec, planner_spec: str, kw: 
         os.nice(10)  # the rollout comes first where the two share a CPU
     inbox: queue.SimpleQueue = queue.SimpleQueue()
 
-    def drain() -> None:  # read at once, from the start: the parent must never find the pipe full
-        while True:
-            try:
-                inbox.put(pickle.loads(conn.recv_bytes()))
-            except (EOFError, OSError):
-                inbox.put(None)
-                return
-
-    threading.Thread(target=drain, daemon=True).start()
+    threading.Thread(target=drain, args=(conn, inbox), daemon=True).start()
     rec, log = None, None
     try:
         rec = Recorder(path, m, spec, planner_spec, **kw)  # ~0.3-0.6 s: hashing the net, trimesh, the road mesh
