@@ -11,7 +11,7 @@ import math
 import numpy as np
 
 from cosim.control.bicycle import BicycleConfig
-from cosim.control.lqr import LQRConfig, TrackingReference, fit_reference_profiles
+from cosim.control.lqr import LQRConfig, TrackingReference, fit_reference_profiles, lateral_command
 from cosim.control.state import N_STATE
 from cosim.control.state import StateIndex as S
 from cosim.vehicle import wrap_angle
@@ -118,12 +118,7 @@ def _track(tr: TrackingReference, init: np.ndarray, h: float, lqr: LQRConfig, bi
     Why: the step is ~100 numpy calls on arrays of a few proposals, so its cost is per call, not per element;
     the separate functions' (B, 11) row indexing, wrappers and per-step row writes were a quarter of it."""
     b, t1 = init.shape[0], tr.x.shape[0]
-    dt = tr.dt
     stop_v, kp, gain_lon = lqr.stopping_velocity_mps, lqr.stopping_proportional_gain, tr.gain_lon
-    L, (q0, q1, q2), r_lat, beta2 = lqr.wheel_base_m, lqr.q_lateral, lqr.r_lateral, tr.beta2
-    s1, s2, ga, gb, gc, ha, hb, hc = tr.sums
-    n_h, dt2 = float(lqr.tracking_horizon), dt * dt
-    c_b0, c_b1, den_c = dt2 * dt / L, dt2 / L, q2 * beta2 * beta2 + r_lat
     lag_a = h / (h + bic.accel_time_constant_s)  # bicycle.propagate's lag factors, grouped as there
     lag_d = h / (h + bic.steering_angle_time_constant_s)
     wb, dmax = bic.wheel_base_m, bic.max_steering_angle_rad
@@ -134,7 +129,7 @@ def _track(tr: TrackingReference, init: np.ndarray, h: float, lqr: LQRConfig, bi
     cols = {c: [] for c in (S.X, S.Y, S.HEADING, S.VELOCITY_X, S.ACCELERATION_X, S.STEERING_ANGLE, S.STEERING_RATE,
                             S.ANGULAR_VELOCITY, S.ANGULAR_ACCELERATION)}
     for k in range(t1 - 1):
-        # --- TrackingReference.control (lqr.lateral_command inlined)
+        # --- TrackingReference.control
         dx = x - tr.x[k]
         dy = y - tr.y[k]
         e_lat = -dx * tr.sin[k] + dy * tr.cos[k]
@@ -144,21 +139,7 @@ def _track(tr: TrackingReference, init: np.ndarray, h: float, lqr: LQRConfig, bi
         any_stop = stop.any()
         accel_lqr = gain_lon * (v - v_ref)
         accel_cmd = where(stop, -kp * (v - v_ref), accel_lqr) if any_stop else accel_lqr
-        c = accel_lqr * dt
-        p2, pc, c2 = v * v, v * c, c * c
-        lin = n_h * v + s1 * c
-        dl = delta / L
-        z0 = e_lat + dt * (e_psi * lin) + dt2 * (dl * (ga * p2 + gb * pc + gc * c2) - (tr.ka[k] * p2 + tr.kb[k] * pc + tr.kc[k] * c2))
-        z1 = e_psi + dt * (dl * lin - (tr.k0[k] * v + tr.k1[k] * c))
-        z1 = (z1 + pi) % two_pi - pi
-        beta0 = c_b0 * (ha * p2 + hb * pc + hc * c2)
-        beta1 = c_b1 * (s1 * v + s2 * c)
-        w0, w1 = q0 * beta0, q1 * beta1
-        num = w0 * z0 + w1 * z1
-        den = w0 * beta0 + w1 * beta1 + den_c
-        if q2 != 0.0:
-            num = num + q2 * beta2 * ((delta + pi) % two_pi - pi)
-        steer_cmd = -num / den
+        steer_cmd = lateral_command(tr, k, e_lat, e_psi, delta, v, accel_lqr)
         if any_stop:
             steer_cmd = where(stop, 0.0, steer_cmd)
         # --- bicycle.propagate

@@ -132,16 +132,9 @@ def test_plan_to_reference():
     np.testing.assert_allclose(short[20:], np.broadcast_to(plan[3], (21, 3)))
 
 
-@pytest.mark.parametrize("seed", [0, 1])
-def test_simulate_is_bit_identical_to_stepping_the_tracker_and_the_bicycle(seed):
-    """simulate's fused loop = TrackingReference.control then bicycle.propagate at every step, to the bit,
-    for curves, lane offsets, steering and the stopping controller (some proposals standing)."""
-    from cosim.control import fit_reference_profiles, propagate
-    from cosim.control.lqr import TrackingReference
-    from cosim.control.simulate import bicycle_step_s
-
-    rng = np.random.default_rng(seed)
-    B = 24
+def _tracking_case(rng, B: int = 24, steer: float = 0.2):
+    """B references (curves at 0-14 m/s, six near the 0.2 m/s stopping threshold) and initial states off them
+    (offsets, heading errors, steering, yaw rates; six standing or creeping)."""
     t = 0.1 * np.arange(41)
     v = rng.uniform(0.0, 14.0, B)
     v[:6] = rng.uniform(0.0, 0.25, 6)  # around the 0.2 m/s stopping threshold
@@ -152,9 +145,22 @@ def test_simulate_is_bit_identical_to_stepping_the_tracker_and_the_bicycle(seed)
     ref[:, 1:, 1] = np.cumsum(v[:, None] * 0.1 * np.sin(hd[:, :-1]), 1)
     init = make_states(rng.normal(0, 0.5, B), rng.normal(0, 0.5, B), hd[:, 0] + rng.normal(0, 0.05, B),
                        np.maximum(v + rng.normal(0, 1.0, B), 0.0), rng.uniform(-1, 1, B))
-    init[:, S.STEERING_ANGLE] = rng.uniform(-0.2, 0.2, B)
+    init[:, S.STEERING_ANGLE] = rng.uniform(-steer, steer, B)
     init[:, S.ANGULAR_VELOCITY] = rng.uniform(-0.1, 0.1, B)
     init[:6, S.VELOCITY_X] = rng.uniform(0.0, 0.3, 6)
+    return ref, init
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_simulate_is_bit_identical_to_stepping_the_tracker_and_the_bicycle(seed):
+    """simulate's fused loop = TrackingReference.control then bicycle.propagate at every step, to the bit,
+    for curves, lane offsets, steering and the stopping controller (some proposals standing)."""
+    from cosim.control import fit_reference_profiles, propagate
+    from cosim.control.lqr import TrackingReference
+    from cosim.control.simulate import bicycle_step_s
+
+    ref, init = _tracking_case(np.random.default_rng(seed))
+    B = len(ref)
     tr = TrackingReference(ref, fit_reference_profiles(ref, 0.1))
     want = np.empty((B, 41, 11))
     want[:, 0] = init
@@ -175,21 +181,7 @@ def test_small_batches_on_floats_are_the_numpy_loop_to_the_bit(seed):
     from cosim.control.bicycle import BicycleConfig
     from cosim.control.simulate import FLOAT_LOOP_MAX_BATCH, _track, _track_floats, bicycle_step_s
 
-    rng = np.random.default_rng(10 + seed)
-    B = 24
-    t = 0.1 * np.arange(41)
-    v = rng.uniform(0.0, 14.0, B)
-    v[:6] = rng.uniform(0.0, 0.25, 6)
-    hd = rng.uniform(-3, 3, B)[:, None] + rng.uniform(-0.1, 0.1, B)[:, None] * v[:, None] * t
-    ref = np.zeros((B, 41, 3))
-    ref[:, :, 2] = hd
-    ref[:, 1:, 0] = np.cumsum(v[:, None] * 0.1 * np.cos(hd[:, :-1]), 1)
-    ref[:, 1:, 1] = np.cumsum(v[:, None] * 0.1 * np.sin(hd[:, :-1]), 1)
-    init = make_states(rng.normal(0, 0.5, B), rng.normal(0, 0.5, B), hd[:, 0] + rng.normal(0, 0.05, B),
-                       np.maximum(v + rng.normal(0, 1.0, B), 0.0), rng.uniform(-1, 1, B))
-    init[:, S.STEERING_ANGLE] = rng.uniform(-0.3, 0.3, B)
-    init[:, S.ANGULAR_VELOCITY] = rng.uniform(-0.1, 0.1, B)
-    init[:6, S.VELOCITY_X] = rng.uniform(0.0, 0.3, 6)
+    ref, init = _tracking_case(np.random.default_rng(10 + seed), steer=0.3)
     tr = TrackingReference(ref, fit_reference_profiles(ref, 0.1))
     args = (tr, init, bicycle_step_s(0.1), LQRConfig(), BicycleConfig())
     np.testing.assert_array_equal(_track_floats(*args), _track(*args))
