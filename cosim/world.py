@@ -20,7 +20,7 @@ import numpy as np
 
 from cosim.errors import InputError
 from cosim.types import AgentStates, agent_type_of_vclass
-from cosim.vehicle import PACIFICA, front_to_rear_axle, rear_axle_to_front, sumo_angle_to_yaw, yaw_to_sumo_angle
+from cosim.vehicle import PACIFICA, sumo_angle_to_yaw, yaw_to_sumo_angle
 
 EGO_ID = "ego"
 EXPERT_ACCEL_MPS2 = 1.8
@@ -330,7 +330,8 @@ class World:
                 # edge (measured: arterial, generated traffic, seed 2000); end the rollout before that step
                 raise EgoLost("ego left the road network (off every lane at the end of its SUMO route)")
             x, y, yaw, v = (float(ego_rear_state[i]) for i in range(4))
-            fx, fy = rear_axle_to_front(np.array([x, y]), np.array(yaw))
+            d = PACIFICA.front_length_m
+            fx, fy = x + d * np.cos(yaw), y + d * np.sin(yaw)  # rear_axle_to_front on floats
             try:
                 traci.vehicle.setPreviousSpeed(self.ego_id, max(v, 0.0))
                 traci.vehicle.moveToXY(self.ego_id, "", -1, float(fx), float(fy), float(yaw_to_sumo_angle(yaw)), keepRoute=2)
@@ -514,7 +515,8 @@ class World:
         if props is not None:
             agents = AgentStates.concat(agents, props) if len(agents) else props
         eyaw = float(sumo_angle_to_yaw(ego[tc.VAR_ANGLE]))
-        rear = front_to_rear_axle(np.array(ego[tc.VAR_POSITION]), np.array(eyaw))
+        (fx, fy), d = ego[tc.VAR_POSITION], PACIFICA.front_length_m
+        rear = np.array([fx - d * np.cos(eyaw), fy - d * np.sin(eyaw)])  # front_to_rear_axle on floats
         ego_ro = EgoReadout(rear, eyaw, ego[tc.VAR_SPEED], ego[tc.VAR_ACCELERATION],
                             ego[tc.VAR_ROAD_ID], ego[tc.VAR_LANE_ID])
         tls = tuple(traci.trafficlight.getRedYellowGreenState(t) for t in self.tls_ids)
@@ -532,21 +534,31 @@ class World:
 
     def _agents(self, veh: dict, per: dict) -> AgentStates:
         n_v, n_p = len(veh), len(per)
-        if n_v + n_p == 0:
+        n = n_v + n_p
+        if n == 0:
             return AgentStates.empty()
-        ids = list(veh) + list(per)
-        rows = list(veh.values()) + list(per.values())
         P, A, V, ACC = tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION
-        # one conversion per step: (x, y, angle, speed, accel) rows, then the cached static columns
-        dyn = np.array([(*r[P], r[A], r[V], r.get(ACC, 0.0)) for r in rows], float)
+        # one conversion per step: flat (x, y, angle, speed, accel) and (uid, length, width, kind) lists, then
+        # arrays (numpy builds an array from a flat list of floats several times faster than from tuples)
+        dyn, st = [], []
+        add_dyn, add_st = dyn.extend, st.extend
         static = self._static
-        st = np.array([static.get(s) or self._uid(s, i >= n_v) for i, s in enumerate(ids)], float)
-        pos, ang, spd, acc = dyn[:, :2], dyn[:, 2], dyn[:, 3].copy(), dyn[:, 4].copy()
-        yaw = sumo_angle_to_yaw(ang)
+        for rows, is_person in ((veh, False), (per, True)):
+            for sid, r in rows.items():
+                add_dyn(r[P])
+                add_dyn((r[A], r[V], r.get(ACC, 0.0)))
+                add_st(static.get(sid) or self._uid(sid, is_person))
+        dyn = np.array(dyn, float).reshape(n, 5)
+        st = np.array(st, float).reshape(n, 4)
+        yaw = sumo_angle_to_yaw(dyn[:, 2])
         length = st[:, 1]
         # SUMO reports the front bumper centre; the box centre is half a length behind it
-        xy = pos - (length / 2)[:, None] * np.stack([np.cos(yaw), np.sin(yaw)], axis=1)
-        return AgentStates(st[:, 0].astype(int), xy, yaw, spd, acc, length, st[:, 2], st[:, 3].astype(np.int8))
+        half = length / 2
+        xy = np.empty((n, 2))
+        xy[:, 0] = dyn[:, 0] - half * np.cos(yaw)
+        xy[:, 1] = dyn[:, 1] - half * np.sin(yaw)
+        return AgentStates(st[:, 0].astype(int), xy, yaw, dyn[:, 3].copy(), dyn[:, 4].copy(), length, st[:, 2],
+                           st[:, 3].astype(np.int8))
 
     def agent_names(self) -> dict[int, str]:
         return {v[0]: k for k, v in self._static.items()}
