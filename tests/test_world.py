@@ -123,3 +123,41 @@ def test_world_leaves_no_temporary_files(nets, tmp_path, monkeypatch):
     finally:
         w.close()
     assert os.listdir(tmp_path) == []
+
+
+def test_the_lane_search_radius_changes_no_lane_assignment(nets, monkeypatch):
+    """A fact of SUMO the world relies on: moveToXY searches lanes within World.MATCH_RADIUS_M (10 m, not SUMO's
+    100 m, for half the call's cost) and the ego's lane (or its leaving the network) is the same either way,
+    at sideways offsets on and off the road, on the route's lanes and on lanes it never uses. (Measured: the
+    same holds down to 0.5 m here; this guards a SUMO whose mapping comes to depend on the radius.)"""
+    from cosim.world import EgoLost
+
+    m = load_map(nets["cross"])
+    # sideways sweeps on the route (w_in, then c_e) and across lanes the route never uses (every other edge,
+    # halfway along, and its connectors), in the world frame
+    sweep = (0.0, 2.0, 4.5, 8.0, 15.0)
+    poses = []
+    for i in range(0, len(m.lane_ids), 3):
+        c = m.lane_centers[i]
+        x, y, yaw = c.interpolate(np.array([0.5 * c.length_m]))[0]
+        for off in sweep:
+            for side in (1.0, -1.0):
+                poses.append((x - side * off * np.sin(yaw), y + side * off * np.cos(yaw), yaw))
+    lanes = {}
+    for radius in (World.MATCH_RADIUS_M, 100.0):
+        monkeypatch.setattr(World, "MATCH_RADIUS_M", radius)
+        w = World(WorldConfig(nets["cross"], (), seed=0, warmup_s=0.0), m.tls_ids, continuation=lambda e: continuation(m, e))
+        seen = []
+        try:
+            for x, y, yaw in poses:  # each pose from a fresh insertion: off every lane, the ego is soon lost
+                w.start()
+                w.insert_ego(("w_in", "c_e"))
+                try:
+                    seen.append(w.step(np.array([x, y, yaw, 5.0])).ego.lane_id)
+                except EgoLost:
+                    seen.append("lost")
+        finally:
+            w.close()
+        lanes[radius] = seen
+    assert lanes[World.MATCH_RADIUS_M] == lanes[100.0]
+    assert "" in lanes[100.0] and len(set(lanes[100.0])) >= 8  # off the road, and on many lanes
