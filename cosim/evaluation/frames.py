@@ -75,7 +75,12 @@ def executed_plans(ego: np.ndarray, steps: np.ndarray, n_poses: int) -> tuple[np
 
 def expert_index(log: RolloutLog, expert: RolloutLog, steps: np.ndarray) -> np.ndarray:
     """(F,) the first instant of the expert rollout at or beyond the ego's route progress at each step."""
-    return np.searchsorted(np.asarray(expert.progress_m), np.asarray(log.progress_m)[steps])
+    return expert_index_at(expert, np.asarray(log.progress_m)[steps])
+
+
+def expert_index_at(expert: RolloutLog, progress_m: np.ndarray) -> np.ndarray:
+    """(F,) the first instant of the expert rollout at or beyond each route progress."""
+    return np.searchsorted(np.asarray(expert.progress_m), np.asarray(progress_m))
 
 
 def human_plans(log: RolloutLog, expert: RolloutLog, steps: np.ndarray, n_poses: int = 8) -> np.ndarray:
@@ -93,10 +98,11 @@ def human_plans(log: RolloutLog, expert: RolloutLog, steps: np.ndarray, n_poses:
     return np.stack([wx, wy, fut[..., 2] - o_e[:, None, 2] + o[:, None, 2]], -1)
 
 
-def red_mask(log: RolloutLog, m: MapData, layers) -> np.ndarray:
-    """(S, P) red on-route connector polygons of this rollout at every instant."""
+def red_mask(log: RolloutLog, m: MapData, layers, k0: int = 0, k1: int | None = None) -> np.ndarray:
+    """(S, P) red on-route connector polygons of this rollout at every instant (instants k0 .. k1 - 1 only, when
+    given: the rows are per instant)."""
     lights = LaneLights(m)
-    return layers.red_light_mask(np.stack([lights.lane_states(t) for t in log.tls]))
+    return layers.red_light_mask(np.stack([lights.lane_states(t) for t in log.tls[k0:k1]]))
 
 
 class ExpertVerdicts:
@@ -114,7 +120,7 @@ class ExpertVerdicts:
         """(F,) subscores at these route progresses and (F,) whether the expert had a whole window there
         (elsewhere nothing is forgiven)."""
         T, ee = self.cfg.n_samples, self.ee
-        j = np.searchsorted(np.asarray(self.expert.progress_m), np.asarray(progress_m))  # as expert_index
+        j = expert_index_at(self.expert, progress_m)
         has = j + T - 1 < len(ee)
         hum = {k: np.ones(len(j)) for k in EPDMS_KEYS}
         if not has.any():
@@ -220,7 +226,7 @@ def score_frame_block(log: RolloutLog, m: MapData, layers, frames: list, plans: 
     k0, k1 = int(steps[0]), int(steps[-1]) + T  # the block's instants
     off = 0
     if red is None:
-        red, off = _red_rows(log, m, layers, k0, k1), k0
+        red, off = red_mask(log, m, layers, k0, k1), k0
     is_expert = frames[0].plan_poses is None
     horizon = cfg.horizon_steps * cfg.dt_s
     groups = [refs, plans] + ([list(rebased)] if rebased is not None else [])
@@ -263,12 +269,6 @@ def concat_blocks(blocks: list) -> dict:
     out["plan_states"] = cat([b["plan_states"] for b in blocks])
     out["at_fault"] = set().union(*(b["at_fault"] for b in blocks))
     return out
-
-
-def _red_rows(log: RolloutLog, m: MapData, layers, k0: int, k1: int) -> np.ndarray:
-    """red_mask's rows for instants k0 .. k1 - 1 (those the log has)."""
-    lights = LaneLights(m)
-    return layers.red_light_mask(np.stack([lights.lane_states(t) for t in log.tls[k0:k1]]))
 
 
 def score_frames(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
