@@ -1,5 +1,5 @@
 """The road surface as a triangle mesh (lanes by strip triangulation, junctions by ear clipping),
-exported with trimesh as a binary glTF for a foxglove.ModelPrimitive.
+exported as a binary glTF (written here, see `_glb`) for a foxglove.ModelPrimitive.
 
 glTF is y-up; Foxglove turns loaded glTF scenes +90° about x into its z-up world, so a world point
 (x, y, z) is stored as (x, z, -y) and shows where it belongs (any other glTF viewer shows the road
@@ -7,6 +7,9 @@ lying flat, as the format expects).
 """
 
 from __future__ import annotations
+
+import json
+import struct
 
 import numpy as np
 
@@ -104,26 +107,54 @@ def road_triangles(m: MapData) -> list[tuple[np.ndarray, np.ndarray, tuple]]:
     return parts
 
 
-def road_mesh(m: MapData, z_m: float = 0.0):
-    """A trimesh.Scene with the road surface in glTF (y-up) coordinates: one mesh per surface colour."""
-    import trimesh
+def _glb(meshes: list[tuple[str, np.ndarray, np.ndarray, tuple]]) -> bytes:
+    """Binary glTF 2.0 of triangle meshes [(name, vertices (V, 3) float, faces (F, 3) int, rgba 0-255)], one
+    node and one PBR material (double-sided, matte) each. Written here rather than with trimesh: importing
+    trimesh (it pulls in scipy.spatial) costs ~0.6 s per process, a 7 kB file ~0.01 ms."""
+    blob, views, accessors, gmeshes, materials, nodes = bytearray(), [], [], [], [], []
 
+    def view(data: bytes, target: int) -> int:
+        views.append({"buffer": 0, "byteOffset": len(blob), "byteLength": len(data), "target": target})
+        blob.extend(data)
+        blob.extend(b"\0" * (-len(blob) % 4))
+        return len(views) - 1
+
+    for k, (name, verts, faces, rgba) in enumerate(meshes):
+        v = np.ascontiguousarray(verts, dtype="<f4")
+        f = np.ascontiguousarray(faces, dtype="<u4")
+        accessors.append({"bufferView": view(v.tobytes(), 34962), "componentType": 5126, "count": len(v), "type": "VEC3",
+                          "min": [float(x) for x in v.min(0)], "max": [float(x) for x in v.max(0)]})
+        accessors.append({"bufferView": view(f.tobytes(), 34963), "componentType": 5125, "count": f.size, "type": "SCALAR"})
+        materials.append({"pbrMetallicRoughness": {"baseColorFactor": [c / 255.0 for c in rgba], "metallicFactor": 0.0,
+                                                   "roughnessFactor": 1.0}, "doubleSided": True})
+        gmeshes.append({"name": name, "primitives": [{"attributes": {"POSITION": 2 * k}, "indices": 2 * k + 1,
+                                                      "material": k, "mode": 4}]})
+        nodes.append({"name": name, "mesh": k})
+    doc = {"asset": {"version": "2.0", "generator": "cosim"}, "scene": 0, "scenes": [{"nodes": list(range(len(nodes)))}],
+           "nodes": nodes, "meshes": gmeshes, "materials": materials, "accessors": accessors, "bufferViews": views,
+           "buffers": [{"byteLength": len(blob)}]}
+    js = json.dumps(doc, separators=(",", ":")).encode()
+    js += b" " * (-len(js) % 4)
+    chunks = struct.pack("<II", len(js), 0x4E4F534A) + js + struct.pack("<II", len(blob), 0x004E4942) + bytes(blob)
+    return struct.pack("<III", 0x46546C67, 2, 12 + len(chunks)) + chunks
+
+
+def road_meshes(m: MapData, z_m: float = 0.0) -> list[tuple[str, np.ndarray, np.ndarray, tuple]]:
+    """The road surface in glTF (y-up) coordinates, one mesh per surface colour:
+    [(name, vertices (V, 3), faces (F, 3), rgba)]."""
     groups: dict[tuple, list] = {}
     for v, f, rgba in road_triangles(m):
         groups.setdefault(rgba, []).append((v, f))
-    scene = trimesh.Scene()
+    out = []
     for k, (rgba, parts) in enumerate(groups.items()):
         offs = np.cumsum([0] + [len(v) for v, _ in parts[:-1]])
         v2 = np.vstack([v for v, _ in parts])
         faces = np.vstack([f + o for (_, f), o in zip(parts, offs)])
         verts = np.column_stack([v2[:, 0], np.full(len(v2), z_m), -v2[:, 1]])  # world (x, y, z) -> glTF (x, z, -y)
-        mat = trimesh.visual.material.PBRMaterial(baseColorFactor=rgba, metallicFactor=0.0, roughnessFactor=1.0,
-                                                   doubleSided=True)
-        mesh = trimesh.Trimesh(verts, faces, process=False, visual=trimesh.visual.TextureVisuals(material=mat))
-        scene.add_geometry(mesh, geom_name=f"road_{k}")
-    return scene
+        out.append((f"road_{k}", verts, faces, rgba))
+    return out
 
 
 def road_glb(m: MapData) -> bytes:
     """The road surface as binary glTF bytes."""
-    return road_mesh(m).export(file_type="glb")
+    return _glb(road_meshes(m))

@@ -164,7 +164,7 @@ class Recorder:
         self._roles: dict[str, _Role] = {}
         self._glb: bytes | None = None
         self._glb_error: BaseException | None = None
-        self._build_mesh()  # importing trimesh costs ~0.15 s: see README (overhead)
+        self._build_mesh()
         self._static_written = False
         self._lights = None
         self.flush()

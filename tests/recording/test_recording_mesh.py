@@ -40,3 +40,20 @@ def test_road_glb_in_gltf_axes(nets):
     # world (x, y, z) is stored as glTF (x, z, -y): flat in glTF's y
     assert np.isclose(lo[1], 0) and np.isclose(hi[1], 0)
     assert np.isclose(lo[0], allpts[:, 0].min(), atol=1.0) and np.isclose(-hi[2], allpts[:, 1].min(), atol=1.0)
+
+
+def test_road_glb_reads_back_in_trimesh_as_written(nets):
+    """trimesh, an independent glTF reader, gets back each colour's mesh: vertices (float32), faces, colour."""
+    import trimesh
+
+    from cosim.map import load_map
+    from cosim.recording.mesh import road_meshes
+
+    m = load_map(nets["cross"])
+    scene = trimesh.load(io.BytesIO(road_glb(m)), file_type="glb")
+    meshes = road_meshes(m)
+    assert sorted(scene.geometry) == sorted(name for name, *_ in meshes) and len(meshes) == 2
+    for name, v, f, rgba in meshes:
+        g = scene.geometry[name]
+        assert np.allclose(g.vertices, v, atol=1e-4) and np.array_equal(g.faces, f)
+        assert tuple(g.visual.material.baseColorFactor) == rgba
