@@ -74,11 +74,15 @@ def _whole_command(net: str, routes: str, planner: str, durations: tuple[float, 
                 return {"error": (r.stderr.strip().splitlines() or ["cosim sim failed"])[-1]}
             walls[d].append(time.perf_counter() - t0)
     short, long_ = durations
-    ws, wl = float(np.median(walls[short])), float(np.median(walls[long_]))
-    per_s = max(wl - ws, 1e-9) / (long_ - short)
-    return {"short_s": short, "long_s": long_, "wall_short_s": ws, "wall_long_s": wl,
-            "wall_short_spread": [min(walls[short]), max(walls[short])], "wall_long_spread": [min(walls[long_]), max(walls[long_])],
-            "whole_rtf_long": long_ / wl, "marginal_rtf": 1.0 / per_s, "startup_s": ws - short * per_s, "repeats": repeat}
+    # each repeat's short and long run are a pair, taken minutes apart from the others: the figures come
+    # from each pair, then their median, so that the machine's drift between repeats widens the spread
+    # instead of mixing a fast short run with a slow long one
+    pairs = []
+    for ws, wl in zip(walls[short], walls[long_]):
+        per_s = max(wl - ws, 1e-9) / (long_ - short)
+        pairs.append({"wall_short_s": ws, "wall_long_s": wl, "whole_rtf_long": long_ / wl, "marginal_rtf": 1.0 / per_s,
+                      "startup_s": ws - short * per_s})
+    return {"short_s": short, "long_s": long_, **_median_spread(pairs)}
 
 
 def _stage_table(log) -> dict:
@@ -277,7 +281,7 @@ def main(argv=None) -> int:
     res["bare_libsumo"] = _bare_sumo(a.net, [a.routes], [], 0, 30.0, a.seconds)
     from cosim.recording import Recorder
 
-    t0 = time.perf_counter()  # one-time cost per process: trimesh import and the road mesh of this map
+    t0 = time.perf_counter()  # one-time cost per process: hashing the net and the road mesh of this map
     Recorder(os.path.join(tmp, "warm.mcap"), m, spec, "warm").close()
     res["recording_first_open_s"] = time.perf_counter() - t0
     logs = {}
@@ -306,16 +310,28 @@ def main(argv=None) -> int:
     for p, r in res["planners"].items():
         if "stepping_ms" in r:
             r["stepping_overhead_ratio"] = r["stepping_ms"] / bare
-    shares = [r["recording_share"] for r in res["planners"].values() if "recording_share" in r]
-    res["recording_share_max"] = max(shares) if shares else None
+            if "stepping_ms_spread" in r:
+                r["stepping_overhead_ratio_spread"] = [v / bare for v in r["stepping_ms_spread"]]
+    shares = [(r["recording_share"], r.get("recording_share_spread")) for r in res["planners"].values()
+              if "recording_share" in r]
+    if shares:
+        res["recording_share_max"], spread = max(shares, key=lambda x: x[0])
+        if spread:
+            res["recording_share_max_spread"] = spread
+    else:
+        res["recording_share_max"] = None
     if "pdm" in logs:
         res["scoring"] = _median_spread([_score_costs(logs["pdm"], m, logs.get("expert")) for _ in range(max(a.repeat, 1))])
     if "momadv2" in logs:
-        res["momadv2_latency"] = _latency(logs["momadv2"], m)
+        res["momadv2_latency"] = _latency(logs["momadv2"], m, a.repeat)
         from planner.bench import measure
 
-        res["momadv2_latency"]["synthetic_32_agents_64_polylines"] = measure("", 200)
-    res["peak_rss_mb"] = _peak_rss_child(a.net, a.routes, "momadv2" if "momadv2" in logs else "pdm", a.seconds)
+        res["momadv2_latency"]["synthetic_32_agents_64_polylines"] = _median_spread(
+            [measure("", 200) for _ in range(max(a.repeat, 1))])
+    rss = [_peak_rss_child(a.net, a.routes, "momadv2" if "momadv2" in logs else "pdm", a.seconds)
+           for _ in range(max(a.repeat, 1))]
+    res.update(_median_spread([{"peak_rss_mb": v} for v in rss]))
+    res.pop("repeats", None)
     short, long_ = (float(x) for x in a.whole_seconds.split(","))
     res["whole_command"] = {p: _whole_command(a.net, a.routes, p, (short, long_), max(a.repeat, 1), tmp)
                             for p in ("momadv2", "idm") if p in a.planners.split(",")}
@@ -366,8 +382,13 @@ def _recorded_rollout(spec, p: str, tmp: str, m, i: int):
     return log
 
 
-def _latency(log, m) -> dict:
-    """MomADv2 latency per plan, one thread, replanning the rollout's recorded frames."""
+def _latency(log, m, repeat: int = 1) -> dict:
+    """MomADv2 latency per plan, one thread, replanning the rollout's recorded frames (`repeat` passes, each
+    from a reset: the median of their percentiles, with the spread)."""
+    return _median_spread([_latency_pass(log, m) for _ in range(max(repeat, 1))])
+
+
+def _latency_pass(log, m) -> dict:
     from cosim.observation import ObservationBuilder
     from cosim.planners import make_planner
 
@@ -457,7 +478,7 @@ def format_bench(res: dict) -> str:
              f"(worst planner; encoding runs in a child process on another core; the child's backlog when a rollout ends, "
              f"absorbed by the expert run and scoring in `cosim sim`: up to "
              f"{max(r.get('recording_backlog_s', 0) for r in res['planners'].values()):.2f} s), plus "
-             f"{res.get('recording_first_open_s', 0):.2f} s once per process for an in-process recorder (trimesh import, road mesh)")
+             f"{res.get('recording_first_open_s', 0):.2f} s once per process for an in-process recorder (hashing the net, the road mesh)")
     L.append(f"  peak worker memory {res['peak_rss_mb']:.0f} MB")
     for r in res.get("scaling", []):
         L.append(f"  traffic {r['vehicles']:>5} vehicles: bare {r['bare_step_ms']:.3f} ms/step, evaluator stepping "

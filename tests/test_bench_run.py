@@ -23,8 +23,12 @@ def test_bench_reports_every_target_and_a_failing_planner_as_missed(tmp_path):
     for key in ("stepping_ms_pdm", "stepping_overhead_ratio_pdm", "controller_ms_pdm", "score_subscores_ms",
                 "sim_startup_s_idm", "recording_share", "peak_rss_mb"):
         assert targets[key]["value"] is not None and targets[key]["value"] > 0, key
-    # medians of repeated measurements come with their spread
-    assert targets["stepping_ms_pdm"]["spread"] is not None and res["planners"]["pdm"]["repeats"] == 2
+    # every measured figure is the median of repeated measurements and comes with its spread
+    assert res["planners"]["pdm"]["repeats"] == 2
+    for key, t in targets.items():
+        if t["value"] is not None:
+            lo, hi = t["spread"]
+            assert lo <= t["value"] <= hi, key
     # the MomADv2 planner could not run: its figures are MISSED, with the reason, not left out
     assert "error" in res["planners"]["momadv2:ckpt=absent.pt"]
     for key in ("momadv2_plan_p50_ms", "sim_marginal_rtf_momadv2", "sim_startup_s_momadv2"):
