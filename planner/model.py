@@ -27,6 +27,7 @@ class ModelConfig:
     M_c: int = 6
     T: int = T_FUT
     pos_scale: float = 20.0
+    lane_feat: bool = False  # the ego's offset and heading in its route lane as an ego-token input (lane_frame)
     ssmq: SSMQConfig = field(default_factory=SSMQConfig)
     fmref: FMRefConfig = field(default_factory=FMRefConfig)
 
@@ -39,6 +40,38 @@ class ModelConfig:
         dct["ssmq"] = SSMQConfig(**dct.get("ssmq", {}))
         dct["fmref"] = FMRefConfig(**dct.get("fmref", {}))
         return ModelConfig(**dct)
+
+
+LANE_FEAT_DIM = 4
+LANE_NEAR_M = 4.0  # farther than this from every on-route centre line: no lane (the flag is 0)
+
+
+def lane_frame(polys: torch.Tensor, attrs: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+    """The ego's place in its lane, from the map polylines of its own frame: (B, P, PTS, 2) points,
+    (B, P, 4) attrs [kind, on_route, ...], (B, P) mask -> (B, 4) [lateral offset / 2 m (ego left of the
+    centre line > 0, clipped at 4 m), cos - 1 and sin of the lane's heading, lane found (0 / 1)].
+
+    Nearest segment of an on-route lane or connector centre line to the rear axle. Why: the network sees
+    this only as a 1 % shift of normalised polyline coordinates; without it the network alone drifts 0.5 m
+    off the centre on a straight road in 15 s (its plans do not lead back), and LK fails."""
+    a, b = polys[:, :, :-1], polys[:, :, 1:]
+    d = b - a
+    len2 = (d * d).sum(-1).clamp(min=1e-6)
+    t = ((-a * d).sum(-1) / len2).clamp(0.0, 1.0)
+    q = a + t[..., None] * d  # the segment's point nearest the origin
+    dist = q.norm(dim=-1)  # (B, P, S)
+    kind = attrs[..., 0]
+    ok = mask & ((kind == 0) | (kind == 3)) & (attrs[..., 1] > 0.5)
+    dist = torch.where(ok[..., None], dist, torch.full_like(dist, 1e6))
+    flat = dist.flatten(1)
+    i = flat.argmin(1)
+    best = flat.gather(1, i[:, None])[:, 0]
+    dq = d.flatten(1, 2).gather(1, i[:, None, None].expand(-1, 1, 2))[:, 0]
+    qq = q.flatten(1, 2).gather(1, i[:, None, None].expand(-1, 1, 2))[:, 0]
+    u = dq / dq.norm(dim=-1, keepdim=True).clamp(min=1e-6)
+    e_y = u[:, 1] * qq[:, 0] - u[:, 0] * qq[:, 1]  # cross(u, origin - q)
+    found = (best < LANE_NEAR_M).to(polys.dtype)
+    return torch.stack([e_y.clamp(-4.0, 4.0) / 2.0, u[:, 0] - 1.0, u[:, 1], torch.ones_like(e_y)], -1) * found[:, None]
 
 
 def mlp(i, h, o):
@@ -95,6 +128,10 @@ class MomADv2Model(nn.Module):
         self.poly_speed = nn.Linear(1, d)
         self.poly_pos = mlp(4, d, d)
         self.ego_enc = mlp(2 * EGO_DIM, d, d)
+        if cfg.lane_feat:  # zero output: a fine-tune from a planner without it starts from that planner
+            self.lane_enc = mlp(LANE_FEAT_DIM, d, d)
+            nn.init.zeros_(self.lane_enc[-1].weight)
+            nn.init.zeros_(self.lane_enc[-1].bias)
         self.cmd_emb = nn.Embedding(N_CMD, d)
         self.type_emb = nn.Embedding(3, d)
         layer = nn.TransformerEncoderLayer(d, cfg.heads, 2 * d, dropout=0.0, batch_first=True, norm_first=True)
@@ -137,6 +174,8 @@ class MomADv2Model(nn.Module):
         if ego_keep is None:
             ego_keep = torch.ones_like(ego)
         et = self.ego_enc(torch.cat([ego * ego_keep, ego_keep], -1)) + self.cmd_emb(b["command"]) + self.type_emb.weight[0]
+        if self.cfg.lane_feat:
+            et = et + self.lane_enc(lane_frame(p, at_, b["poly_mask"]))
         tokens = torch.cat([et[:, None], at, pt], 1)
         pad = torch.cat([torch.zeros_like(b["agent_mask"][:, :1]), ~b["agent_mask"], ~b["poly_mask"]], 1)
         if not self.training and not bool(pad.any()):

@@ -12,6 +12,7 @@ L2 as `best.pt`, and the small weights-only planner file `momadv2.pt`; curves in
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import os
@@ -255,6 +256,9 @@ def _parser() -> argparse.ArgumentParser:
                     help="speed-perturbation recovery targets and no speed dropout (an experiment; not the shipped recipe)")
     ap.add_argument("--max-minutes", type=float, default=0,
                     help="stage I time budget in minutes, across resumes; the LR schedule follows it (0: no limit)")
+    ap.add_argument("--lane-feature", action="store_true",
+                    help="give the ego token its offset and heading in its route lane (planner.model.lane_frame); "
+                         "with --init, the new input starts at zero so the fine-tune starts from that planner")
     ap.add_argument("--init", default="",
                     help="start from this planner file's weights (e.g. planner/checkpoints/momadv2.pt for a DAgger round)")
     ap.add_argument("--no-dagger", action="store_true", help="leave out the aggregated rounds in DATA/dagger/r*/")
@@ -285,7 +289,7 @@ class Trainer:
         self.a, self.ds, self.dv = a, ds, dv
         self.last = os.path.join(a.out, "last.pt")
         self.vidx = torch.arange(0, dv.n, 3)  # validation subset
-        cfg = ModelConfig(d=a.d)
+        cfg = ModelConfig(d=a.d, lane_feat=a.lane_feature)
         state = None
         if os.path.isfile(self.last):
             state = torch.load(self.last, weights_only=True)
@@ -297,13 +301,18 @@ class Trainer:
 
             init_model = load_model(a.init)[0]
             cfg, anchors = init_model.cfg, init_model.anchors.detach().clone().view(3, init_model.cfg.M_c, init_model.cfg.T, 2)
+            if a.lane_feature:
+                cfg = dataclasses.replace(cfg, lane_feat=True)
             print(f"fine-tuning {a.init}", flush=True)
         else:
             anchors = torch.from_numpy(fit_anchors(ds.future.numpy(), ds.a["command"].numpy(), cfg.M_c, seed=a.seed))
         self.cfg, self.state = cfg, state
         self.model = MomADv2Model(cfg, anchors)
         if state is None and a.init:
-            self.model.load_state_dict(init_model.state_dict())
+            missing, unexpected = self.model.load_state_dict(init_model.state_dict(), strict=False)
+            if unexpected or any(not k.startswith("lane_enc.") for k in missing):
+                raise SystemExit(f"--init {a.init}: its weights do not fit this model (missing {missing}, "
+                                 f"unexpected {unexpected})")
         self.hist, self.stage, self.step, self.variants = [], "I", 0, {}
         if state:
             self.model.load_state_dict(state["model"])
