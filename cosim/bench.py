@@ -328,10 +328,9 @@ def main(argv=None) -> int:
 
         res["momadv2_latency"]["synthetic_32_agents_64_polylines"] = _median_spread(
             [measure("", 200) for _ in range(max(a.repeat, 1))])
-    rss = [_peak_rss_child(a.net, a.routes, "momadv2" if "momadv2" in logs else "pdm", a.seconds)
-           for _ in range(max(a.repeat, 1))]
-    res.update(_median_spread([{"peak_rss_mb": v} for v in rss]))
-    res.pop("repeats", None)
+    rss = _median_spread([{"peak_rss_mb": _peak_rss_child(a.net, a.routes, "momadv2" if "momadv2" in logs else "pdm",
+                                                          a.seconds)} for _ in range(max(a.repeat, 1))])
+    res["peak_rss_mb"], res["peak_rss_mb_spread"] = rss["peak_rss_mb"], rss.get("peak_rss_mb_spread")
     short, long_ = (float(x) for x in a.whole_seconds.split(","))
     res["whole_command"] = {p: _whole_command(a.net, a.routes, p, (short, long_), max(a.repeat, 1), tmp)
                             for p in ("momadv2", "idm") if p in a.planners.split(",")}
