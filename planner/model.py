@@ -52,8 +52,9 @@ def lane_frame(polys: torch.Tensor, attrs: torch.Tensor, mask: torch.Tensor) -> 
     centre line > 0, clipped at 4 m), cos - 1 and sin of the lane's heading, lane found (0 / 1)].
 
     Nearest segment of an on-route lane or connector centre line to the rear axle. Why: the network sees
-    this only as a 1 % shift of normalised polyline coordinates; without it the network alone drifts 0.5 m
-    off the centre on a straight road in 15 s (its plans do not lead back), and LK fails."""
+    this only as a ~1 % shift of its normalised polyline coordinates. Measured (planner/README, seventh
+    session): it raised the network alone's LK (0.748 vs 0.668 for the same fine-tune without it) but not
+    its EPDMS beyond the spread, so the shipped checkpoint does not use it."""
     a, b = polys[:, :, :-1], polys[:, :, 1:]
     d = b - a
     len2 = (d * d).sum(-1).clamp(min=1e-6)

@@ -110,7 +110,8 @@ def road_triangles(m: MapData) -> list[tuple[np.ndarray, np.ndarray, tuple]]:
 def _glb(meshes: list[tuple[str, np.ndarray, np.ndarray, tuple]]) -> bytes:
     """Binary glTF 2.0 of triangle meshes [(name, vertices (V, 3) float, faces (F, 3) int, rgba 0-255)], one
     node and one PBR material (double-sided, matte) each. Written here rather than with trimesh: importing
-    trimesh (it pulls in scipy.spatial) costs ~0.6 s per process, a 7 kB file ~0.01 ms."""
+    trimesh (it pulls in scipy.spatial) costs ~0.6 s per process; the junction's 7 kB road, triangulation
+    included, takes ~5 ms here."""
     blob, views, accessors, gmeshes, materials, nodes = bytearray(), [], [], [], [], []
 
     def view(data: bytes, target: int) -> int:
