@@ -109,12 +109,12 @@ def _stage_table(log) -> dict:
 
 
 def _score_costs(log, m, expert) -> dict:
-    from cosim.evaluation.frames import score_frames
-    from cosim.scoring.layers import agents_from_frames, scoring_map
+    from cosim.evaluation.frames import FRAME_BLOCK, score_frames
     from cosim.evaluation.report import evaluate
     from cosim.observation import LaneLights
-    from cosim.scoring.scene import ScoringScene
-    from cosim.scoring.scorer import score_proposals
+    from cosim.scoring.layers import agents_from_frames, scoring_map
+    from cosim.scoring.scene import SceneBatch, ScoringScene
+    from cosim.scoring.scorer import score_proposal_batch
 
     t0 = time.perf_counter()
     s = evaluate(log, m, expert)
@@ -122,7 +122,7 @@ def _score_costs(log, m, expert) -> dict:
     t0 = time.perf_counter()
     fr = score_frames(log, m, expert)
     frames_s = time.perf_counter() - t0
-    # the NAVSIM subscores alone: two proposals (reference, agent) per frame, scene given
+    # the NAVSIM subscores alone: two proposals (reference, agent) per frame, scenes given
     layers = scoring_map(m, log.route)
     lights = LaneLights(m)
     red = layers.red_light_mask(np.stack([lights.lane_states(t) for t in log.tls]))
@@ -130,9 +130,13 @@ def _score_costs(log, m, expert) -> dict:
     steps = fr["steps"]
     scenes = [ScoringScene(layers.smap, agents_from_frames(log.agents[k:k + 41], red[k:k + 41])) for k in steps]
     states = [np.stack([ego[k:k + 41], ego[k:k + 41]]) for k in steps]
+    hist = [ego[k - 15:k - 1] if k >= 15 else None for k in steps]
+    # as the evaluation scores them: FRAME_BLOCK frames per call (cosim.evaluation.frames)
+    blocks = [(np.stack(states[i:i + FRAME_BLOCK]), SceneBatch.stack(scenes[i:i + FRAME_BLOCK]), hist[i:i + FRAME_BLOCK])
+              for i in range(0, len(steps), FRAME_BLOCK)]
     t0 = time.perf_counter()
-    for sc, st, k in zip(scenes, states, steps):
-        score_proposals(st, sc, history=ego[k - 15:k - 1] if k >= 15 else None)
+    for st, batch, h in blocks:
+        score_proposal_batch(st, batch, histories=h)
     sub_s = time.perf_counter() - t0
     n = max(len(steps), 1)
     return {"frames": int(n), "score_subscores_ms": 1000 * sub_s / n, "score_frames_ms": 1000 * frames_s / n,
@@ -462,7 +466,7 @@ def format_bench(res: dict) -> str:
                  + ", ".join(f"{p} {v:.3f} ms" for p, v in fits.items()))
     if "scoring" in res:
         s = res["scoring"]
-        L.append(f"  scoring per frame: subscores {s['score_subscores_ms']:.2f} ms, both views + PDM reference "
+        L.append(f"  scoring per frame: subscores {s['score_subscores_ms']:.2f} ms (16 frames a call), both views + PDM reference "
                  f"{s['score_frames_ms']:.2f} ms, everything {s['score_all_ms']:.2f} ms ({s['frames']} frames)")
     if "momadv2_latency" in res:
         q = res["momadv2_latency"]

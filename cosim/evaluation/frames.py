@@ -35,8 +35,8 @@ from cosim.rollout_log import RolloutLog
 from cosim.scoring.comfort import extended_comfort
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.progress import ego_progress_v1, ego_progress_v2
-from cosim.scoring.scene import ScoringScene
-from cosim.scoring.scorer import EPDMS_KEYS, at_fault_objects, score_proposals
+from cosim.scoring.scene import SceneBatch, ScoringScene
+from cosim.scoring.scorer import EPDMS_KEYS, at_fault_objects, score_proposal_batch
 
 HISTORY_STEPS = 15  # NAVSIM's past trajectory: states at -1.5 ... -0.2 s (14 of them)
 PLAN_STRIDE = 5  # steps between planning frames
@@ -129,12 +129,15 @@ class ExpertVerdicts:
             layers = scoring_map(self.m, self.expert.route or self.route)
             self._scene = (layers, red_mask(self.expert, self.m, layers), RolloutAgents(self.expert.agents))
         layers, red, table = self._scene
+        new = sorted({int(k) for k in j[has]} - set(self._cache))
+        for c in range(0, len(new), 32):  # one scorer call per 32 instants
+            ks = new[c:c + 32]
+            scenes = [ScoringScene(layers.smap, table.window(k, red[k:k + T], T)) for k in ks]
+            out = score_proposal_batch(np.stack([ee[k:k + T] for k in ks])[:, None], SceneBatch.stack(scenes), self.cfg)
+            for g, k in enumerate(ks):
+                self._cache[k] = {key: float(out[key][g, 0]) for key in EPDMS_KEYS}
         for i in np.flatnonzero(has):
             k = int(j[i])
-            if k not in self._cache:
-                scene = ScoringScene(layers.smap, table.window(k, red[k:k + T], T))
-                out = score_proposals(ee[k:k + T][None], scene, self.cfg, None)
-                self._cache[k] = {key: float(out[key][0]) for key in EPDMS_KEYS}
             for key in EPDMS_KEYS:
                 hum[key][i] = self._cache[k][key]
         hum["ep"][:] = 1.0  # scored alone: its own progress is the normaliser
@@ -164,15 +167,16 @@ def _aggregate(sub: dict, ec: np.ndarray, has_ec: np.ndarray, cfg: ScorerConfig)
     return sub["nc"] * sub["dac"] * sub["ddc"] * sub["tlc"] * w / den
 
 
-def _pairwise_progress(view: dict, i: int, out: dict, j: int, cfg: ScorerConfig) -> None:
-    """EP (v2 and v1.1) and the v1.1 PDMS of proposal j normalised against the reference (index 0) alone."""
+def _pairwise_progress(view: dict, out: dict, j: int, cfg: ScorerConfig) -> None:
+    """EP (v2 and v1.1) and the v1.1 PDMS of proposal j of every frame ((F, B) scores) normalised against
+    the frame's reference (index 0) alone."""
     pair = [0, j]
-    view["ep"][i] = ego_progress_v2(out["progress_m"][pair], out["multiplicative"][pair], cfg)[1]
-    ep1 = ego_progress_v1(out["progress_m"][pair], out["multiplicative_v1"][pair], cfg)[1]
-    view["ep_v1"][i] = ep1
+    view["ep"] = ego_progress_v2(out["progress_m"][:, pair], out["multiplicative"][:, pair], cfg)[:, 1]
+    ep1 = ego_progress_v1(out["progress_m"][:, pair], out["multiplicative_v1"][:, pair], cfg)[:, 1]
+    view["ep_v1"] = ep1
     w = (cfg.v1_weight_ep, cfg.v1_weight_ttc, cfg.v1_weight_c, cfg.v1_weight_ddc)
-    weighted = w[0] * ep1 + w[1] * out["ttc_v1"][j] + w[2] * out["c"][j] + w[3] * out["ddc_v1"][j]
-    view["pdm_score_v1"][i] = out["multiplicative_v1"][j] * weighted / sum(w)
+    weighted = w[0] * ep1 + w[1] * out["ttc_v1"][:, j] + w[2] * out["c"][:, j] + w[3] * out["ddc_v1"][:, j]
+    view["pdm_score_v1"] = out["multiplicative_v1"][:, j] * weighted / sum(w)
 
 
 FRAME_BLOCK = 16  # frames scored together (one PDM-Closed call for their EP reference): here and beside the rollout
@@ -237,27 +241,25 @@ def score_frame_block(log: RolloutLog, m: MapData, layers, frames: list, plans: 
                           for g, gd in zip(groups, dts) for k, p, dt in zip(steps, g, gd)])
     sim = simulate(ref_poses, init, cfg.dt_s).reshape(len(groups), n, T, -1)
     table = RolloutAgents(log.agents[k0:k1])  # one scatter per instant; each window is a slice
-    ps = {k: np.zeros(n) for k in FRAME_KEYS}
-    cl = {k: np.zeros(n) for k in FRAME_KEYS}
-    hum = {k: np.ones(n) for k in EPDMS_KEYS} if rebased is not None else None
+    scenes = [ScoringScene(layers.smap, table.window(k - k0, red[k - off:k - off + T], T)) for k in steps]
+    hist = [ego[k - HISTORY_STEPS:k - 1] if k >= HISTORY_STEPS else None for k in steps]
+    # one scorer call for every frame's [reference, tracked plan, executed, (rebased human)]: only EP couples
+    # proposals, so it is re-normalised per pair (reference, candidate) as NAVSIM scores two at a time
+    executed = np.stack([ego[k:k + T] for k in steps])
+    group = np.concatenate([sim[0][:, None], sim[1][:, None], executed[:, None]]
+                           + ([sim[2][:, None]] if rebased is not None else []), axis=1)
+    out = score_proposal_batch(group, SceneBatch.stack(scenes), cfg, hist)
+    ps = {k: out[k][:, 1].copy() for k in FRAME_KEYS}
+    cl = {k: out[k][:, 2].copy() for k in FRAME_KEYS}
+    for view, j in ((ps, 1), (cl, 2)):
+        _pairwise_progress(view, out, j, cfg)
     at_fault: set[str] = set()
-    for i, k in enumerate(steps):
-        scene = ScoringScene(layers.smap, table.window(k - k0, red[k - off:k - off + T], T))
-        hist = ego[max(0, k - HISTORY_STEPS):max(0, k - 1)] if k >= HISTORY_STEPS else None
-        # one scorer call for [reference, tracked plan, executed, (rebased human)]: only EP couples
-        # proposals, so it is re-normalised per pair (reference, candidate) as NAVSIM scores two at a time
-        group = [sim[0, i], sim[1, i], ego[k:k + T]] + ([sim[2, i]] if rebased is not None else [])
-        out = score_proposals(np.stack(group), scene, cfg, hist)
-        for view, j in ((ps, 1), (cl, 2)):
-            for key in FRAME_KEYS:
-                view[key][i] = out[key][j]
-            _pairwise_progress(view, i, out, j, cfg)
-        if out["nc"][2] < 1.0:  # who the ego really hit, at fault
-            at_fault.update(at_fault_objects(ego[k:k + T][None], scene, cfg)[0])
-        if hum is not None:
-            for key in EPDMS_KEYS:
-                hum[key][i] = out[key][3]
-            hum["hc"][i] = 1.0  # the human is scored without a past (NAVSIM): its HC is 1
+    for i in np.flatnonzero(out["nc"][:, 2] < 1.0):  # who the ego really hit, at fault
+        at_fault.update(at_fault_objects(executed[i][None], scenes[i], cfg)[0])
+    hum = None
+    if rebased is not None:
+        hum = {k: out[k][:, 3].copy() for k in EPDMS_KEYS}
+        hum["hc"][:] = 1.0  # the human is scored without a past (NAVSIM): its HC is 1
     return {"ps": ps, "cl": cl, "human": hum, "plan_states": sim[1], "at_fault": at_fault}
 
 

@@ -21,7 +21,7 @@ import numpy as np
 from cosim.geometry.collision import pairwise_overlap
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.ego_area import EgoArea, EgoGeometry, rear_axle_in_intersection
-from cosim.scoring.scene import ScoringAgents, ScoringMap
+from cosim.scoring.scene import SceneBatch
 from cosim.scoring.shapes import segment_hits_box
 
 __all__ = [
@@ -49,9 +49,11 @@ class CollisionEvents:
     n: np.ndarray
 
 
-def collision_events(geo: EgoGeometry, agents: ScoringAgents, cfg: ScorerConfig) -> CollisionEvents:
+def collision_events(geo: EgoGeometry, batch: SceneBatch, cfg: ScorerConfig) -> CollisionEvents:
     """All overlaps of the ego box (t = 0..T-1, frame t) and of its TTC projections (offset d > 0,
-    ego steps with frame t + d available) with the objects."""
+    ego steps with frame t + d available) with the objects of its own group (proposal b is in group
+    b // B, B = proposals per group)."""
+    agents = batch.agents
     n_b, n_t = geo.boxes.shape[:2]
     if agents.n_frames < n_t:
         raise ValueError(f"agents have {agents.n_frames} frames, the ego {n_t}")
@@ -71,46 +73,65 @@ def collision_events(geo: EgoGeometry, agents: ScoringAgents, cfg: ScorerConfig)
     shift = geo.speed_mps[:, rt] * rd * cfg.dt_s
     ego[..., 0] += shift * cos
     ego[..., 1] += shift * sin
-    b, r, n = _candidates(ego, cos, sin, rt + rd, agents)
+    b, r, n = _candidates(ego, cos, sin, rt + rd, batch)
     hit = pairwise_overlap(ego[b, r], agents.boxes[rt[r] + rd[r], n], narrow_phase=cfg.collision_narrow_phase)
     b, r, n = b[hit], r[hit], n[hit]
     return CollisionEvents(b=b, t=rt[r], offset_steps=rd[r], offset_idx=ri[r], n=n)
 
 
-def _candidates(
-    ego: np.ndarray, cos: np.ndarray, sin: np.ndarray, frame: np.ndarray, agents: ScoringAgents
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(b, r, n) pairs of ego rows ``ego (B, R, 5)`` and objects n in frames ``frame (R,)`` that
-    may overlap (conservative).
+def _near_columns(ex: np.ndarray, ey: np.ndarray, reach: float, batch: SceneBatch) -> np.ndarray | None:
+    """Per proposal ``(B, W)`` the objects of its group whose whole track comes within ``reach`` of the
+    group's swept bounding box, ascending, padded with -1 (None: no such object)."""
+    g_n = batch.n_groups
+    gx, gy = ex.reshape(g_n, -1), ey.reshape(g_n, -1)
+    og = batch.obj_group
+    tb = batch.agents.track_bbox
+    near = np.flatnonzero(
+        (tb[:, 0] <= gx.max(axis=1)[og] + reach) & (tb[:, 2] >= gx.min(axis=1)[og] - reach)
+        & (tb[:, 1] <= gy.max(axis=1)[og] + reach) & (tb[:, 3] >= gy.min(axis=1)[og] - reach)
+    )
+    if near.shape[0] == 0:
+        return None
+    g = og[near]
+    count = np.bincount(g, minlength=g_n)
+    cols = np.full((g_n, int(count.max())), -1, dtype=np.int64)
+    cols[g, np.arange(near.shape[0]) - (np.cumsum(count) - count)[g]] = near
+    return np.repeat(cols, ex.shape[0] // g_n, axis=0)
 
-    1. objects whose whole track stays away from the ego rows' swept bounding box are dropped;
+
+def _candidates(
+    ego: np.ndarray, cos: np.ndarray, sin: np.ndarray, frame: np.ndarray, batch: SceneBatch
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(b, r, n) pairs of ego rows ``ego (B, R, 5)`` and objects n of b's group in frames ``frame (R,)``
+    that may overlap (conservative), by b, then r, then n.
+
+    1. objects whose whole track stays away from the group's swept bounding box are dropped;
     2. bounding circles; 3. the exact separating-axis test on the ego's heading and left axes
     (a pair separated there cannot overlap; the object's own axes are left to the narrow phase).
     Invalid objects and NaN rows never pass.
     """
+    agents = batch.agents
     r_e = 0.5 * np.hypot(ego[..., 3], ego[..., 4])
     ex, ey = ego[..., 0], ego[..., 1]
-    reach = float(r_e.max()) + agents.max_radius_m
-    near = np.flatnonzero(
-        (agents.track_bbox[:, 0] <= ex.max() + reach)
-        & (agents.track_bbox[:, 2] >= ex.min() - reach)
-        & (agents.track_bbox[:, 1] <= ey.max() + reach)
-        & (agents.track_bbox[:, 3] >= ey.min() - reach)
-    )
     empty = np.zeros(0, dtype=np.int64)
-    if near.shape[0] == 0:
+    cols = _near_columns(ex, ey, float(r_e.max()) + agents.max_radius_m, batch)
+    if cols is None:
         return empty, empty, empty
-    ox = agents.boxes[:, near, 0][frame]  # (R, n_near)
-    oy = agents.boxes[:, near, 1][frame]
-    r_o = agents.radius_m[:, near][frame]
+    pad = cols < 0
+    c = np.where(pad, 0, cols)
+    fr, cc = frame[None, :, None], c[:, None, :]
+    ox = agents.boxes[fr, cc, 0]  # (B, R, W)
+    oy = agents.boxes[fr, cc, 1]
+    r_o = agents.radius_m[fr, cc]
+    ok = agents.valid[fr, cc] & ~pad[:, None, :]
     with np.errstate(invalid="ignore"):
-        dx = ox[None] - ex[:, :, None]
-        dy = oy[None] - ey[:, :, None]
-        rs = r_e[:, :, None] + r_o[None]
-        b, r, k = np.nonzero((dx * dx + dy * dy <= rs * rs) & agents.valid[:, near][frame][None])
+        dx = ox - ex[:, :, None]
+        dy = oy - ey[:, :, None]
+        rs = r_e[:, :, None] + r_o
+        b, r, k = np.nonzero((dx * dx + dy * dy <= rs * rs) & ok)
     if b.shape[0] == 0:
         return b, r, k
-    n = near[k]
+    n = cols[b, k]
     dx, dy = dx[b, r, k], dy[b, r, k]
     c, s = cos[b, r], sin[b, r]
     o = agents.boxes[frame[r], n]
@@ -137,6 +158,12 @@ def _relative_angle(ego_xy: np.ndarray, ego_yaw: np.ndarray, obj_xy: np.ndarray)
     return np.arccos(np.clip(cos, -1.0, 1.0))
 
 
+def _object_keys(b: np.ndarray, n: np.ndarray, n_b: int, batch: SceneBatch) -> tuple[np.ndarray, int]:
+    """A dense key per (proposal, object of its group) pair, and the key count."""
+    width = max(batch.max_objects, 1)
+    return b * width + (n - batch.obj_start[batch.obj_group[n]]), n_b * width
+
+
 def _first_ignored(key_bn: np.ndarray, order: np.ndarray, ignored: np.ndarray, size: int) -> np.ndarray:
     """Per event: the order of the first event of the same (b, n) that went on the ignore list."""
     first = np.full(size, np.inf)
@@ -145,19 +172,20 @@ def _first_ignored(key_bn: np.ndarray, order: np.ndarray, ignored: np.ndarray, s
 
 
 def no_at_fault_collision(
-    ev: CollisionEvents, geo: EgoGeometry, area: EgoArea, agents: ScoringAgents, cfg: ScorerConfig
+    ev: CollisionEvents, geo: EgoGeometry, area: EgoArea, batch: SceneBatch, cfg: ScorerConfig
 ) -> np.ndarray:
     """NC per proposal ``(B,)`` in {0, 0.5, 1} (§4.1)."""
     out = np.ones(geo.boxes.shape[0])
-    b, n, value = at_fault_events(ev, geo, area, agents, cfg)
+    b, n, value = at_fault_events(ev, geo, area, batch, cfg)
     np.minimum.at(out, b, value)
     return out
 
 
 def at_fault_events(
-    ev: CollisionEvents, geo: EgoGeometry, area: EgoArea, agents: ScoringAgents, cfg: ScorerConfig
+    ev: CollisionEvents, geo: EgoGeometry, area: EgoArea, batch: SceneBatch, cfg: ScorerConfig
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The collisions NC counts (§4.1): proposal ``(E,)``, object index ``(E,)`` and NC value ``(E,)``."""
+    agents = batch.agents
     n_b = geo.boxes.shape[0]
     m = ev.offset_steps == 0
     b, t, n = ev.b[m], ev.t[m], ev.n[m]
@@ -177,35 +205,29 @@ def at_fault_events(
         bn, tn, nn = b[need], t[need], n[need]
         front[need] = segment_hits_box(geo.corners[bn, tn, 0], geo.corners[bn, tn, 3], agents.boxes[tn, nn])
     at_fault = ~stopped_ego & (stopped_track | (~behind & (front | lateral_fault)))
-    key = b * agents.n_objects + n
-    counted = at_fault & (t < _first_ignored(key, t, ~at_fault, n_b * agents.n_objects))
+    key, size = _object_keys(b, n, n_b, batch)
+    counted = at_fault & (t < _first_ignored(key, t, ~at_fault, size))
     value = np.where(agents.is_agent[n], cfg.nc_agent_value, cfg.nc_static_object_value)
     return b[counted], n[counted], value[counted]
 
 
 def time_to_collision(
-    ev: CollisionEvents,
-    geo: EgoGeometry,
-    area: EgoArea,
-    agents: ScoringAgents,
-    smap: ScoringMap,
-    cfg: ScorerConfig,
-    last_step: int,
+    ev: CollisionEvents, geo: EgoGeometry, area: EgoArea, batch: SceneBatch, cfg: ScorerConfig, last_step: int
 ) -> np.ndarray:
     """TTC per proposal ``(B,)`` in {0, 1} over ego steps 0..last_step (v1.1: 40, v2: 31) (§4.4)."""
-    return time_to_collision_variants(ev, geo, area, agents, smap, cfg, (last_step,))[0]
+    return time_to_collision_variants(ev, geo, area, batch, cfg, (last_step,))[0]
 
 
 def time_to_collision_variants(
     ev: CollisionEvents,
     geo: EgoGeometry,
     area: EgoArea,
-    agents: ScoringAgents,
-    smap: ScoringMap,
+    batch: SceneBatch,
     cfg: ScorerConfig,
     last_steps: tuple[int, ...],
 ) -> list[np.ndarray]:
     """:func:`time_to_collision` for several ``last_steps`` sharing the event classification."""
+    agents = batch.agents
     n_b = geo.boxes.shape[0]
     b, t, n, d = ev.b, ev.t, ev.n, ev.offset_steps
     if b.shape[0] == 0:
@@ -217,12 +239,11 @@ def time_to_collision_variants(
         behind = angle > np.deg2rad(cfg.behind_angle_deg)
     risky = area.multiple_lanes[b, t] | area.non_drivable[b, t]
     check = moving & ~ahead & ~risky & ~behind  # only these need the rear-axle intersection test
-    risky[check] = rear_axle_in_intersection(geo, smap, b[check], t[check])
+    risky[check] = rear_axle_in_intersection(geo, batch.map, b[check], t[check])
     violation = moving & (ahead | (risky & ~behind))
     ignored = moving & ~violation
     order = t * len(cfg.ttc_offsets_steps) + ev.offset_idx
-    key = b * agents.n_objects + n
-    size = n_b * agents.n_objects
+    key, size = _object_keys(b, n, n_b, batch)
     outs = []
     for last in last_steps:
         m = t <= last

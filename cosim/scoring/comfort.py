@@ -18,7 +18,8 @@ from cosim.control.state import StateIndex as S
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.savgol import savgol_operator
 
-__all__ = ["CHECK_NAMES", "comfort_checks", "comfort_signals", "comfort_v1", "extended_comfort", "history_comfort"]
+__all__ = ["CHECK_NAMES", "comfort_checks", "comfort_signals", "comfort_v1", "extended_comfort", "history_comfort",
+           "history_comfort_groups"]
 
 CHECK_NAMES = ("lon_accel", "lat_accel", "jerk", "lon_jerk", "yaw_accel", "yaw_rate")
 
@@ -137,6 +138,23 @@ def history_comfort(states: np.ndarray, history: np.ndarray | None, cfg: ScorerC
     hist = np.broadcast_to(np.asarray(history, dtype=np.float64), (b,) + np.shape(history))
     padded = np.concatenate([hist, states], axis=1)
     return comfort_checks(padded, cfg, "v2").all(axis=1).astype(np.float64)
+
+
+def history_comfort_groups(states: np.ndarray, histories: list, cfg: ScorerConfig) -> np.ndarray:
+    """HC of G equal consecutive groups of proposals ``states (G·B, 41, 11)``, group g after
+    ``histories[g]`` (None: 1); the groups with equally long histories in one pass."""
+    n_b = states.shape[0]
+    per_group = n_b // len(histories)
+    out = np.ones(n_b)
+    by_len: dict[int, list[int]] = {}
+    for g, h in enumerate(histories):
+        if h is not None:
+            by_len.setdefault(len(h), []).append(g)
+    for gs in by_len.values():
+        rows = (np.array(gs)[:, None] * per_group + np.arange(per_group)).ravel()
+        hist = np.repeat(np.stack([np.asarray(histories[g], dtype=np.float64) for g in gs]), per_group, axis=0)
+        out[rows] = comfort_checks(np.concatenate([hist, states[rows]], axis=1), cfg, "v2").all(axis=1)
+    return out
 
 
 def _ec_features(states: np.ndarray, cfg: ScorerConfig) -> np.ndarray:

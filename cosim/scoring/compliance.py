@@ -11,7 +11,8 @@ import numpy as np
 
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.ego_area import EgoArea, EgoGeometry
-from cosim.scoring.scene import ScoringAgents, ScoringMap
+from cosim.geometry.cells import ragged_arange
+from cosim.scoring.scene import SceneBatch, ScoringMap
 from cosim.scoring.shapes import boxes_hit_polygons
 
 __all__ = [
@@ -61,67 +62,78 @@ def driving_direction_variants(geo: EgoGeometry, area: EgoArea, cfg: ScorerConfi
     return ddc[:n_b], ddc[n_b:]
 
 
-def traffic_light_compliance(geo: EgoGeometry, area: EgoArea, agents: ScoringAgents, smap: ScoringMap) -> np.ndarray:
-    """TLC: 0 if the ego box intersects a red-light polygon at any t (no t = 0 exemption)."""
+def traffic_light_compliance(geo: EgoGeometry, area: EgoArea, batch: SceneBatch) -> np.ndarray:
+    """TLC: 0 if the ego box intersects a red-light polygon of its group at any t (no t = 0 exemption)."""
     n_b, n_t = geo.center.shape[:2]
+    per_group = n_b // batch.n_groups
     out = np.ones(n_b)
-    red = agents.red_light[:n_t]
-    if red.shape[0] < n_t:  # frames past the red-light record: no red light
-        red = np.concatenate([red, np.zeros((n_t - red.shape[0], red.shape[1]), bool)])
-    red_polys = np.flatnonzero(red.any(axis=0))
+    red = batch.red_light[:, :n_t]  # (G, T, P)
+    if red.shape[1] < n_t:  # frames past the red-light record: no red light
+        red = np.concatenate([red, np.zeros((red.shape[0], n_t - red.shape[1], red.shape[2]), bool)], axis=1)
+    red_polys = np.flatnonzero(red.any(axis=(0, 1)))
     if red_polys.shape[0] == 0:
         return out
     lo, hi = geo.corners.reshape(-1, 2).min(axis=0), geo.corners.reshape(-1, 2).max(axis=0)
-    bb = smap.index.bbox[red_polys]
+    bb = batch.map.index.bbox[red_polys]
     if not ((bb[:, 0] <= hi[0]) & (bb[:, 2] >= lo[0]) & (bb[:, 1] <= hi[1]) & (bb[:, 3] >= lo[1])).any():
         return out  # no red polygon near the swept footprint
     # Cheap exact hit: a corner strictly inside a red polygon (pairs from the ego-area query).
     cs, cp = area.corner_state, area.corner_poly
-    inside = red[cs % n_t, cp]
+    inside = red[cs // n_t // per_group, cs % n_t, cp]
     out[np.unique(cs[inside] // n_t)] = 0.0
-    # Remaining proposals: full box-vs-polygon test against the red polygons of each frame.
+    # Remaining proposals: full box-vs-polygon test against the red polygons of each frame of its group.
     todo = np.flatnonzero(out > 0.0)
     if todo.shape[0] == 0:
         return out
-    t_idx, p_idx = np.nonzero(red)
-    b = np.repeat(todo, t_idx.shape[0])
-    t = np.tile(t_idx, todo.shape[0])
-    p = np.tile(p_idx, todo.shape[0])
-    hit = boxes_hit_polygons(geo.corners[b, t], geo.boxes[b, t], p, smap.index)
+    g_idx, t_idx, p_idx = np.nonzero(red)
+    count = np.bincount(g_idx, minlength=red.shape[0])
+    g = todo // per_group
+    owner, entry = ragged_arange((np.cumsum(count) - count)[g], count[g])
+    b, t, p = todo[owner], t_idx[entry], p_idx[entry]
+    hit = boxes_hit_polygons(geo.corners[b, t], geo.boxes[b, t], p, batch.map.index)
     out[np.unique(b[hit])] = 0.0
     return out
 
 
-def centerline_distance_m(points: np.ndarray, smap: ScoringMap) -> tuple[np.ndarray, np.ndarray]:
+def centerline_distance_m(points: np.ndarray, smap: ScoringMap, n_groups: int = 1) -> tuple[np.ndarray, np.ndarray]:
     """``(..., 2)`` points -> (arc length s (...), Euclidean distance to the centerline (...)).
 
     Same result as :meth:`Polyline.project` (nearest segment, first on ties; shapely ``project``
     / ``distance``), restricted to the segments that can be nearest to any of the points: with the
     points' bounding circle (centre c, radius r) and D = dist(c, line), a segment farther than
-    D + 2r from c is farther from every point than the segment nearest to c.
+    D + 2r from c is farther from every point than the segment nearest to c. With ``n_groups`` G the
+    points are G equal consecutive groups (their leading axis split G ways), each with its own circle:
+    one rollout's frames lie far apart on the route.
     """
     line = smap.centerline
     pts = np.asarray(points, dtype=np.float64)
-    flat = pts.reshape(-1, 2)
+    flat = pts.reshape(n_groups, -1, 2)  # (G, M, 2)
     a, d, dd = smap.centerline_segments
-    lo, hi = flat.min(axis=0), flat.max(axis=0)
-    c = 0.5 * (lo + hi)
-    r = 0.5 * float(np.hypot(*(hi - lo)))
-    u = np.minimum(np.maximum(((c[0] - a[:, 0]) * d[:, 0] + (c[1] - a[:, 1]) * d[:, 1]) / dd, 0.0), 1.0)
-    dist_c = np.hypot(a[:, 0] + u * d[:, 0] - c[0], a[:, 1] + u * d[:, 1] - c[1])
-    near = np.flatnonzero(dist_c <= dist_c.min() + 2.0 * r + 1e-9)
-    i0, i1 = int(near[0]), int(near[-1]) + 1
-    a, d, dd = a[i0:i1], d[i0:i1], dd[i0:i1]
-    rx = flat[:, 0:1] - a[None, :, 0]
-    ry = flat[:, 1:2] - a[None, :, 1]
-    t = np.minimum(np.maximum((rx * d[:, 0] + ry * d[:, 1]) / dd, 0.0), 1.0)
-    ex = rx - t * d[:, 0]
-    ey = ry - t * d[:, 1]
-    dist2 = ex * ex + ey * ey
-    k = np.argmin(dist2, axis=1)
-    q = np.arange(flat.shape[0])
-    s = line.s_m[i0 + k] + t[q, k] * np.sqrt(dd[k])
-    return s.reshape(pts.shape[:-1]), np.sqrt(dist2[q, k]).reshape(pts.shape[:-1])
+    lo, hi = flat.min(axis=1), flat.max(axis=1)
+    c = 0.5 * (lo + hi)  # (G, 2)
+    r = 0.5 * np.hypot(hi[:, 0] - lo[:, 0], hi[:, 1] - lo[:, 1])
+    cx, cy = c[:, 0:1], c[:, 1:2]
+    u = np.minimum(np.maximum(((cx - a[:, 0]) * d[:, 0] + (cy - a[:, 1]) * d[:, 1]) / dd, 0.0), 1.0)
+    dist_c = np.hypot(a[:, 0] + u * d[:, 0] - cx, a[:, 1] + u * d[:, 1] - cy)  # (G, K)
+    near = dist_c <= dist_c.min(axis=1, keepdims=True) + 2.0 * r[:, None] + 1e-9
+    i0 = np.argmax(near, axis=1)
+    i1 = near.shape[1] - np.argmax(near[:, ::-1], axis=1)
+    seg = i0[:, None] + np.arange(int((i1 - i0).max()))  # (G, W) the candidate segments of each group
+    pad = seg >= i1[:, None]
+    seg = np.where(pad, i0[:, None], seg)
+    a, d, dd = a[seg], d[seg], dd[seg]  # (G, W, ...)
+    rx = flat[:, :, 0:1] - a[:, None, :, 0]  # (G, M, W)
+    ry = flat[:, :, 1:2] - a[:, None, :, 1]
+    dx, dy, ddd = d[:, None, :, 0], d[:, None, :, 1], dd[:, None, :]
+    t = np.minimum(np.maximum((rx * dx + ry * dy) / ddd, 0.0), 1.0)
+    ex = rx - t * dx
+    ey = ry - t * dy
+    dist2 = np.where(pad[:, None, :], np.inf, ex * ex + ey * ey)
+    k = np.argmin(dist2, axis=2)[..., None]  # (G, M, 1)
+    sk = np.take_along_axis(np.broadcast_to(seg[:, None, :], dist2.shape), k, axis=2)[..., 0]
+    s = line.s_m[sk] + np.take_along_axis(t, k, axis=2)[..., 0] * np.sqrt(np.take_along_axis(
+        np.broadcast_to(ddd, dist2.shape), k, axis=2)[..., 0])
+    return s.reshape(pts.shape[:-1]), np.sqrt(np.take_along_axis(dist2, k, axis=2)[..., 0]).reshape(pts.shape[:-1])
 
 
 def lane_keeping(geo: EgoGeometry, area: EgoArea, centerline_dev_m: np.ndarray, cfg: ScorerConfig) -> np.ndarray:

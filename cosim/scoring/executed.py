@@ -13,8 +13,8 @@ import numpy as np
 from cosim.control import plan_to_reference, simulate
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.layers import constant_velocity_agents
-from cosim.scoring.scene import ScoringScene
-from cosim.scoring.scorer import score_proposals
+from cosim.scoring.scene import SceneBatch, ScoringScene
+from cosim.scoring.scorer import score_proposal_batch
 from cosim.types import Observation
 
 __all__ = ["score_executed", "score_executed_many", "selection_score"]
@@ -52,20 +52,18 @@ def score_executed_many(observations: list, poses: np.ndarray, layers, num_lanes
                         plan_dt_s: float = 0.5) -> list[dict]:
     """score_executed for many frames of one rollout at once: (F, N, T, 3) poses, one observation each.
 
-    One LQR + bicycle call over every proposal of every frame; the map, collisions, TTC and lights
-    are then scored frame by frame. Identical results."""
+    One LQR + bicycle call over every proposal of every frame, then one scorer call over them all
+    (cosim.scoring.scorer.score_proposal_batch). Identical results to scoring frame by frame."""
     F, N = poses.shape[:2]
     horizon_s = scorer.horizon_steps * scorer.dt_s
     refs = np.stack([plan_to_reference(o.ego_state, p, plan_dt_s, horizon_s, scorer.dt_s) for o, p in zip(observations, poses)])
     init = np.repeat(np.stack([o.ego_state for o in observations]), N, axis=0)
     states = simulate(refs.reshape(F * N, *refs.shape[2:]), init, scorer.dt_s)
-    out = []
+    lane_states = np.zeros((F, num_lanes), np.int8)
     for f, obs in enumerate(observations):
-        lane_states = np.zeros((1, num_lanes), np.int8)
-        lane_states[0, obs.map.lane] = obs.map.tl_state
-        red = layers.red_light_mask(lane_states)[0]
-        scene = ScoringScene(layers.smap, constant_velocity_agents(obs.agents, red, scorer.n_samples))
-        # the map pass stays per frame: one pass over every frame's footprints is slower (its
-        # temporaries outgrow the caches: measured 4.4 s against 0.8 s for a 60 s rollout)
-        out.append(score_proposals(states[f * N:(f + 1) * N], scene, scorer, v1=False))  # ranking: v2 only
-    return out
+        lane_states[f, obs.map.lane] = obs.map.tl_state
+    red = layers.red_light_mask(lane_states)
+    batch = SceneBatch.stack([ScoringScene(layers.smap, constant_velocity_agents(obs.agents, red[f], scorer.n_samples))
+                              for f, obs in enumerate(observations)])
+    out = score_proposal_batch(states.reshape(F, N, *states.shape[1:]), batch, scorer, v1=False)  # ranking: v2 only
+    return [{k: v[f] for k, v in out.items()} for f in range(F)]

@@ -13,7 +13,7 @@ from cosim.scoring import collisions, comfort, compliance
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.ego_area import EgoArea, compute_ego_area, ego_geometry
 from cosim.scoring.progress import raw_progress_m
-from cosim.scoring.scene import ScoringScene
+from cosim.scoring.scene import SceneBatch, ScoringScene
 
 __all__ = [
     "comfort_v1",
@@ -45,8 +45,9 @@ def ego_area_flags(states: np.ndarray, scene: ScoringScene, cfg: ScorerConfig = 
 def no_at_fault_collisions(states: np.ndarray, scene: ScoringScene, cfg: ScorerConfig = _CFG) -> np.ndarray:
     """NC (§4.1) in {0, 0.5, 1}."""
     geo, area = _prep(states, scene, cfg)
-    ev = collisions.collision_events(geo, scene.agents, cfg)
-    return collisions.no_at_fault_collision(ev, geo, area, scene.agents, cfg)
+    batch = SceneBatch.stack([scene])
+    ev = collisions.collision_events(geo, batch, cfg)
+    return collisions.no_at_fault_collision(ev, geo, area, batch, cfg)
 
 
 def time_to_collision_within_bound(
@@ -56,9 +57,10 @@ def time_to_collision_within_bound(
     if version not in ("v1", "v2"):
         raise ValueError(f"version must be 'v1' or 'v2', got {version!r}")
     geo, area = _prep(states, scene, cfg)
-    ev = collisions.collision_events(geo, scene.agents, cfg)
+    batch = SceneBatch.stack([scene])
+    ev = collisions.collision_events(geo, batch, cfg)
     last = cfg.ttc_v2_last_step if version == "v2" else cfg.horizon_steps
-    return collisions.time_to_collision(ev, geo, area, scene.agents, scene.map, cfg, last)
+    return collisions.time_to_collision(ev, geo, area, batch, cfg, last)
 
 
 def drivable_area_compliance(states: np.ndarray, scene: ScoringScene, cfg: ScorerConfig = _CFG) -> np.ndarray:
@@ -77,7 +79,7 @@ def driving_direction_compliance(
 def traffic_light_compliance(states: np.ndarray, scene: ScoringScene, cfg: ScorerConfig = _CFG) -> np.ndarray:
     """TLC (§5.2) in {0, 1}."""
     geo, area = _prep(states, scene, cfg)
-    return compliance.traffic_light_compliance(geo, area, scene.agents, scene.map)
+    return compliance.traffic_light_compliance(geo, area, SceneBatch.stack([scene]))
 
 
 def lane_keeping(states: np.ndarray, scene: ScoringScene, cfg: ScorerConfig = _CFG) -> np.ndarray:

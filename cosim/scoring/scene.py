@@ -8,6 +8,7 @@ Mirrors what NAVSIM's metric cache hands the scorer (navsim-metrics §2.5, §2.6
   object is a dynamic agent, the first-appearance speed NAVSIM classifies collisions with (§4.1 ⚠),
   and the per-frame red-light mask over the map polygons.
 * :class:`ScoringScene`: the two together.
+* :class:`SceneBatch`: G scenes over one map side by side, scored in one call (a scene is a batch of one).
 
 All arrays are read-only after ``build``.
 """
@@ -23,7 +24,7 @@ import numpy as np
 from cosim.geometry.polygons import PolygonIndex
 from cosim.map.polyline import Polyline
 
-__all__ = ["MapLayer", "ScoringAgents", "ScoringMap", "ScoringScene"]
+__all__ = ["MapLayer", "SceneBatch", "ScoringAgents", "ScoringMap", "ScoringScene"]
 
 
 class MapLayer(IntEnum):
@@ -267,3 +268,62 @@ class ScoringScene:
             raise ValueError(
                 f"red_light covers {self.agents.red_light.shape[1]} polygons, map has {self.map.n_polygons}"
             )
+
+
+@dataclass(frozen=True, eq=False)
+class SceneBatch:
+    """G scenes over one map, for scoring G groups of B proposals in one call (group g's proposals only meet
+    group g's objects and red lights).
+
+    Attributes:
+        map: the scenes' shared map.
+        agents: every scene's objects side by side, ``(T, N = sum N_g, ...)`` (its ``red_light`` is the first
+            scene's; use ``red_light``). ``ids`` are the scenes' own (unique within a group only).
+        red_light: ``(G, T_r, P)`` bool, each scene's red-light mask.
+        obj_start: ``(G + 1,)`` int64, group g's objects are ``obj_start[g] : obj_start[g + 1]``.
+        obj_group: ``(N,)`` int64 group of each object.
+    """
+
+    map: ScoringMap
+    agents: ScoringAgents
+    red_light: np.ndarray
+    obj_start: np.ndarray
+    obj_group: np.ndarray
+
+    @classmethod
+    def stack(cls, scenes: Sequence[ScoringScene]) -> "SceneBatch":
+        """Scenes over the same map (the same object), agents over the same number of frames."""
+        if not scenes:
+            raise ValueError("a scene batch needs at least one scene")
+        smap = scenes[0].map
+        if any(s.map is not smap for s in scenes):
+            raise ValueError("the scenes of a batch must share one ScoringMap")
+        ags = [s.agents for s in scenes]
+        if len({a.n_frames for a in ags}) != 1 or len({a.red_light.shape for a in ags}) != 1:
+            raise ValueError("the scenes of a batch must cover the same frames")
+        if len(ags) == 1:
+            a = ags[0]
+            red = a.red_light[None]
+        else:
+            cat = np.concatenate
+            bbox = cat([x.track_bbox for x in ags]) if ags else np.zeros((0, 4))
+            a = ScoringAgents(
+                boxes=_ro(cat([x.boxes for x in ags], axis=1)), valid=_ro(cat([x.valid for x in ags], axis=1)),
+                speed_mps=_ro(cat([x.speed_mps for x in ags], axis=1)), is_agent=_ro(cat([x.is_agent for x in ags])),
+                first_speed_mps=_ro(cat([x.first_speed_mps for x in ags])),
+                ids=tuple(i for x in ags for i in x.ids), red_light=ags[0].red_light,
+                radius_m=_ro(cat([x.radius_m for x in ags], axis=1)), max_radius_m=max(x.max_radius_m for x in ags),
+                track_bbox=_ro(bbox))
+            red = np.stack([x.red_light for x in ags])
+        counts = np.array([x.n_objects for x in ags], dtype=np.int64)
+        start = np.concatenate([[0], np.cumsum(counts)])
+        return cls(smap, a, _ro(red), _ro(start), _ro(np.repeat(np.arange(len(ags), dtype=np.int64), counts)))
+
+    @property
+    def n_groups(self) -> int:
+        return self.red_light.shape[0]
+
+    @property
+    def max_objects(self) -> int:
+        """The most objects any one group has."""
+        return int(np.diff(self.obj_start).max())

@@ -16,7 +16,7 @@ import numpy as np
 
 from cosim.control.simulate import plan_to_reference, simulate
 from cosim.scoring.collisions import at_fault_events, collision_events, no_at_fault_collision, time_to_collision_variants
-from cosim.scoring.comfort import comfort_v1, extended_comfort, history_comfort
+from cosim.scoring.comfort import comfort_v1, extended_comfort, history_comfort_groups
 from cosim.scoring.compliance import (
     centerline_distance_m,
     drivable_area_compliance,
@@ -27,10 +27,10 @@ from cosim.scoring.compliance import (
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.ego_area import compute_ego_area, ego_geometry
 from cosim.scoring.progress import ego_progress_v1, ego_progress_v2, raw_progress_m
-from cosim.scoring.scene import ScoringScene
+from cosim.scoring.scene import SceneBatch, ScoringScene
 
 __all__ = ["EPDMS_KEYS", "HUMAN_FILTERED_KEYS", "PDMS_KEYS", "Plan", "PreviousFrame", "at_fault_objects", "score_plan",
-           "score_proposals"]
+           "score_proposal_batch", "score_proposals"]
 
 EPDMS_KEYS = ("nc", "dac", "ddc", "tlc", "ep", "ttc", "lk", "hc")
 PDMS_KEYS = ("nc", "dac", "ep_v1", "ttc_v1", "c", "ddc_v1")
@@ -80,22 +80,53 @@ def score_proposals(
     states = np.asarray(states, dtype=np.float64)
     if states.ndim != 3 or states.shape[1:] != (cfg.n_samples, 11):
         raise ValueError(f"states must be (B, {cfg.n_samples}, 11), got {states.shape}")
-    geo = ego_geometry(states, cfg)
-    area = compute_ego_area(geo, scene.map)
-    events = collision_events(geo, scene.agents, cfg)
-    s_m, dev_m = centerline_distance_m(geo.center, scene.map)
+    out = score_proposal_batch(states[None], SceneBatch.stack([scene]), cfg, [history], v1)
+    return {k: v[0] for k, v in out.items()}
+
+
+def score_proposal_batch(
+    states: np.ndarray,
+    batch: SceneBatch,
+    cfg: ScorerConfig = ScorerConfig(),
+    histories: list | None = None,
+    v1: bool = True,
+) -> dict[str, np.ndarray]:
+    """:func:`score_proposals` of G groups at once (each frame of a rollout is one group): the same numbers
+    in a few calls instead of G.
+
+    Args:
+        states: ``(G, B, 41, 11)``; group g is scored against ``batch``'s scene g, with EP normalised over
+            its own B proposals.
+        histories: G entries ``(H, 11)`` or None (HC = 1); None: none at all.
+
+    Returns: the keys of :func:`score_proposals`, each ``(G, B)``.
+    """
+    states = np.asarray(states, dtype=np.float64)
+    if states.ndim != 4 or states.shape[2:] != (cfg.n_samples, 11):
+        raise ValueError(f"states must be (G, B, {cfg.n_samples}, 11), got {states.shape}")
+    n_g, n_b = states.shape[:2]
+    if n_g != batch.n_groups:
+        raise ValueError(f"{n_g} groups of states for {batch.n_groups} scenes")
+    flat = states.reshape(n_g * n_b, *states.shape[2:])
+    geo = ego_geometry(flat, cfg)
+    area = compute_ego_area(geo, batch.map)
+    events = collision_events(geo, batch, cfg)
+    s_m, dev_m = centerline_distance_m(geo.center, batch.map, n_g)
 
     out: dict[str, np.ndarray] = {}
-    out["nc"] = no_at_fault_collision(events, geo, area, scene.agents, cfg)
+    out["nc"] = no_at_fault_collision(events, geo, area, batch, cfg)
     out["dac"] = drivable_area_compliance(area)
     out["ddc"], out["ddc_v1"] = driving_direction_variants(geo, area, cfg)
-    out["tlc"] = traffic_light_compliance(geo, area, scene.agents, scene.map)
+    out["tlc"] = traffic_light_compliance(geo, area, batch)
     out["ttc"], out["ttc_v1"] = time_to_collision_variants(
-        events, geo, area, scene.agents, scene.map, cfg, (cfg.ttc_v2_last_step, cfg.horizon_steps)
+        events, geo, area, batch, cfg, (cfg.ttc_v2_last_step, cfg.horizon_steps)
     )
     out["lk"] = lane_keeping(geo, area, dev_m, cfg)
-    out["hc"] = history_comfort(states, history, cfg)
+    out["hc"] = history_comfort_groups(flat, [None] * n_g if histories is None else list(histories), cfg)
     out["progress_m"] = raw_progress_m(s_m)
+    if v1:
+        out["c"] = comfort_v1(flat, cfg)
+    out = {k: v.reshape(n_g, n_b) for k, v in out.items()}
     out["multiplicative"] = out["nc"] * out["dac"] * out["ddc"] * out["tlc"]
     out["ep"] = ego_progress_v2(out["progress_m"], out["multiplicative"], cfg)
     w = (cfg.v2_weight_ep, cfg.v2_weight_ttc, cfg.v2_weight_lk, cfg.v2_weight_hc)
@@ -104,7 +135,6 @@ def score_proposals(
     if not v1:
         return out
 
-    out["c"] = comfort_v1(states, cfg)
     out["multiplicative_v1"] = out["nc"] * out["dac"]
     out["ep_v1"] = ego_progress_v1(out["progress_m"], out["multiplicative_v1"], cfg)
     w1 = (cfg.v1_weight_ep, cfg.v1_weight_ttc, cfg.v1_weight_c, cfg.v1_weight_ddc)
@@ -118,7 +148,8 @@ def at_fault_objects(states: np.ndarray, scene: ScoringScene, cfg: ScorerConfig 
     states = np.asarray(states, dtype=np.float64)
     geo = ego_geometry(states, cfg)
     area = compute_ego_area(geo, scene.map)
-    b, n, _ = at_fault_events(collision_events(geo, scene.agents, cfg), geo, area, scene.agents, cfg)
+    batch = SceneBatch.stack([scene])
+    b, n, _ = at_fault_events(collision_events(geo, batch, cfg), geo, area, batch, cfg)
     return [tuple(sorted({scene.agents.ids[j] for j in n[b == i]})) for i in range(len(states))]
 
 
