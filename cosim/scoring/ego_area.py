@@ -85,9 +85,20 @@ class EgoArea:
     corner_poly: np.ndarray
 
 
-def compute_ego_area(geo: EgoGeometry, smap: ScoringMap) -> EgoArea:
-    """Flags of every (proposal, time) from one point query of the corners and centres."""
+def compute_ego_area(geo: EgoGeometry, smap: ScoringMap, chunk_states: int | None = None) -> EgoArea:
+    """Flags of every (proposal, time) from one point query of the corners and centres.
+
+    chunk_states: at most this many (proposal, time) states per query (whole proposals; None: one query). The
+    query's cost is per point, but past a few thousand states its temporaries outgrow the caches."""
     b, t = geo.center.shape[:2]
+    if chunk_states is not None and b * t > chunk_states:
+        per = max(1, chunk_states // t)
+        parts = [compute_ego_area(_rows(geo, i, i + per), smap) for i in range(0, b, per)]
+        cat = np.concatenate
+        return EgoArea(*(cat([getattr(p, f) for p in parts]) for f in
+                         ("non_drivable", "multiple_lanes", "oncoming", "center_in_intersection")),
+                       corner_state=cat([p.corner_state + i * per * t for i, p in enumerate(parts)]),
+                       corner_poly=cat([p.corner_poly for p in parts]))
     n_state = b * t
     # one query for the 4 corners and the centre of every state (point 5s + k; k = 4: the centre)
     pts = np.concatenate([geo.corners.reshape(n_state, 4, 2), geo.center.reshape(n_state, 1, 2)], axis=1)
@@ -134,6 +145,12 @@ def compute_ego_area(geo: EgoGeometry, smap: ScoringMap) -> EgoArea:
         corner_state=c_state,
         corner_poly=c_poly,
     )
+
+
+def _rows(geo: EgoGeometry, i0: int, i1: int) -> EgoGeometry:
+    """Proposals i0 .. i1 - 1 of a footprint."""
+    return EgoGeometry(geo.states[i0:i1], geo.boxes[i0:i1], geo.corners[i0:i1], geo.center[i0:i1],
+                       geo.rear_axle[i0:i1], geo.speed_mps[i0:i1])
 
 
 def rear_axle_in_intersection(geo: EgoGeometry, smap: ScoringMap, b: np.ndarray, t: np.ndarray) -> np.ndarray:

@@ -32,6 +32,7 @@ from cosim.scoring.scene import SceneBatch, ScoringScene
 __all__ = ["EPDMS_KEYS", "HUMAN_FILTERED_KEYS", "PDMS_KEYS", "Plan", "PreviousFrame", "at_fault_objects", "score_plan",
            "score_proposal_batch", "score_proposals"]
 
+AREA_CHUNK_STATES = 2048  # states per map query in a batch (its cost is per point; larger ones run out of cache)
 EPDMS_KEYS = ("nc", "dac", "ddc", "tlc", "ep", "ttc", "lk", "hc")
 PDMS_KEYS = ("nc", "dac", "ep_v1", "ttc_v1", "c", "ddc_v1")
 # Columns the human filter may overwrite (everything but the aggregates; EC is never filtered).
@@ -109,7 +110,7 @@ def score_proposal_batch(
         raise ValueError(f"{n_g} groups of states for {batch.n_groups} scenes")
     flat = states.reshape(n_g * n_b, *states.shape[2:])
     geo = ego_geometry(flat, cfg)
-    area = compute_ego_area(geo, batch.map)
+    area = compute_ego_area(geo, batch.map, AREA_CHUNK_STATES)
     events = collision_events(geo, batch, cfg)
     s_m, dev_m = centerline_distance_m(geo.center, batch.map, n_g)
 

@@ -97,3 +97,18 @@ def test_centerline_distance_per_group_equals_each_group_alone():
         np.testing.assert_array_equal(d.reshape(3, 2, 41)[g], dg)
     proj = [smap.centerline.project(p) for p in pts.reshape(-1, 2)]
     np.testing.assert_allclose(s.ravel(), [p[0] for p in proj], rtol=0, atol=1e-9)
+
+
+def test_ego_area_in_chunks_equals_one_query():
+    from cosim.scoring.ego_area import compute_ego_area, ego_geometry
+
+    smap, _ = _scenes()
+    states = np.concatenate([_proposals(x) for x in (0.0, 3.0, -2.0, 10.0, 40.0)])  # 15 proposals
+    states[4:7, :, 1] += np.linspace(0.0, 6.0, 41)  # some drift across the lanes and off the road
+    geo = ego_geometry(states, CFG)
+    one = compute_ego_area(geo, smap)
+    assert one.non_drivable.any() and one.multiple_lanes.any() and not one.non_drivable.all()
+    for chunk in (41, 100, 4 * 41, 10_000):
+        part = compute_ego_area(geo, smap, chunk)
+        for f in ("non_drivable", "multiple_lanes", "oncoming", "center_in_intersection", "corner_state", "corner_poly"):
+            np.testing.assert_array_equal(getattr(part, f), getattr(one, f), err_msg=f"{f} chunk {chunk}")
