@@ -17,6 +17,8 @@ from cosim.scoring.scene import SceneBatch, ScoringScene
 from cosim.scoring.scorer import score_proposal_batch
 from cosim.types import Observation
 
+SCORE_PROPOSALS = 64  # proposals per scorer call
+
 __all__ = ["score_executed", "score_executed_many", "selection_score"]
 
 
@@ -63,7 +65,12 @@ def score_executed_many(observations: list, poses: np.ndarray, layers, num_lanes
     for f, obs in enumerate(observations):
         lane_states[f, obs.map.lane] = obs.map.tl_state
     red = layers.red_light_mask(lane_states)
-    batch = SceneBatch.stack([ScoringScene(layers.smap, constant_velocity_agents(obs.agents, red[f], scorer.n_samples))
-                              for f, obs in enumerate(observations)])
-    out = score_proposal_batch(states.reshape(F, N, *states.shape[1:]), batch, scorer, v1=False)  # ranking: v2 only
-    return [{k: v[f] for k, v in out.items()} for f in range(F)]
+    scenes = [ScoringScene(layers.smap, constant_velocity_agents(obs.agents, red[f], scorer.n_samples))
+              for f, obs in enumerate(observations)]
+    states = states.reshape(F, N, *states.shape[1:])
+    per = max(1, SCORE_PROPOSALS // N)
+    out = []
+    for i in range(0, F, per):  # ranking: v2 only
+        got = score_proposal_batch(states[i:i + per], SceneBatch.stack(scenes[i:i + per]), scorer, v1=False)
+        out += [{k: v[f] for k, v in got.items()} for f in range(len(scenes[i:i + per]))]
+    return out
