@@ -95,3 +95,4 @@ def test_open_loop_numbers_do_not_depend_on_the_plans_spacing(left_turn):
     b = evaluate(replace(log, frames=fine), m, runs["expert"])["open_loop"]
     for k in ("l2_1s", "l2_2s", "l2_3s", "col_1s", "col_3s", "tpc_1s", "tpc_3s"):
         assert b[k] == pytest.approx(a[k], abs=1e-6), k
+

@@ -71,3 +71,32 @@ def test_rollout_agent_table_keeps_static_objects_and_gaps():
         for f in ("boxes", "valid", "speed_mps", "is_agent"):
             np.testing.assert_array_equal(getattr(b, f), getattr(a, f), err_msg=f)
     assert table.static.tolist() == [True, False]  # uid 3 (the cone), uid 7 (the car)
+
+
+def test_a_block_of_frames_scores_as_its_frames_one_at_a_time(tmp_path):
+    # the evaluator scores 16 frames per scorer call: each frame's numbers must be its own (a braking lead, so
+    # that collisions, TTC, lights and comfort differ from frame to frame)
+    from cosim.evaluation.frames import FRAME_KEYS, _reference_plans, score_frame_block
+    from cosim.scoring.config import ScorerConfig
+    from cosim.scoring.layers import scoring_map
+
+    net = os.path.join(ROOT, "networks", "junction.net.xml")
+    m = load_map(net)
+    spec = ScenarioSpec(net, os.path.join(ROOT, "routes", "junction.rou.xml"), 25.0, 2, 20.0, "hard-braking-lead")
+    log = run_scenario(spec, "idm", str(tmp_path), m)[2]
+    cfg = ScorerConfig()
+    layers = scoring_map(m, log.route)
+    frames = [f for f in log.frames if f.step + cfg.n_samples - 1 < len(log.ego)]
+    steps = np.array([f.step for f in frames])
+    refs = _reference_plans(log, m, frames, steps, cfg)
+    plans = [f.plan_poses for f in frames]
+    block = score_frame_block(log, m, layers, frames, plans, refs, cfg)
+    varied = {f"{v} {k}" for v in ("ps", "cl") for k in FRAME_KEYS if np.ptp(block[v][k]) > 0}
+    assert {"ps nc", "ps ttc", "ps tlc", "cl hc"} <= varied, varied  # the frames really differ
+    for i in range(len(frames)):
+        one = score_frame_block(log, m, layers, frames[i:i + 1], plans[i:i + 1], refs[i:i + 1], cfg)
+        for view in ("ps", "cl"):
+            for k in FRAME_KEYS:
+                np.testing.assert_allclose(block[view][k][i], one[view][k][0], rtol=0, atol=1e-9, err_msg=f"{view} {k} {i}")
+        # tracked in one call of many proposals or of a few (numpy or float path): equal to rounding
+        np.testing.assert_allclose(block["plan_states"][i], one["plan_states"][0], rtol=0, atol=1e-9)
