@@ -306,14 +306,13 @@ class SceneBatch:
             red = a.red_light[None]
         else:
             cat = np.concatenate
-            bbox = cat([x.track_bbox for x in ags]) if ags else np.zeros((0, 4))
             a = ScoringAgents(
                 boxes=_ro(cat([x.boxes for x in ags], axis=1)), valid=_ro(cat([x.valid for x in ags], axis=1)),
                 speed_mps=_ro(cat([x.speed_mps for x in ags], axis=1)), is_agent=_ro(cat([x.is_agent for x in ags])),
                 first_speed_mps=_ro(cat([x.first_speed_mps for x in ags])),
                 ids=tuple(i for x in ags for i in x.ids), red_light=ags[0].red_light,
                 radius_m=_ro(cat([x.radius_m for x in ags], axis=1)), max_radius_m=max(x.max_radius_m for x in ags),
-                track_bbox=_ro(bbox))
+                track_bbox=_ro(cat([x.track_bbox for x in ags])))
             red = np.stack([x.red_light for x in ags])
         counts = np.array([x.n_objects for x in ags], dtype=np.int64)
         start = np.concatenate([[0], np.cumsum(counts)])
