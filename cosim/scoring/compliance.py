@@ -119,21 +119,22 @@ def centerline_distance_m(points: np.ndarray, smap: ScoringMap, n_groups: int = 
     i0 = np.argmax(near, axis=1)
     i1 = near.shape[1] - np.argmax(near[:, ::-1], axis=1)
     seg = i0[:, None] + np.arange(int((i1 - i0).max()))  # (G, W) the candidate segments of each group
-    pad = seg >= i1[:, None]
-    seg = np.where(pad, i0[:, None], seg)
-    a, d, dd = a[seg], d[seg], dd[seg]  # (G, W, ...)
+    if n_groups == 1:  # one range: slices
+        a, d, dd = a[i0[0]:i1[0]][None], d[i0[0]:i1[0]][None], dd[i0[0]:i1[0]][None]
+    else:  # shorter ranges padded with their first segment: a repeat of it never wins the (first-on-ties) argmin
+        seg = np.where(seg >= i1[:, None], i0[:, None], seg)
+        a, d, dd = a[seg], d[seg], dd[seg]  # (G, W, ...)
     rx = flat[:, :, 0:1] - a[:, None, :, 0]  # (G, M, W)
     ry = flat[:, :, 1:2] - a[:, None, :, 1]
-    dx, dy, ddd = d[:, None, :, 0], d[:, None, :, 1], dd[:, None, :]
-    t = np.minimum(np.maximum((rx * dx + ry * dy) / ddd, 0.0), 1.0)
+    dx, dy = d[:, None, :, 0], d[:, None, :, 1]
+    t = np.minimum(np.maximum((rx * dx + ry * dy) / dd[:, None, :], 0.0), 1.0)
     ex = rx - t * dx
     ey = ry - t * dy
-    dist2 = np.where(pad[:, None, :], np.inf, ex * ex + ey * ey)
-    k = np.argmin(dist2, axis=2)[..., None]  # (G, M, 1)
-    sk = np.take_along_axis(np.broadcast_to(seg[:, None, :], dist2.shape), k, axis=2)[..., 0]
-    s = line.s_m[sk] + np.take_along_axis(t, k, axis=2)[..., 0] * np.sqrt(np.take_along_axis(
-        np.broadcast_to(ddd, dist2.shape), k, axis=2)[..., 0])
-    return s.reshape(pts.shape[:-1]), np.sqrt(np.take_along_axis(dist2, k, axis=2)[..., 0]).reshape(pts.shape[:-1])
+    dist2 = ex * ex + ey * ey
+    k = np.argmin(dist2, axis=2)  # (G, M)
+    g, q = np.arange(flat.shape[0])[:, None], np.arange(flat.shape[1])[None, :]
+    s = line.s_m[seg[g, k]] + t[g, q, k] * np.sqrt(dd[g, k])
+    return s.reshape(pts.shape[:-1]), np.sqrt(dist2[g, q, k]).reshape(pts.shape[:-1])
 
 
 def lane_keeping(geo: EgoGeometry, area: EgoArea, centerline_dev_m: np.ndarray, cfg: ScorerConfig) -> np.ndarray:
