@@ -80,8 +80,8 @@ def collision_events(geo: EgoGeometry, batch: SceneBatch, cfg: ScorerConfig) -> 
 
 
 def _near_columns(ex: np.ndarray, ey: np.ndarray, reach: float, batch: SceneBatch) -> np.ndarray | None:
-    """Per proposal ``(B, W)`` the objects of its group whose whole track comes within ``reach`` of the
-    group's swept bounding box, ascending, padded with -1 (None: no such object)."""
+    """Per group ``(G, W)`` its objects whose whole track comes within ``reach`` of the group's swept bounding
+    box, ascending, padded with -1 (None: no such object)."""
     g_n = batch.n_groups
     gx, gy = ex.reshape(g_n, -1), ey.reshape(g_n, -1)
     og = batch.obj_group
@@ -92,11 +92,13 @@ def _near_columns(ex: np.ndarray, ey: np.ndarray, reach: float, batch: SceneBatc
     )
     if near.shape[0] == 0:
         return None
+    if g_n == 1:
+        return near[None]
     g = og[near]
     count = np.bincount(g, minlength=g_n)
     cols = np.full((g_n, int(count.max())), -1, dtype=np.int64)
     cols[g, np.arange(near.shape[0]) - (np.cumsum(count) - count)[g]] = near
-    return np.repeat(cols, ex.shape[0] // g_n, axis=0)
+    return cols
 
 
 def _candidates(
@@ -117,22 +119,26 @@ def _candidates(
     cols = _near_columns(ex, ey, float(r_e.max()) + agents.max_radius_m, batch)
     if cols is None:
         return empty, empty, empty
+    n_b, n_r = ex.shape
+    g_n, per = cols.shape[0], n_b // cols.shape[0]
     pad = cols < 0
-    c = np.where(pad, 0, cols)
-    fr, cc = frame[None, :, None], c[:, None, :]
-    ox = agents.boxes[fr, cc, 0]  # (B, R, W)
-    oy = agents.boxes[fr, cc, 1]
-    r_o = agents.radius_m[fr, cc]
-    ok = agents.valid[fr, cc] & ~pad[:, None, :]
+    fr, cc = frame[None, :, None], np.where(pad, 0, cols)[:, None, :]  # objects gathered once per group
+    ox = agents.boxes[fr, cc, 0][:, None]  # (G, 1, R, W)
+    oy = agents.boxes[fr, cc, 1][:, None]
+    r_o = agents.radius_m[fr, cc][:, None]
+    ok = (agents.valid[fr, cc] & ~pad[:, None, :])[:, None]
+    shape = (g_n, per, n_r, 1)
     with np.errstate(invalid="ignore"):
-        dx = ox - ex[:, :, None]
-        dy = oy - ey[:, :, None]
-        rs = r_e[:, :, None] + r_o
-        b, r, k = np.nonzero((dx * dx + dy * dy <= rs * rs) & ok)
+        dx = ox - ex.reshape(shape)  # (G, B/G, R, W)
+        dy = oy - ey.reshape(shape)
+        rs = r_e.reshape(shape) + r_o
+        hit = ((dx * dx + dy * dy <= rs * rs) & ok).reshape(n_b, n_r, -1)
+    b, r, k = np.nonzero(hit)
     if b.shape[0] == 0:
         return b, r, k
-    n = cols[b, k]
-    dx, dy = dx[b, r, k], dy[b, r, k]
+    g, j = np.divmod(b, per)
+    n = cols[g, k]
+    dx, dy = dx[g, j, r, k], dy[g, j, r, k]
     c, s = cos[b, r], sin[b, r]
     o = agents.boxes[frame[r], n]
     dc = np.abs(np.cos(o[:, 2]) * c + np.sin(o[:, 2]) * s)  # |cos(yaw_o - yaw_e)|
