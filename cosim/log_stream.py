@@ -1,13 +1,15 @@
 """A growing RolloutLog shipped to another process in deltas (the recorder's child, the expert reference's).
 
-`LogStream.delta(log)` packs what the log gained since the last call into a few arrays (few, large arrays
-pickle fast: ~0.2 ms a second of simulation); `apply_delta` grows a mirror log from them, entry for entry
-equal to the original (the floats are copied, never recomputed).
+`LogStream.delta(log)` packs what the log gained since the last call into one float array (one array pickles
+and copies fast; gathering the per-instant small arrays is what costs: ~0.1 ms a second of simulation);
+`apply_delta` grows a mirror log from them, entry for entry equal to the original (the floats are copied,
+never recomputed).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import operator
 import pickle
 
 import numpy as np
@@ -15,33 +17,44 @@ import numpy as np
 from cosim.rollout_log import FrameRecord, RolloutLog
 from cosim.types import AgentStates
 
-_FLOATS = ("yaw_rad", "speed_mps", "accel_mps2", "length_m", "width_m")
+# the agents' columns after (x, y), in the packed block's rows; uid and kind are exact in float64
+_COLS = ("uid", "yaw_rad", "speed_mps", "accel_mps2", "length_m", "width_m", "kind")
+_EGO = 11
+frame_tuple = operator.attrgetter(*(f.name for f in dataclasses.fields(FrameRecord)))
 
 
-def pack_agents(agents: list) -> tuple:
-    """AgentStates per instant -> (counts, uid, kind, (N, 7) floats)."""
-    counts = np.array([len(a) for a in agents], np.int64)
-    if not len(agents):
-        return counts, None, None, None
-    cat = np.concatenate
-    f = np.empty((int(counts.sum()), 7))
-    f[:, :2] = cat([a.xy_m for a in agents])
-    for k, name in enumerate(_FLOATS, 2):
-        f[:, k] = cat([getattr(a, name) for a in agents])
-    return counts, cat([a.uid for a in agents]), cat([a.kind for a in agents]), f
+def pack_instants(times_s: list, progress_m: list, ego: list, agents: list) -> np.ndarray:
+    """n instants -> one float64 array (one array pickles and copies far cheaper than a dozen): times (n),
+    progress (n), agent counts (n), ego states (n, 11), then the N agents as 9 rows (x, y, uid, yaw, speed,
+    accel, length, width, kind) of N."""
+    n = len(times_s)
+    counts = [len(a) for a in agents]
+    n_ag = sum(counts)
+    num = np.empty(n * (3 + _EGO) + 9 * n_ag)
+    num[:n], num[n:2 * n], num[2 * n:3 * n] = times_s, progress_m, counts
+    if n:
+        num[3 * n:(3 + _EGO) * n] = np.concatenate(ego)
+    if n_ag:
+        f = num[(3 + _EGO) * n:].reshape(9, n_ag)
+        cat = np.concatenate
+        f[0:2] = cat([a.xy_m for a in agents]).T
+        for j, name in enumerate(_COLS, 2):
+            f[j] = cat([getattr(a, name) for a in agents])
+    return num
 
 
-def unpack_agents(counts: np.ndarray, uid, kind, f) -> list:
-    if uid is None:
-        return []
+def unpack_instants(num: np.ndarray, n: int) -> tuple[list, list, list, list]:
+    """The inverse of pack_instants: (times_s, progress_m, ego (11,) arrays, AgentStates), equal entry for entry."""
+    times, progress = num[:n].tolist(), num[n:2 * n].tolist()
+    counts = num[2 * n:3 * n].astype(np.int64)
+    ego = list(num[3 * n:(3 + _EGO) * n].reshape(n, _EGO).copy())
+    f = num[(3 + _EGO) * n:].reshape(9, -1)
     cuts = np.cumsum(counts)[:-1]
-    u, k, fs = np.split(uid, cuts), np.split(kind, cuts), np.split(f, cuts)
-    return [AgentStates(u[i], fs[i][:, :2].copy(), *(fs[i][:, j].copy() for j in range(2, 7)), k[i])
-            for i in range(len(counts))]
-
-
-def frame_tuple(fr: FrameRecord) -> tuple:
-    return tuple(getattr(fr, f.name) for f in dataclasses.fields(fr))
+    xy = np.split(np.ascontiguousarray(f[0:2].T), cuts)
+    uid, yaw, speed, acc, length, width, kind = (np.split(f[j], cuts) for j in range(2, 9))
+    agents = [AgentStates(uid[i].astype(np.int64), xy[i], yaw[i].copy(), speed[i].copy(), acc[i].copy(), length[i].copy(),
+                          width[i].copy(), kind[i].astype(np.int8)) for i in range(n)]
+    return times, progress, ego, agents
 
 
 class LogStream:
@@ -59,9 +72,9 @@ class LogStream:
                         route=log.route, nominal_s=log.nominal_s)
             self.head_sent = True
         i0, i1 = self.n_inst, len(log.times_s)
-        d = {"times_s": log.times_s[i0:i1], "ego": np.array(log.ego[i0:i1], float).reshape(i1 - i0, 11),
-             "progress_m": log.progress_m[i0:i1], "tls": log.tls[i0:i1],
-             "pose_err": log.sumo_pose_error_m[self.n_err:], "agents": pack_agents(log.agents[i0:i1]),
+        d = {"n": i1 - i0, "num": pack_instants(log.times_s[i0:i1], log.progress_m[i0:i1], log.ego[i0:i1],
+                                                log.agents[i0:i1]),
+             "tls": log.tls[i0:i1], "pose_err": log.sumo_pose_error_m[self.n_err:],
              "frames": [frame_tuple(fr) for fr in log.frames[self.n_frames:]], "teleports": log.teleports,
              "sumo_collisions": log.sumo_collisions}
         self.n_inst, self.n_frames, self.n_err = i1, len(log.frames), len(log.sumo_pose_error_m)
@@ -72,12 +85,13 @@ def apply_delta(log: RolloutLog | None, head: dict | None, d: dict) -> RolloutLo
     """The mirror log grown by one delta (a new one from `head` when given)."""
     if head is not None:
         log = RolloutLog(**head)
-    log.times_s += d["times_s"]
-    log.ego += list(d["ego"])
-    log.progress_m += d["progress_m"]
+    times, progress, ego, agents = unpack_instants(d["num"], d["n"])
+    log.times_s += times
+    log.ego += ego
+    log.progress_m += progress
     log.tls += d["tls"]
     log.sumo_pose_error_m += d["pose_err"]
-    log.agents += unpack_agents(*d["agents"])
+    log.agents += agents
     log.frames += [FrameRecord(*fr) for fr in d["frames"]]
     log.teleports, log.sumo_collisions = d["teleports"], d["sumo_collisions"]
     return log

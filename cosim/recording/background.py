@@ -3,8 +3,9 @@
 Why: encoding the per-step Foxglove scene and the MCAP records is pure Python (~0.1 ms per 0.1 s
 step), 20 % of the fastest rollouts (the `expert`). SUMO and the planner use one core; the child
 encodes, compresses and writes on the other. Every `flush_every_steps` the rollout's process packs the
-log's new entries into a few arrays (cosim.log_stream) and sends them down a pipe (~0.2 ms per second of
-simulation).
+log's new entries into a few arrays (cosim.log_stream) and copies them into a shared-memory ring
+(cosim.recording.ring: no system call, no wake-up; the child polls it). A pipe stays for a doorbell byte
+after control messages, and its closing tells the child that the rollout's process is gone.
 
 Same file as the in-process Recorder (the child runs one), same crash safety: a flush in the rollout
 is a flush in the child; if the rollout's process is killed the child writes what it received and
@@ -15,23 +16,54 @@ from __future__ import annotations
 
 import atexit
 import contextlib
-import fcntl
 import multiprocessing
 import os
 import pickle
 import queue
 import threading
 
-from cosim.log_stream import LogStream, apply_delta, drain
+import numpy as np
+
+from cosim.log_stream import LogStream, apply_delta
+from cosim.recording.ring import POLL_S, ShmRing
 from cosim.rollout_log import RolloutLog
 
 CLOSE_TIMEOUT_S = 120.0
-PIPE_BYTES = 1 << 20  # Linux's default pipe-max-size
 
 
-def _serve(conn, reply, parent_ends, path: str, m, spec, planner_spec: str, kw: dict) -> None:
+def _decode(b: bytes):
+    """A ring message -> the parent's message tuple: b"P" + pickle, or b"D" + a data delta whose float array
+    travels raw after its pickled rest (8-byte length of that pickle first)."""
+    if b[:1] == b"D":
+        n = int.from_bytes(b[1:9], "little")
+        op, head, d, flush = pickle.loads(b[9:9 + n])
+        d["num"] = np.frombuffer(b, np.float64, offset=9 + n)
+        return op, head, d, flush
+    return pickle.loads(b[1:])
+
+
+def _drain_ring(conn, ring: ShmRing, inbox) -> None:
+    """The child's reading thread: decode every message of the ring into `inbox` as it comes (every POLL_S,
+    at once on a doorbell byte; without a pause while the parent is filling the ring), so the ring never
+    stays full however far behind the child's own work is; at the pipe's EOF (the rollout's process is
+    gone) what the ring holds, then None."""
+    eof = False
+    while not eof:
+        try:
+            while conn.poll(0 if ring.has_data() else POLL_S):
+                conn.recv_bytes()
+        except (EOFError, OSError):
+            eof = True
+        for b in ring.take():
+            inbox.put(_decode(b))
+    for b in ring.take():
+        inbox.put(_decode(b))
+    inbox.put(None)
+
+
+def _serve(conn, reply, parent_ends, ring, path: str, m, spec, planner_spec: str, kw: dict) -> None:
     """Child: own the Recorder; mirror the rollout log from the deltas; obey the parent's calls.
-    conn: the data pipe's reading end; reply: the answer pipe's writing end."""
+    conn: the doorbell pipe's reading end; reply: the answer pipe's writing end; ring: the messages."""
     from cosim.recording.writer import Recorder
 
     for c in parent_ends:  # the fork copied them: without this the parent's death would never read as EOF
@@ -40,7 +72,7 @@ def _serve(conn, reply, parent_ends, path: str, m, spec, planner_spec: str, kw: 
         os.nice(10)  # the rollout comes first where the two share a CPU
     inbox: queue.SimpleQueue = queue.SimpleQueue()
 
-    threading.Thread(target=drain, args=(conn, inbox), daemon=True).start()
+    threading.Thread(target=_drain_ring, args=(conn, ring, inbox), daemon=True).start()
     rec, log = None, None
     try:
         rec = Recorder(path, m, spec, planner_spec, **kw)  # ~0.3-0.6 s: hashing the net, trimesh, the road mesh
@@ -81,14 +113,13 @@ class BackgroundRecorder:
 
     def __init__(self, path: str, m, spec=None, planner_spec: str = "", **kw):
         ctx = multiprocessing.get_context("fork")
-        data_r, self._conn = ctx.Pipe(duplex=False)  # parent -> child
+        data_r, self._conn = ctx.Pipe(duplex=False)  # parent -> child: doorbells, and EOF at the parent's death
         self._reply, reply_w = ctx.Pipe(duplex=False)  # child -> parent
-        with contextlib.suppress(OSError, AttributeError):
-            # room for ~1 min of deltas: the parent never waits while the child starts up (hashing the net,
-            # importing trimesh, the road mesh) or falls behind, and what is sent is in the kernel at once
-            fcntl.fcntl(self._conn.fileno(), fcntl.F_SETPIPE_SZ, PIPE_BYTES)
-        self._proc = ctx.Process(target=_serve, args=(data_r, reply_w, (self._conn, self._reply), path, m, spec,
-                                                      planner_spec, kw), name="cosim-recorder", daemon=True)
+        # 16 MB: the parent never waits while the child starts up (hashing the net, importing trimesh, the
+        # road mesh) or falls behind; pages are only touched as far as messages reach
+        self._ring = ShmRing()
+        self._proc = ctx.Process(target=_serve, args=(data_r, reply_w, (self._conn, self._reply), self._ring, path, m,
+                                                      spec, planner_spec, kw), name="cosim-recorder", daemon=True)
         self._proc.start()
         data_r.close()
         reply_w.close()
@@ -101,16 +132,29 @@ class BackgroundRecorder:
         atexit.register(self.close)
 
     def _send(self, *msg) -> None:
+        self._put((b"P", pickle.dumps(msg, protocol=pickle.HIGHEST_PROTOCOL)), doorbell=True)
+
+    def _put(self, parts: tuple, doorbell: bool) -> None:
         if self.closed:
             return
+        if not self._ring.put(parts, alive=self._proc.is_alive, timeout_s=CLOSE_TIMEOUT_S, wake=self._ring_doorbell):
+            self._fail("the recorder process stopped")
+        elif doorbell:  # a control message or a large one-off: the child reads it at once
+            self._ring_doorbell()
+
+    def _ring_doorbell(self) -> None:
         try:
-            self._conn.send_bytes(pickle.dumps(msg, protocol=pickle.HIGHEST_PROTOCOL))  # plain pickle: cheaper
+            self._conn.send_bytes(b"!")
         except (BrokenPipeError, OSError):
             self._fail("the recorder process stopped")
 
     def _ship(self, log: RolloutLog, flush: bool) -> None:
+        # the delta's float array goes into the ring as it is (no pickle copy); the child polls the ring, so a
+        # second of simulation costs no system call
         head, d = self._stream.delta(log)
-        self._send("data", head, d, flush)
+        num = d.pop("num")
+        meta = pickle.dumps(("data", head, d, flush), protocol=pickle.HIGHEST_PROTOCOL)
+        self._put((b"D" + len(meta).to_bytes(8, "little"), meta, num), doorbell=False)
 
     def __call__(self, log: RolloutLog, step: int) -> None:
         if (step + 1) % self.flush_every_steps == 0:
