@@ -163,8 +163,8 @@ class MomADv2Model(nn.Module):
         vec = torch.cat([p[:, :, 1:] - p[:, :, :-1], p[:, :, -1:] - p[:, :, -2:-1]], 2)
         pf = torch.cat([p / ps, (p - ctr) / 5.0, vec], -1)
         h = self.pt_enc1(pf)
-        h = torch.cat([h, h.max(2, keepdim=True).values.expand_as(h)], -1)
-        h = self.pt_enc2(h).max(2).values
+        h = torch.cat([h, h.amax(2, keepdim=True).expand_as(h)], -1)  # amax: max without its indices
+        h = self.pt_enc2(h).amax(2)
         at_ = b["poly_attrs"]
         head = torch.atan2(p[:, :, -1, 1] - p[:, :, 0, 1], p[:, :, -1, 0] - p[:, :, 0, 0])
         pos = torch.cat([ctr[:, :, 0] / ps, torch.cos(head)[..., None], torch.sin(head)[..., None]], -1)

@@ -251,3 +251,15 @@ def test_selective_ssm_is_causal():
     y = x.clone()
     y[:, 3:] += 1.0  # change the future tokens only
     assert torch.allclose(enc(x)[:, :3], enc(y)[:, :3], atol=1e-6)
+
+
+def test_causal_conv_equals_the_cropped_depthwise_conv1d():
+    """The SSM block's shifted-product convolution against torch's own Conv1d with the same weights."""
+    from planner.selective_ssm import SelectiveSSMBlock
+
+    torch.manual_seed(0)
+    blk = SelectiveSSMBlock(16)
+    for L in (1, 3, 5, 9):
+        u = torch.randn(4, L, blk.d_in)
+        ref = blk.conv(u.transpose(1, 2))[..., :L].transpose(1, 2)
+        assert torch.allclose(blk._causal_conv(u, L), ref, atol=1e-6), L
