@@ -53,6 +53,8 @@ with _quiet_stdout():
     import libsumo as traci  # noqa: E402
     from libsumo import constants as tc  # noqa: E402
 
+PERSON_VARS = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED]
+
 
 def _try_start(args: list[str]) -> str | None:
     """traci.start(args); None when SUMO started, else its first error line (SUMO's own stderr is kept off
@@ -318,8 +320,11 @@ class World:
         traci.vehicle.subscribeContext(self.ego_id, tc.CMD_GET_VEHICLE_VARIABLE, self.READOUT_RADIUS_M, vars_)
         # the ego's own readout in one call per step
         traci.vehicle.subscribe(self.ego_id, vars_ + [tc.VAR_ROAD_ID, tc.VAR_LANE_ID])
-        # persons are read with getters: a second (person) context subscription on the same ego
-        # makes libsumo mix persons into the vehicle context results
+        # persons: a variable subscription each (all read in one call per step), not a second context
+        # subscription on the ego, which makes libsumo mix persons into the vehicle context results; those
+        # departing later are subscribed in the step they depart
+        for pid in traci.person.getIDList():
+            traci.person.subscribe(pid, PERSON_VARS)
 
     def step(self, ego_rear_state: np.ndarray | None = None) -> Snapshot:
         """Move the controlled ego to `ego_rear_state` (x, y, yaw, v, ...) for the end of this step and advance 0.1 s."""
@@ -513,7 +518,7 @@ class World:
         if self.ego_id not in res:  # SUMO occasionally skips a context update (ego on some internal lanes)
             res = self._read_all(v)
         res.pop(self.ego_id, None)
-        pres = self._read_all(traci.person) if traci.person.getIDCount() else {}
+        pres = self._persons_near(ego[tc.VAR_POSITION])
         agents = self._agents(res, pres)
         props = self._props_as_agents()
         if props is not None:
@@ -525,6 +530,18 @@ class World:
                             ego[tc.VAR_ROAD_ID], ego[tc.VAR_LANE_ID])
         tls = tuple(traci.trafficlight.getRedYellowGreenState(t) for t in self.tls_ids)
         return Snapshot(traci.simulation.getTime(), ego_ro, agents, tls, self._teleports, self._collisions)
+
+    def _persons_near(self, ego_xy) -> dict:
+        """The persons within READOUT_RADIUS_M of the ego (position, angle, speed), from their subscriptions:
+        two calls a step instead of three getters a person (measured on the junction: ~33 us a step)."""
+        for pid in traci.simulation.getDepartedPersonIDList():
+            traci.person.subscribe(pid, PERSON_VARS)
+        res = traci.person.getAllSubscriptionResults()
+        if not res:
+            return res
+        ex, ey = ego_xy
+        r2, pos = World.READOUT_RADIUS_M ** 2, tc.VAR_POSITION
+        return {i: r for i, r in res.items() if (r[pos][0] - ex) ** 2 + (r[pos][1] - ey) ** 2 <= r2}
 
     def _read_all(self, dom) -> dict:
         ego = np.array(traci.vehicle.getPosition(self.ego_id))

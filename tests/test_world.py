@@ -18,7 +18,7 @@ FOLLOWER_ROUTES = """<routes>
 </routes>"""
 
 
-def _rollout(net, routes, planner, seconds, tmp_path, seed=0):
+def _rollout(net, routes, planner, seconds, tmp_path, seed=0, warmup_s=0.0):
     m = load_map(net)
     route = build_route(m, ["ab"])
     rf = ()
@@ -26,7 +26,7 @@ def _rollout(net, routes, planner, seconds, tmp_path, seed=0):
         rf = (str(tmp_path / "demand.rou.xml"),)
         with open(rf[0], "w") as f:
             f.write(routes)
-    w = World(WorldConfig(net, rf, seed=seed, warmup_s=0.0, controlled_ego=planner.controls_ego), m.tls_ids,
+    w = World(WorldConfig(net, rf, seed=seed, warmup_s=warmup_s, controlled_ego=planner.controls_ego), m.tls_ids,
               continuation=lambda e: continuation(m, e))
     w.start()
     try:
@@ -161,3 +161,30 @@ def test_the_lane_search_radius_changes_no_lane_assignment(nets, monkeypatch):
         lanes[radius] = seen
     assert lanes[World.MATCH_RADIUS_M] == lanes[100.0]
     assert "" in lanes[100.0] and len(set(lanes[100.0])) >= 8  # off the road, and on many lanes
+
+
+PEDESTRIAN_ROUTES = """<routes>
+  <person id="near" depart="0" departPos="60"><walk edges="ab"/></person>
+  <person id="far" depart="0" departPos="700"><walk edges="ab"/></person>
+  <person id="late" depart="4" departPos="40"><walk edges="ab"/></person>
+</routes>"""
+
+
+@pytest.mark.parametrize("warmup_s", [0.0, 2.0])
+def test_pedestrians_within_the_readout_radius_are_agents(nets, tmp_path, warmup_s):
+    """SUMO's persons reach the planner and the log: those there from the start (departed during the
+    warm-up or not) and those departing later, but not one beyond the readout radius."""
+    from cosim.types import AgentType
+
+    _, _, log = _rollout(nets["straight"], PEDESTRIAN_ROUTES, CruiseThenStop(), 10.0, tmp_path, warmup_s=warmup_s)
+    seen = {}  # uid -> (first instant, x positions)
+    for k, a in enumerate(log.agents):
+        for uid, (x, y), v in zip(a.uid[a.kind == AgentType.PEDESTRIAN], a.xy_m[a.kind == AgentType.PEDESTRIAN],
+                                  a.speed_mps[a.kind == AgentType.PEDESTRIAN]):
+            seen.setdefault(int(uid), (k, []))[1].append((x, y, v))
+    assert len(seen) == 2, seen.keys()  # "far" starts ~700 m away, beyond World.READOUT_RADIUS_M
+    (k0, near), (k1, late) = sorted(seen.values(), key=lambda s: s[0])
+    assert k0 == 0 and k1 >= (4.0 - warmup_s) * 10 - 1  # "late" appears once it departs (at 4 s)
+    for track in (near, late):
+        xs = np.array(track)
+        assert xs[-1, 0] - xs[0, 0] > 5.0 and np.median(xs[:, 2]) > 0.5  # walking along +x (sidestepping at times)
