@@ -65,11 +65,14 @@ def smoothstep(x):
     return x * x * (3 - 2 * x)
 
 
-def augment(b, fut, gen, p=0.5, drop=0.5, speed_recovery=False):
-    """Ego-state perturbation (recovery targets) and ego state dropout."""
+def augment(b, fut, gen, p=0.5, drop=0.5, speed_recovery=False, lateral_m=None):
+    """Ego-state perturbation (recovery targets) and ego state dropout. lateral_m: the lateral displacement's
+    range (m; None: PERTURB's 0.75)."""
     B = fut.shape[0]
     on = (torch.rand(B, generator=gen) < p).float()
     rng = PERTURB.clone()
+    if lateral_m is not None:
+        rng[1] = lateral_m
     if speed_recovery:
         rng[3] = SPEED_PERTURB_MPS
     u = (torch.rand(B, 7, generator=gen) * 2 - 1) * rng * on[:, None]
@@ -254,6 +257,9 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--ckpt-minutes", type=float, default=3.0)
     ap.add_argument("--speed-recovery", action="store_true",
                     help="speed-perturbation recovery targets and no speed dropout (an experiment; not the shipped recipe)")
+    ap.add_argument("--lateral-perturb-m", type=float, default=None,
+                    help="range of the ego's lateral displacement in the recovery augmentation (default 0.75 m; an "
+                         "experiment: the network alone drifts out of its lane in closed loop)")
     ap.add_argument("--max-minutes", type=float, default=0,
                     help="stage I time budget in minutes, across resumes; the LR schedule follows it (0: no limit)")
     ap.add_argument("--lane-feature", action="store_true",
@@ -368,7 +374,8 @@ class Trainer:
                 g["lr"] = lr_at(step, a.steps1, a.lr, frac_time=el / (a.max_minutes * 60) if a.max_minutes else 0.0)
             idx = torch.randint(0, ds.n, (a.bs,), generator=self.gen)
             b, fut = ds.batch(idx)
-            b, fut, keep, ego_true = augment(b, fut, self.gen, speed_recovery=a.speed_recovery)
+            b, fut, keep, ego_true = augment(b, fut, self.gen, speed_recovery=a.speed_recovery,
+                                             lateral_m=a.lateral_perturb_m)
             Q, cls, Y, st = model.base(b, keep)
             cmd = b["command"]
             loss, _, parts = planning_loss(model.cmd_slice(cls, cmd), model.cmd_slice(Y, cmd), st, disp(fut), ego_true)

@@ -115,8 +115,8 @@ class BackgroundRecorder:
         ctx = multiprocessing.get_context("fork")
         data_r, self._conn = ctx.Pipe(duplex=False)  # parent -> child: doorbells, and EOF at the parent's death
         self._reply, reply_w = ctx.Pipe(duplex=False)  # child -> parent
-        # 16 MB: the parent never waits while the child starts up (hashing the net, importing trimesh, the
-        # road mesh) or falls behind; pages are only touched as far as messages reach
+        # 256 KB, about 13 s of simulation: the parent does not wait while the child starts up (hashing the net,
+        # importing trimesh, the road mesh); the child drains it as it comes, whatever its own backlog
         self._ring = ShmRing()
         self._proc = ctx.Process(target=_serve, args=(data_r, reply_w, (self._conn, self._reply), self._ring, path, m,
                                                       spec, planner_spec, kw), name="cosim-recorder", daemon=True)
