@@ -3,7 +3,7 @@
 Why: encoding the per-step Foxglove scene and the MCAP records is pure Python (~0.1 ms per 0.1 s
 step), 20 % of the fastest rollouts (the `expert`). SUMO and the planner use one core; the child
 encodes, compresses and writes on the other. Every `flush_every_steps` the rollout's process packs the
-log's new entries into a few arrays (cosim.log_stream) and copies them into a shared-memory ring
+log's new entries into one float array (cosim.log_stream) and copies it into a shared-memory ring
 (cosim.recording.ring: no system call, no wake-up; the child polls it). A pipe stays for a doorbell byte
 after control messages, and its closing tells the child that the rollout's process is gone.
 
