@@ -516,7 +516,7 @@ class World:
             raise EgoLost("the ego is no longer in the simulation")
         res = v.getContextSubscriptionResults(self.ego_id)
         if self.ego_id not in res:  # SUMO occasionally skips a context update (ego on some internal lanes)
-            res = self._read_all(v)
+            res = self._vehicles_near()
         res.pop(self.ego_id, None)
         pres = self._persons_near(ego[tc.VAR_POSITION])
         agents = self._agents(res, pres)
@@ -543,14 +543,16 @@ class World:
         r2, pos = World.READOUT_RADIUS_M ** 2, tc.VAR_POSITION
         return {i: r for i, r in res.items() if (r[pos][0] - ex) ** 2 + (r[pos][1] - ey) ** 2 <= r2}
 
-    def _read_all(self, dom) -> dict:
-        ego = np.array(traci.vehicle.getPosition(self.ego_id))
+    def _vehicles_near(self) -> dict:
+        """The context subscription's result read with getters (for the steps where SUMO skips it)."""
+        v = traci.vehicle
+        ego = np.array(v.getPosition(self.ego_id))
         out = {}
-        for i in dom.getIDList():
-            p = dom.getPosition(i)
+        for i in v.getIDList():
+            p = v.getPosition(i)
             if (p[0] - ego[0]) ** 2 + (p[1] - ego[1]) ** 2 <= World.READOUT_RADIUS_M ** 2:
-                out[i] = {tc.VAR_POSITION: p, tc.VAR_ANGLE: dom.getAngle(i), tc.VAR_SPEED: dom.getSpeed(i),
-                          tc.VAR_ACCELERATION: dom.getAcceleration(i) if dom is traci.vehicle else 0.0}
+                out[i] = {tc.VAR_POSITION: p, tc.VAR_ANGLE: v.getAngle(i), tc.VAR_SPEED: v.getSpeed(i),
+                          tc.VAR_ACCELERATION: v.getAcceleration(i)}
         return out
 
     def _agents(self, veh: dict, per: dict) -> AgentStates:
