@@ -152,6 +152,12 @@ def plot_curves(hist, path):
         for k in ("L2@1s", "L2@2s", "L2@3s", "L2avg"):
             a.plot(x, [r[k] for r in h], label=f"val {k}")
         a.plot(x, [r["train_loss"] for r in h], "k--", label="train loss")
+        if any("cl_epdms" in r for r in h):  # the closed-loop criterion (planner.closed_loop), right axis
+            b = a.twinx()
+            c = [r for r in h if "cl_epdms" in r]
+            b.plot([r["step"] for r in c], [r["cl_epdms"] for r in c], "o-", color="tab:red", label="closed-loop EPDMS")
+            b.set_ylabel("closed-loop EPDMS (network alone)")
+            b.legend(loc="upper center")
         a.set_title(f"stage {stage}")
         a.set_xlabel("step")
         a.legend()
@@ -268,6 +274,11 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--init", default="",
                     help="start from this planner file's weights (e.g. planner/checkpoints/momadv2.pt for a DAgger round)")
     ap.add_argument("--no-dagger", action="store_true", help="leave out the aggregated rounds in DATA/dagger/r*/")
+    ap.add_argument("--cl-suite", default="",
+                    help="choose checkpoints closed loop: every evaluation point's candidate drives this suite's "
+                         "scenarios as the network alone (planner.closed_loop; e.g. suites/dev.toml) and the best "
+                         "mean EPDMS is kept, instead of the lowest validation L2 (default: the L2)")
+    ap.add_argument("--cl-workers", type=int, default=2, help="processes for the closed-loop runs (default 2)")
     ap.add_argument("--budget-minutes", type=float, default=0,
                     help="this call's time budget (stages I and II): checkpoint and stop, resume by running again (0: none)")
     ap.add_argument("--budget-steps", type=int, default=0,
@@ -335,7 +346,39 @@ class Trainer:
         self.steps_this_call = 0
         self.elapsed1 = float(state.get("elapsed1", 0.0)) if state else 0.0
         self.t_resume = time.time()
-        self.best = min([r["L2avg"] for r in self.hist if r["stage"] == self.stage] or [float("inf")])
+        self.best = self._best_so_far(self.stage)
+
+    def _best_so_far(self, stage: str) -> float:
+        """The stage's best criterion so far, as a loss (lower is better): the validation L2, or minus the
+        closed-loop EPDMS with --cl-suite."""
+        rows = [r for r in self.hist if r["stage"] == stage]
+        if self.a.cl_suite:
+            return min([-r["cl_epdms"] for r in rows if "cl_epdms" in r] or [float("inf")])
+        return min([r["L2avg"] for r in rows] or [float("inf")])
+
+    def _criterion(self, m: dict, stage: str, step: int, variants=None) -> float:
+        """Add the closed-loop score of the current weights to the evaluation row m (with --cl-suite) and
+        return the criterion to minimise."""
+        if not self.a.cl_suite:
+            return m["L2avg"]
+        from planner.closed_loop import score_checkpoint
+
+        path = os.path.join(self.a.out, "cl", f"stage{stage}_{step:05d}.pt")
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        save_planner(self.model, path, variants, meta=dict(stage=stage, step=step, **m))
+        s = score_checkpoint(path, self.a.cl_suite, None, self.a.cl_workers)
+        m.update(s.as_dict())
+        return -s.epdms
+
+    def score_init(self) -> None:
+        """With --init and --cl-suite: the starting planner's closed-loop score, once, as the row to beat."""
+        if not (self.a.cl_suite and self.a.init) or any(r["stage"] == "init" for r in self.hist):
+            return
+        from planner.closed_loop import score_checkpoint
+
+        s = score_checkpoint(self.a.init, self.a.cl_suite, None, self.a.cl_workers)
+        self.hist.append(dict(stage="init", step=0, **s.as_dict()))
+        print(f"[init] closed-loop EPDMS {s.epdms:.3f} ({s.ended_early} of {s.runs} runs ended early)", flush=True)
 
     def make_opt(self, stage, lr, temporal_only=False):
         set_trainable(self.model, stage, temporal_only)
@@ -388,11 +431,13 @@ class Trainer:
             done = step + 1
             if done % a.eval_every == 0 or done == a.steps1:
                 m = evaluate_stage1(model, self.dv, self.vidx)
+                crit = self._criterion(m, "I", done)
+                model.train()
                 self.hist.append(dict(stage="I", step=done, train_loss=float(np.mean(run_loss[-a.eval_every:])), **m))
                 run_loss.clear()
                 bar.write(f"[stage I {done}] " + " ".join(f"{k}={v:.3f}" for k, v in m.items()))
-                if m["L2avg"] < self.best:
-                    self.best = m["L2avg"]
+                if crit < self.best:
+                    self.best = crit
                     save_planner(model, os.path.join(a.out, "best_stage1.pt"), meta=dict(stage="I", step=done, **m))
                 plot_curves(self.hist, os.path.join(a.out, "curves.png"))
             if time.time() - t_ck > a.ckpt_minutes * 60 or done == a.steps1:
@@ -442,12 +487,14 @@ class Trainer:
             done = step + 1
             if done % a.eval_every == 0 or done == a.steps2:
                 m = evaluate_stage2(model, self.dv, self.cache_va, self.vidx, K)
+                crit = self._criterion(m, "II", done, self.variants)
+                model.train()
                 self.hist.append(dict(stage="II", step=done, train_loss=float(np.mean(run_loss[-a.eval_every:])), **m))
                 run_loss.clear()
                 bar.write(f"[stage II {done}] " + " ".join(f"{k}={v:.3f}" for k, v in m.items()))
                 plot_curves(self.hist, os.path.join(a.out, "curves.png"))
-                if m["L2avg"] < self.best:
-                    self.best = m["L2avg"]
+                if crit < self.best:
+                    self.best = crit
                     save_planner(model, os.path.join(a.out, "momadv2.pt"), self.variants,
                                  meta=dict(stage="II", step=done, **m))
             if time.time() - t_ck > a.ckpt_minutes * 60 or done == a.steps2:
@@ -521,6 +568,7 @@ def main(argv=None) -> int:
     print(f"train frames {ds.n}, val frames {dv.n}", flush=True)
     t = Trainer(a, ds, dv)
     try:
+        t.score_init()
         if t.stage == "I":
             t.stage1()
         t.stage2()
