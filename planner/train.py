@@ -65,9 +65,10 @@ def smoothstep(x):
     return x * x * (3 - 2 * x)
 
 
-def augment(b, fut, gen, p=0.5, drop=0.5, speed_recovery=False, lateral_m=None):
+def augment(b, fut, gen, p=0.5, drop=0.5, speed_recovery=False, lateral_m=None, return_u=False):
     """Ego-state perturbation (recovery targets) and ego state dropout. lateral_m: the lateral displacement's
-    range (m; None: PERTURB's 0.75)."""
+    range (m; None: PERTURB's 0.75). return_u: also return the (B, 7) perturbation (the new ego frame sits at
+    u[:, :3] = (dx, dy, dyaw) in the old one)."""
     B = fut.shape[0]
     on = (torch.rand(B, generator=gen) < p).float()
     rng = PERTURB.clone()
@@ -102,7 +103,7 @@ def augment(b, fut, gen, p=0.5, drop=0.5, speed_recovery=False, lateral_m=None):
     keep = (torch.rand(B, ego.shape[1], generator=gen) >= drop).float()
     if speed_recovery:
         keep[:, 0] = 1.0  # the speed is always seen
-    return b, fut, keep, ego
+    return (b, fut, keep, ego, u) if return_u else (b, fut, keep, ego)
 
 
 def disp(fut):
@@ -183,8 +184,9 @@ def cache_base(model, ds, bs=512):
     return torch.cat(Qs), torch.cat(Ys)
 
 
-def window(ds, cache, idx, K, gen, trunc_p=0.3):
-    """History tensors for frames idx from the cache: slot k-1 = the frame k planning intervals (0.5 s) before."""
+def window(ds, cache, idx, K, gen, trunc_p=0.3, cur_pose=None):
+    """History tensors for frames idx from the cache: slot k-1 = the frame k planning intervals (0.5 s) before.
+    cur_pose (B, 3): the current frames' world poses (default: the recorded ones; a perturbed frame's own)."""
     Q, Y = cache
     B = len(idx)
     k = torch.arange(1, K + 1)
@@ -198,17 +200,37 @@ def window(ds, cache, idx, K, gen, trunc_p=0.3):
     hist = dict(hist_Q=Q[hc] * present[..., None, None], hist_Y=cumsum(Y[hc]) * present[..., None, None, None],
                 hist_cmd=torch.where(present, ds.a["command"][hc], torch.full_like(hc, -1)),
                 hist_present=present, hist_chain=present.clone(),
-                rel=relative_pose(ds.pose[hc], ds.pose[idx][:, None].expand(B, K, 3)))
+                rel=relative_pose(ds.pose[hc], (ds.pose[idx] if cur_pose is None else cur_pose)[:, None].expand(B, K, 3)))
     return hist
 
 
-def stage2_forward(model, ds, cache, idx, gen, K, train=True):
+def displaced_pose(pose, d):
+    """World poses (B, 3) of frames displaced by d (B, 3) = (dx, dy, dyaw) in their own frames (reframe's convention)."""
+    c, s = torch.cos(pose[:, 2]), torch.sin(pose[:, 2])
+    return torch.stack([pose[:, 0] + c * d[:, 0] - s * d[:, 1], pose[:, 1] + s * d[:, 0] + c * d[:, 1],
+                        pose[:, 2] + d[:, 2]], -1)
+
+
+def stage2_forward(model, ds, cache, idx, gen, K, train=True, aug=None):
+    """Stage II's loss on frames idx. aug (augment's options, or None): the current frames perturbed as in stage I
+    (recovery targets), their baseline outputs computed by the frozen stage-I network instead of read from the
+    cache; the memory keeps the recorded past frames, seen from the perturbed pose. Why: without it SSM-Q, f_ref
+    and FM-Ref only ever learn from the expert's own states, which in closed loop the ego soon leaves."""
     Q, Y = cache
     b_cmd = ds.a["command"][idx]
     fut = ds.future[idx]
     ego = ds.a["ego"][idx].float()
-    hist = window(ds, cache, idx, K, gen, trunc_p=0.3 if train else 0.0)
-    Qc, Yc = model.cmd_slice(Q[idx], b_cmd), model.cmd_slice(Y[idx], b_cmd)
+    cur_pose = None
+    if aug is not None:
+        b, fut = ds.batch(idx)
+        b, fut, keep, ego, u = augment(b, fut, gen, return_u=True, **aug)
+        cur_pose = displaced_pose(ds.pose[idx], u[:, :3])
+        with torch.no_grad():
+            Qa, _, Ya, _ = model.base(b, keep)
+        Qc, Yc = model.cmd_slice(Qa, b_cmd), model.cmd_slice(Ya, b_cmd)
+    else:
+        Qc, Yc = model.cmd_slice(Q[idx], b_cmd), model.cmd_slice(Y[idx], b_cmd)
+    hist = window(ds, cache, idx, K, gen, trunc_p=0.3 if train else 0.0, cur_pose=cur_pose)
     Qt, cls, Ys, st, info = model.stage2(Qc, Yc, b_cmd, hist, use_ssmq=True, K=K)
     y_gt = disp(fut)
     l_ssm, win, parts = planning_loss(cls, Ys, st, y_gt, ego)
@@ -266,6 +288,9 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--lateral-perturb-m", type=float, default=None,
                     help="range of the ego's lateral displacement in the recovery augmentation (default 0.75 m; an "
                          "experiment: the network alone drifts out of its lane in closed loop)")
+    ap.add_argument("--stage2-augment", action="store_true",
+                    help="train stage II (SSM-Q, f_ref, FM-Ref) on perturbed frames with recovery targets too, as "
+                         "stage I (default: on the expert's recorded frames only)")
     ap.add_argument("--max-minutes", type=float, default=0,
                     help="stage I time budget in minutes, across resumes; the LR schedule follows it (0: no limit)")
     ap.add_argument("--lane-feature", action="store_true",
@@ -347,6 +372,7 @@ class Trainer:
         self.elapsed1 = float(state.get("elapsed1", 0.0)) if state else 0.0
         self.t_resume = time.time()
         self.best = self._best_so_far(self.stage)
+        self.aug2 = dict(speed_recovery=a.speed_recovery, lateral_m=a.lateral_perturb_m) if a.stage2_augment else None
 
     def _best_so_far(self, stage: str) -> float:
         """The stage's best criterion so far, as a loss (lower is better): the validation L2, or minus the
@@ -477,7 +503,7 @@ class Trainer:
             for g in opt.param_groups:
                 g["lr"] = lr_at(step, a.steps2, a.lr2, warm=100)
             idx = torch.randint(0, ds.n, (a.bs,), generator=self.gen)
-            loss, parts, _ = stage2_forward(model, ds, self.cache_tr, idx, self.gen, K)
+            loss, parts, _ = stage2_forward(model, ds, self.cache_tr, idx, self.gen, K, aug=self.aug2)
             opt.zero_grad()
             loss.backward()
             torch.nn.utils.clip_grad_norm_([p for p in model.parameters() if p.requires_grad], 10.0)
@@ -526,7 +552,7 @@ class Trainer:
                 for g in opt.param_groups:
                     g["lr"] = lr_at(s, a.variant_steps, a.lr2, warm=50)
                 idx = torch.randint(0, self.ds.n, (a.bs,), generator=self.gen)
-                loss, _, _ = stage2_forward(model, self.ds, self.cache_tr, idx, self.gen, K)
+                loss, _, _ = stage2_forward(model, self.ds, self.cache_tr, idx, self.gen, K, aug=self.aug2)
                 opt.zero_grad()
                 loss.backward()
                 opt.step()
