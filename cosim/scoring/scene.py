@@ -226,16 +226,23 @@ class ScoringAgents:
         first = np.argmax(valid, axis=0)
         first_speed = np.where(present, speed[first, np.arange(n)], np.nan)
         ok = valid & np.isfinite(boxes).all(axis=2)
-        radius = np.where(ok, 0.5 * np.hypot(boxes[..., 3], boxes[..., 4]), np.nan)
-        max_r = float(np.nanmax(radius)) if ok.any() else 0.0
-        x = np.where(ok, boxes[..., 0], np.nan)
-        y = np.where(ok, boxes[..., 1], np.nan)
+        radius = 0.5 * np.hypot(boxes[..., 3], boxes[..., 4])
         bbox = np.full((n, 4), np.inf)
         bbox[:, 2:] = -np.inf
-        seen = ok.any(axis=0)
-        if seen.any():
-            xs, ys = x[:, seen], y[:, seen]
-            bbox[seen] = np.stack([np.nanmin(xs, 0), np.nanmin(ys, 0), np.nanmax(xs, 0), np.nanmax(ys, 0)], 1)
+        if ok.all():  # every object at every instant (PDM-Closed's constant-velocity view): the plain reductions
+            max_r = float(radius.max()) if radius.size else 0.0
+            if n and t:
+                bbox[:] = np.stack([boxes[..., 0].min(0), boxes[..., 1].min(0), boxes[..., 0].max(0),
+                                    boxes[..., 1].max(0)], 1)
+        else:
+            radius = np.where(ok, radius, np.nan)
+            max_r = float(np.nanmax(radius)) if ok.any() else 0.0
+            x = np.where(ok, boxes[..., 0], np.nan)
+            y = np.where(ok, boxes[..., 1], np.nan)
+            seen = ok.any(axis=0)
+            if seen.any():
+                xs, ys = x[:, seen], y[:, seen]
+                bbox[seen] = np.stack([np.nanmin(xs, 0), np.nanmin(ys, 0), np.nanmax(xs, 0), np.nanmax(ys, 0)], 1)
         arrays = (boxes, valid, speed, agent, first_speed)
         return cls(*(_ro(a) for a in arrays), ids, _ro(red), _ro(radius), max_r, _ro(bbox))
 
