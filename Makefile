@@ -29,7 +29,8 @@ help:
 	@echo "make bench      where the time goes: per-stage costs, real-time factors, scoring, memory, scaling"
 	@echo "make data       generate MomADv2 expert demonstrations in SUMO (data/, not committed)"
 	@echo "make train [BUDGET=minutes]   train MomADv2 stage I + II into planner/checkpoints/momadv2.pt; resumes"
-	@echo "                where the last call stopped (BUDGET: stop this call after that many minutes)"
+	@echo "                where the last call stopped (BUDGET: stop this call after that many minutes; CL_SUITE=suites/dev.toml:"
+	@echo "                keep the checkpoints that drive best on that suite instead of the lowest validation L2)"
 	@echo "make dagger ROUND=R [INIT=planner file] [BUDGET=minutes]   closed-loop data round R (MomADv2 with INIT's"
 	@echo "                weights drives, PDM-Closed labels; data/dagger/rR/) and a fine-tune of INIT on data/train + every round"
 	@echo "                into runs/dagger/rR/momadv2.pt (score it with momadv2:ckpt=...; resumes)"
@@ -72,7 +73,7 @@ dagger: $(STAMP)
 train: $(STAMP)
 	OMP_WAIT_POLICY=PASSIVE $(BIN)/python -m planner.train --data data --out planner/checkpoints \
 		--steps1 4800 --steps2 2000 --variant-steps 300 --eval-every 400 --max-minutes 44 \
-		$(if $(BUDGET),--budget-minutes $(BUDGET))
+		$(if $(BUDGET),--budget-minutes $(BUDGET)) $(if $(CL_SUITE),--cl-suite $(CL_SUITE))
 
 score: $(STAMP)
 	$(BIN)/cosim batch --suite $(SUITE) --resume --backend $(BACKEND) $(if $(WORKERS),--workers $(WORKERS)) \
