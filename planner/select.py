@@ -9,7 +9,7 @@ its proposals. When every candidate fails a multiplier the planner brakes (PDM-C
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -18,7 +18,8 @@ from cosim.map.netmap import MapData
 from cosim.map.route import Route
 from cosim.scoring.executed import score_executed, selection_score
 from cosim.scoring.config import ScorerConfig
-from cosim.types import Observation
+from cosim.planners.idm_policy import stoppable_yellow
+from cosim.types import Observation, TLState
 
 
 @dataclass(frozen=True)
@@ -28,12 +29,14 @@ class SelectConfig:
     consistency_scale_m: float = 1.0  # bonus = w * exp(-mean distance over the overlap / scale)
     consistency_steps: int = 4   # overlap compared: the next 2 s
     plan_dt_s: float = 0.5
+    yellow_stop_decel_mps2: float | None = 3.0  # a yellow light the ego can stop for at this rate counts as red
+    # (as for the IDM / PDM-Closed proposals, cosim.planners.idm_policy); None: yellow never stops the ego
 
 
 class RuleSelector:
     def __init__(self, m: MapData, route: Route, scorer: ScorerConfig = ScorerConfig(),
                  cfg: SelectConfig = SelectConfig()):
-        self.m, self.scorer, self.cfg = m, scorer, cfg
+        self.m, self.route, self.scorer, self.cfg = m, route, scorer, cfg
         self.layers = scoring_map(m, route)
         self.last_scores: dict | None = None
 
@@ -48,11 +51,27 @@ class RuleSelector:
              prev: tuple[float, np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """poses_world (N,T,3) plans at plan_dt_s, prob (N,) learned mode probabilities, prev = (time_s,
         (T,3) world poses) of the previous plan -> (N,) final ranking, (N,) rule score (0 = fails a multiplier)."""
-        scores = score_executed(obs, poses_world, self.layers, self.m.num_lanes, self.scorer, self.cfg.plan_dt_s)
+        scores = score_executed(self._planning_view(obs), poses_world, self.layers, self.m.num_lanes, self.scorer,
+                                self.cfg.plan_dt_s)
         rule = selection_score(scores, self.scorer)
         self.last_scores = scores
         final = rule + self.cfg.learned_weight * prob + self._consistency(obs.time_s, poses_world, prev)
         return np.where(rule > 0, final, 0.0), rule
+
+    def _planning_view(self, obs: Observation) -> Observation:
+        """The observation the rules score against: a yellow on-route light the ego can still stop for comfortably
+        is red (its connector centre line carries its lane's light). Why: the rules saw only red, so at
+        yellow the planner kept its speed or braked gently until the light turned red with the ego in the
+        dilemma zone; it then stopped inside the junction (measured: suites/unseen.toml, grid, seed 2001: 9 m/s
+        at yellow, 40 s standing in the junction, TLC 0.23)."""
+        if self.cfg.yellow_stop_decel_mps2 is None:
+            return obs
+        s0 = obs.route_progress_m
+        stop = stoppable_yellow(self.route, obs, (s0 - 10.0, s0 + 250.0), self.cfg.yellow_stop_decel_mps2)
+        if not stop.any():
+            return obs
+        mp = obs.map
+        return replace(obs, map=replace(mp, tl_state=np.where(stop, TLState.RED, mp.tl_state).astype(mp.tl_state.dtype)))
 
     def _consistency(self, t_s: float, poses: np.ndarray, prev) -> np.ndarray | float:
         if prev is None or self.cfg.consistency_weight <= 0:

@@ -51,6 +51,20 @@ class Obstacles:
     v_long_mps: np.ndarray
 
 
+def stoppable_yellow(route: Route, obs: Observation, window: tuple[float, float], decel_mps2: float = 3.0) -> np.ndarray:
+    """(P,) bool: the observation's yellow on-route connector centre lines whose start (the stop line) the ego
+    can still stop before at decel_mps2 (its front, at its speed now). Planners treat those as red: stop if you
+    can, go if you cannot (the dilemma zone)."""
+    mp = obs.map
+    yellow = (mp.kind == PolylineKind.CONNECTOR_CENTER) & mp.on_route & (mp.tl_state == TLState.YELLOW)
+    if yellow.any():
+        v = max(float(obs.ego_state[3]), 0.0)
+        s_line = route.centerline.project(mp.points_m[yellow, 0], s_range_m=window)[0]
+        room = s_line - (obs.route_progress_m + PACIFICA.front_length_m)
+        yellow[np.flatnonzero(yellow)[~(room > v * v / (2.0 * decel_mps2))]] = False
+    return yellow
+
+
 def forecast_obstacles(route: Route, agents: AgentStates, obs: Observation, steps: int, dt_s: float,
                        window: tuple[float, float], yellow_stop_decel_mps2: float = 3.0) -> Obstacles:
     """Constant-velocity agents and red route lights over `steps`+1 instants, projected on the route."""
@@ -67,13 +81,7 @@ def forecast_obstacles(route: Route, agents: AgentStates, obs: Observation, step
     mp = obs.map
     conn = (mp.kind == PolylineKind.CONNECTOR_CENTER) & mp.on_route
     red = conn & (mp.tl_state == TLState.RED)
-    yellow = conn & (mp.tl_state == TLState.YELLOW)
-    if yellow.any():
-        v = max(float(obs.ego_state[3]), 0.0)
-        s_line = route.centerline.project(mp.points_m[yellow, 0], s_range_m=window)[0]
-        room = s_line - (obs.route_progress_m + PACIFICA.front_length_m)
-        can_stop = room > v * v / (2.0 * yellow_stop_decel_mps2)
-        red[np.flatnonzero(yellow)[can_stop]] = True
+    red |= stoppable_yellow(route, obs, window, yellow_stop_decel_mps2)
     if red.any():
         stop = mp.points_m[red, 0]
         xy = np.concatenate([xy, np.broadcast_to(stop, (steps + 1, *stop.shape))], axis=1)

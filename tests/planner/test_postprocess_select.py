@@ -207,3 +207,52 @@ def test_waypoint_headings_are_the_path_tangent_not_the_lagging_chord():
     h = headings(stop)
     assert h[2] == pytest.approx(h[1]) and h[3] == pytest.approx(h[1])
     np.testing.assert_array_equal(headings(np.zeros((5, 2))), 0.0)
+
+
+def _yellow_scene(nets, gap_m, v=10.0):
+    """The ego on the crossing's west arm, gap_m before its stop line at v, every light yellow; candidates:
+    keep v, and brake to stand 2 m before the line (ego frame poses at 0.5 s)."""
+    from cosim.map import load_map
+    from cosim.map.route import build_route
+    from cosim.observation import ObservationBuilder
+    from cosim.types import AgentStates
+    from cosim.control.state import make_state
+    from cosim.vehicle import PACIFICA
+
+    m = load_map(nets["cross"])
+    route = build_route(m, ["w_in", "c_e"])
+    s_line = float(route.junction_s_m[0, 0])  # the stop line: where the connector starts
+    s0 = s_line - PACIFICA.front_length_m - gap_m
+    x, y, h = route.centerline.interpolate(np.array([s0]))[0]
+    ego = make_state(x, y, h, v)
+    n_links = int(m.lane_link[m.lane_tls >= 0].max()) + 1
+    none = AgentStates(np.zeros(0, np.int64), np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0),
+                       np.zeros(0), np.zeros(0, np.int8))
+    obs = ObservationBuilder(m, route).build(3, 2, 1.5, ego, ego[None], none, ("y" * n_links,), s0)
+    t = 0.5 * np.arange(1, 13)
+    a = v * v / (2.0 * max(gap_m - 2.0, 0.5))
+    tc = np.minimum(t, v / a)
+    s_keep, s_stop = s0 + v * t, s0 + v * tc - 0.5 * a * tc ** 2
+    keep, stop = route.centerline.interpolate(s_keep), route.centerline.interpolate(s_stop)
+    return m, route, obs, np.stack([keep, stop])
+
+
+@pytest.mark.parametrize("gap_m", [40.0, 8.0])
+def test_rules_stop_for_a_yellow_light_only_where_the_ego_can_stop_comfortably(nets, gap_m):
+    """Yellow counts as red for the rules when the ego can stop before the line at 3 m/s^2 (as for the IDM /
+    PDM-Closed proposals): 40 m before it at 10 m/s the braking candidate wins; 8 m before it (17 m needed) the
+    light does not hold the ego back. Without the rule (yellow ignored) keeping speed wins at 40 m too."""
+    from planner.select import RuleSelector, SelectConfig
+
+    m, route, obs, cands = _yellow_scene(nets, gap_m)
+    prob = np.array([0.5, 0.5])
+    scores = {}
+    for name, cfg in (("rule", SelectConfig()), ("ignored", SelectConfig(yellow_stop_decel_mps2=None))):
+        sel = RuleSelector(m, route, cfg=cfg)
+        rank, _ = sel.rank(obs, cands, prob)
+        scores[name] = (int(np.argmax(rank)), sel.last_scores["tlc"].copy())
+    if gap_m > 20:
+        assert scores["rule"][0] == 1 and scores["rule"][1][0] == 0.0  # keeping speed runs the (stoppable) yellow
+        assert scores["ignored"][0] == 0 and scores["ignored"][1][0] == 1.0
+    else:
+        assert scores["rule"][1][0] == 1.0 and scores["rule"][0] == scores["ignored"][0]
