@@ -18,6 +18,8 @@ Options:
   select=rules|learned choose with the NAVSIM rules + 0.3 p + a consistency bonus (PLUTO-style,
                        planner.select; default), or by the learned score alone (with `rescore`)
   rescore=on|off       with select=learned: SparseDrive's collision rescore (CV agent forecasts) + a route penalty
+  yellow=on|off        with select=rules: a yellow light the ego can stop for at 3 m/s^2 counts as red (default on;
+                       off: the rules see red lights only, as before 2026-12-16)
   ckpt=PATH            another planner file
   jit=on|off           run the network as frozen TorchScript traces (planner.traced; default on: the same
                        outputs to float32 rounding, ~2 ms faster per plan) or eagerly
@@ -40,7 +42,7 @@ from planner.features import DT, build_features, collate
 from planner.fmref import cumsum
 from planner.model import ModelConfig, MomADv2Model
 from planner.postprocess import brake_along, on_route_lines, retime, snap_to_center, snap_to_lanes
-from planner.select import RuleSelector
+from planner.select import RuleSelector, SelectConfig
 from planner.selective_ssm import TEMPORAL_MODELS
 from planner.ssmq import MEMORY_STRATEGIES, SSMQ, MemoryEntry, PlanningMemory
 from planner.traced import TracedNetwork, file_digest
@@ -78,7 +80,7 @@ def parse_opts(opts: str) -> dict:
         k, v = k.strip(), v.strip()
         if not eq or not v:
             raise InputError(f"bad momadv2 option '{part}' (expected key=value)")
-        if k in ("ssmq", "fmref", "rescore", "retime", "jit"):
+        if k in ("ssmq", "fmref", "rescore", "retime", "jit", "yellow"):
             if v.lower() not in _ONOFF:
                 raise InputError(f"momadv2 option {k} must be on or off, not '{v}'")
             out[k] = _ONOFF[v.lower()]
@@ -109,7 +111,7 @@ def parse_opts(opts: str) -> dict:
         elif k == "ckpt":
             out[k] = v
         else:
-            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, select, ckpt, jit)")
+            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, select, yellow, ckpt, jit)")
     return out
 
 
@@ -192,7 +194,7 @@ class MomADv2Planner:
     def __init__(self, ckpt: str | None = None, ssmq: bool = True, fmref: bool = True, memory: str | None = None,
                  temporal: str | None = None, K: int | None = None, solver: str | None = None, S: int | None = None,
                  rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules",
-                 jit: bool = True):
+                 jit: bool = True, yellow: bool = True):
         torch.set_num_threads(1)
         self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
         cfg = self.model.cfg
@@ -217,6 +219,7 @@ class MomADv2Planner:
         self.use_fmref, self.rescore, self.retime = fmref and not self.baseline_only, rescore, retime
         self.select, self.selector, self.route, self.prev_plan = select, None, None, None
         self.snap = snap
+        self.select_cfg = SelectConfig() if yellow else SelectConfig(yellow_stop_decel_mps2=None)
         self.K = K or cfg.ssmq.K
         self.solver, self.S = solver or cfg.fmref.solver, S or cfg.fmref.S
         strategy = self.model.ssmq.cfg.strategy
@@ -240,7 +243,8 @@ class MomADv2Planner:
         self.memory.reset()
         torch.manual_seed(seed)
         # the rules need the map and route; without them (synthetic frames) the learned choice is used
-        self.selector = RuleSelector(m, route) if self.select == "rules" and m is not None and route is not None else None
+        self.selector = (RuleSelector(m, route, cfg=self.select_cfg)
+                         if self.select == "rules" and m is not None and route is not None else None)
         self.route, self.prev_plan = route, None
 
     @torch.inference_mode()
@@ -324,12 +328,11 @@ class MomADv2Planner:
         t_feat = (time.perf_counter() - t0) * 1e3
         seen = {}  # the candidates the rules ranked, as world poses: the Plan's candidates are the same array
 
-        def select(c, p):  # (N,T,2) local candidates -> the rules' ranking
+        def rank(c, p):  # (N,T,2) local candidates -> the rules' ranking
             seen["local"], seen["world"] = c, obs.to_world(np.concatenate([c, headings(c)[..., None]], -1))
             return self.selector.rank(obs, seen["world"], p, self.prev_plan)[0]
 
-        if self.selector is None:
-            select = None
+        select = None if self.selector is None else rank
         center = None
         if self.route is not None:
             s0 = obs.route_progress_m

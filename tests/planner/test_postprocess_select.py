@@ -256,3 +256,13 @@ def test_rules_stop_for_a_yellow_light_only_where_the_ego_can_stop_comfortably(n
         assert scores["ignored"][0] == 0 and scores["ignored"][1][0] == 1.0
     else:
         assert scores["rule"][1][0] == 1.0 and scores["rule"][0] == scores["ignored"][0]
+
+
+def test_the_yellow_option_reaches_the_rules(nets):
+    from planner.agent import MomADv2Planner
+
+    m, route, _, _ = _yellow_scene(nets, 40.0)
+    for spec, want in (("", 3.0), ("yellow=off", None), ("yellow=on", 3.0)):
+        p = MomADv2Planner.from_spec(spec)
+        p.reset(m, route, 0)
+        assert p.selector.cfg.yellow_stop_decel_mps2 == want
