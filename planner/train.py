@@ -458,7 +458,6 @@ class Trainer:
             if done % a.eval_every == 0 or done == a.steps1:
                 m = evaluate_stage1(model, self.dv, self.vidx)
                 crit = self._criterion(m, "I", done)
-                model.train()
                 self.hist.append(dict(stage="I", step=done, train_loss=float(np.mean(run_loss[-a.eval_every:])), **m))
                 run_loss.clear()
                 bar.write(f"[stage I {done}] " + " ".join(f"{k}={v:.3f}" for k, v in m.items()))
@@ -514,7 +513,6 @@ class Trainer:
             if done % a.eval_every == 0 or done == a.steps2:
                 m = evaluate_stage2(model, self.dv, self.cache_va, self.vidx, K)
                 crit = self._criterion(m, "II", done, self.variants)
-                model.train()
                 self.hist.append(dict(stage="II", step=done, train_loss=float(np.mean(run_loss[-a.eval_every:])), **m))
                 run_loss.clear()
                 bar.write(f"[stage II {done}] " + " ".join(f"{k}={v:.3f}" for k, v in m.items()))
