@@ -28,13 +28,14 @@ class ClosedLoopScore:
     """A planner file's closed-loop result on a suite: means over its runs (a run with no score counts 0)."""
 
     epdms: float
+    epdms_se: float  # standard error of that mean over the runs (the criterion's own noise)
     runs: int
     ended_early: int  # runs that did not reach their route's end or the time limit
     at_fault_runs: int  # runs with at least one at-fault collision
     subscores: dict  # mean NC, DAC, EP, LK, HC, EC over the scored runs
 
     def as_dict(self) -> dict:
-        return {"cl_epdms": self.epdms, "cl_runs": self.runs, "cl_ended_early": self.ended_early,
+        return {"cl_epdms": self.epdms, "cl_epdms_se": self.epdms_se, "cl_runs": self.runs, "cl_ended_early": self.ended_early,
                 "cl_at_fault_runs": self.at_fault_runs, **{f"cl_{k}": v for k, v in self.subscores.items()}}
 
 
@@ -54,7 +55,9 @@ def summarize(records: list[dict]) -> ClosedLoopScore:
             if m.get(k) is not None:
                 v.append(float(m[k]))
     mean = lambda v: sum(v) / len(v) if v else float("nan")  # noqa: E731
-    return ClosedLoopScore(mean(eps), len(records), early, at_fault, {k: mean(v) for k, v in subs.items()})
+    m = mean(eps)
+    se = (sum((e - m) ** 2 for e in eps) / (len(eps) - 1) / len(eps)) ** 0.5 if len(eps) > 1 else float("nan")
+    return ClosedLoopScore(m, se, len(records), early, at_fault, {k: mean(v) for k, v in subs.items()})
 
 
 def score_checkpoint(ckpt: str, suite_path: str = DEV_SUITE, out_dir: str | None = None, workers: int = 2,
@@ -95,7 +98,7 @@ def main(argv=None) -> int:
             if not os.path.isfile(c):
                 raise InputError(f"planner file not found: {c}")
             s = score_checkpoint(c, a.suite, None, a.workers, a.opts)
-            print(f"{c}: EPDMS {s.epdms:.3f} over {s.runs} runs ({s.ended_early} ended early, {s.at_fault_runs} with an "
+            print(f"{c}: EPDMS {s.epdms:.3f} ± {s.epdms_se:.3f} (s.e.) over {s.runs} runs ({s.ended_early} ended early, {s.at_fault_runs} with an "
                   f"at-fault collision); " + " ".join(f"{k.upper()} {v:.3f}" for k, v in s.subscores.items()), flush=True)
     except InputError as e:
         print(f"planner.closed_loop: {e}", file=sys.stderr)

@@ -24,6 +24,7 @@ def test_summarize_counts_a_failed_run_as_zero_and_flags_early_ends():
                       _rec(status="failed", end=None), _rec(epdms=0.5, end="time limit reached")])
     assert s.runs == 4
     assert s.epdms == pytest.approx((0.9 + 0.6 + 0.0 + 0.5) / 4)
+    assert s.epdms_se == pytest.approx(0.18708, abs=1e-5)  # sample std 0.37417 / sqrt(4)
     assert (s.ended_early, s.at_fault_runs) == (2, 1)
     assert s.subscores["nc"] == pytest.approx(0.75) and s.subscores["dac"] == pytest.approx(1.0)
     assert s.as_dict()["cl_epdms"] == s.epdms
@@ -37,7 +38,7 @@ def test_training_keeps_the_candidate_that_drives_best(tmp_path, monkeypatch):
     def fake(path, suite, out_dir=None, workers=2, opts=cl.NETWORK_ALONE):
         meta = json.loads(torch.load(path, weights_only=True)["meta"])
         calls.append((meta["stage"], meta["step"], os.path.basename(path)))
-        return cl.ClosedLoopScore(1.0 / meta["step"], 2, 0, 0, {})
+        return cl.ClosedLoopScore(1.0 / meta["step"], 0.0, 2, 0, 0, {})
 
     monkeypatch.setattr(cl, "score_checkpoint", fake)
     data, out = _data(tmp_path), str(tmp_path / "out")
