@@ -326,13 +326,9 @@ class MomADv2Planner:
         t0 = time.perf_counter()
         feats = build_features(obs)
         t_feat = (time.perf_counter() - t0) * 1e3
-        seen = {}  # the candidates the rules ranked, as world poses: the Plan's candidates are the same array
-
-        def rank(c, p):  # (N,T,2) local candidates -> the rules' ranking
-            seen["local"], seen["world"] = c, obs.to_world(np.concatenate([c, headings(c)[..., None]], -1))
-            return self.selector.rank(obs, seen["world"], p, self.prev_plan)[0]
-
-        select = None if self.selector is None else rank
+        select = None if self.selector is None else (  # (N,T,2) local candidates -> the rules' ranking
+            lambda c, p: self.selector.rank(obs, obs.to_world(np.concatenate([c, headings(c)[..., None]], -1)), p,
+                                            self.prev_plan)[0])
         center = None
         if self.route is not None:
             s0 = obs.route_progress_m
@@ -343,11 +339,8 @@ class MomADv2Planner:
         xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s, select, center, off_road)
         self.network_ms[-1] += t_feat
         poses = np.column_stack([xy, headings(xy)])
-        if seen.get("local") is cands:
-            cand_world = seen["world"]
-        else:
-            cand_world = obs.to_world(np.concatenate([cands, headings(cands)[..., None]], -1))
+        cp = np.concatenate([cands, headings(cands)[..., None]], -1)
         self.timings_ms.append((time.perf_counter() - t0) * 1e3)
         world = obs.to_world(poses)
         self.prev_plan = (obs.time_s, world)
-        return Plan(world, DT, candidates=cand_world, info=dict(self.last_info))
+        return Plan(world, DT, candidates=obs.to_world(cp), info=dict(self.last_info))
