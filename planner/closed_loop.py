@@ -94,9 +94,10 @@ def main(argv=None) -> int:
     ap.add_argument("--workers", type=int, default=2)
     a = ap.parse_args(argv)
     try:
+        from planner.agent import load_model
+
         for c in a.ckpt:
-            if not os.path.isfile(c):
-                raise InputError(f"planner file not found: {c}")
+            load_model(c)  # a missing or corrupt file is one line here, not 20 failed runs
             s = score_checkpoint(c, a.suite, None, a.workers, a.opts)
             print(f"{c}: EPDMS {s.epdms:.3f} ± {s.epdms_se:.3f} (s.e.) over {s.runs} runs ({s.ended_early} ended early, {s.at_fault_runs} with an "
                   f"at-fault collision); " + " ".join(f"{k.upper()} {v:.3f}" for k, v in s.subscores.items()), flush=True)

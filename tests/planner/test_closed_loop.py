@@ -63,3 +63,12 @@ def test_a_planner_file_is_scored_by_driving_the_suite(tmp_path):
     assert s.runs == 1 and 0.0 < s.epdms <= 1.0
     rec = [json.loads(line) for line in open(tmp_path / "b" / "results.jsonl")]
     assert rec[0]["planner"].startswith("momadv2:select=learned,retime=off,ckpt=")
+
+
+def test_a_bad_planner_file_is_one_line_and_exit_2(tmp_path, capsys):
+    bad = tmp_path / "bad.pt"
+    bad.write_text("not a checkpoint")
+    for f in (str(bad), str(tmp_path / "absent.pt")):
+        assert cl.main([f]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and err[0].startswith("planner.closed_loop: ")
