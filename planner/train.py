@@ -571,6 +571,15 @@ class Trainer:
 
 def main(argv=None) -> int:
     a = _parser().parse_args(argv)
+    if a.cl_suite:  # a bad suite is one line now, not a crash at the first evaluation minutes into training
+        from cosim.batch.suite import load_suite
+        from cosim.errors import InputError
+
+        try:
+            load_suite(a.cl_suite)
+        except InputError as e:
+            print(f"planner.train: --cl-suite: {e}", file=sys.stderr)
+            return 2
     torch.set_num_threads(a.threads)
     torch.manual_seed(a.seed)
     np.random.seed(a.seed)

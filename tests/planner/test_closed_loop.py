@@ -42,7 +42,9 @@ def test_training_keeps_the_candidate_that_drives_best(tmp_path, monkeypatch):
 
     monkeypatch.setattr(cl, "score_checkpoint", fake)
     data, out = _data(tmp_path), str(tmp_path / "out")
-    assert main(["--data", data, "--out", out, "--cl-suite", "unused.toml"] + ARGS) == 0
+    suite = tmp_path / "stand_in.toml"  # loaded to check it, never driven (the stand-in criterion above)
+    suite.write_text(f'name = "s"\nplanners = ["momadv2"]\n[[scenarios]]\nnet = "{ROOT}/networks/t_junction.net.xml"\n')
+    assert main(["--data", data, "--out", out, "--cl-suite", str(suite)] + ARGS) == 0
     assert [(s, k) for s, k, _ in calls] == [("I", 4), ("I", 8), ("I", 10), ("II", 4), ("II", 6)]
     hist = json.load(open(os.path.join(out, "history.json")))
     assert all("cl_epdms" in r for r in hist)
@@ -72,3 +74,9 @@ def test_a_bad_planner_file_is_one_line_and_exit_2(tmp_path, capsys):
         assert cl.main([f]) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and err[0].startswith("planner.closed_loop: ")
+
+
+def test_training_with_a_bad_suite_stops_at_once(tmp_path, capsys):
+    assert main(["--data", str(tmp_path), "--out", str(tmp_path / "o"), "--cl-suite", str(tmp_path / "absent.toml")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "suite file not found" in err[0]
