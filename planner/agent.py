@@ -20,6 +20,8 @@ Options:
   rescore=on|off       with select=learned: SparseDrive's collision rescore (CV agent forecasts) + a route penalty
   yellow=on|off        with select=rules: a yellow light the ego can stop for at 3 m/s^2 counts as red (default on;
                        off: the rules see red lights only, as before 2026-12-16)
+  redplan=on|off       with select=rules: a plan whose waypoints after the 4 s scoring horizon enter a red
+                       on-route connector fails TLC too (default on; off: the 4 s horizon only, as before 2026-12-17)
   ckpt=PATH            another planner file
   jit=on|off           run the network as frozen TorchScript traces (planner.traced; default on: the same
                        outputs to float32 rounding, ~2 ms faster per plan) or eagerly
@@ -80,7 +82,7 @@ def parse_opts(opts: str) -> dict:
         k, v = k.strip(), v.strip()
         if not eq or not v:
             raise InputError(f"bad momadv2 option '{part}' (expected key=value)")
-        if k in ("ssmq", "fmref", "rescore", "retime", "jit", "yellow"):
+        if k in ("ssmq", "fmref", "rescore", "retime", "jit", "yellow", "redplan"):
             if v.lower() not in _ONOFF:
                 raise InputError(f"momadv2 option {k} must be on or off, not '{v}'")
             out[k] = _ONOFF[v.lower()]
@@ -111,7 +113,7 @@ def parse_opts(opts: str) -> dict:
         elif k == "ckpt":
             out[k] = v
         else:
-            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, select, yellow, ckpt, jit)")
+            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, select, yellow, redplan, ckpt, jit)")
     return out
 
 
@@ -194,7 +196,7 @@ class MomADv2Planner:
     def __init__(self, ckpt: str | None = None, ssmq: bool = True, fmref: bool = True, memory: str | None = None,
                  temporal: str | None = None, K: int | None = None, solver: str | None = None, S: int | None = None,
                  rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules",
-                 jit: bool = True, yellow: bool = True):
+                 jit: bool = True, yellow: bool = True, redplan: bool = True):
         torch.set_num_threads(1)
         self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
         cfg = self.model.cfg
@@ -219,7 +221,8 @@ class MomADv2Planner:
         self.use_fmref, self.rescore, self.retime = fmref and not self.baseline_only, rescore, retime
         self.select, self.selector, self.route, self.prev_plan = select, None, None, None
         self.snap = snap
-        self.select_cfg = SelectConfig() if yellow else SelectConfig(yellow_stop_decel_mps2=None)
+        self.select_cfg = SelectConfig(yellow_stop_decel_mps2=SelectConfig.yellow_stop_decel_mps2 if yellow else None,
+                                       red_whole_plan=redplan)
         self.K = K or cfg.ssmq.K
         self.solver, self.S = solver or cfg.fmref.solver, S or cfg.fmref.S
         strategy = self.model.ssmq.cfg.strategy

@@ -18,6 +18,8 @@ from cosim.map.netmap import MapData
 from cosim.map.route import Route
 from cosim.scoring.executed import score_executed, selection_score
 from cosim.scoring.config import ScorerConfig
+from cosim.scoring.ego_area import ego_geometry
+from cosim.scoring.shapes import boxes_hit_polygons
 from cosim.planners.idm_policy import stoppable_yellow
 from cosim.types import Observation, TLState
 
@@ -31,6 +33,8 @@ class SelectConfig:
     plan_dt_s: float = 0.5
     yellow_stop_decel_mps2: float | None = 3.0  # a yellow light the ego can stop for at this rate counts as red
     # (as for the IDM / PDM-Closed proposals, cosim.planners.idm_policy); None: yellow never stops the ego
+    red_whole_plan: bool = True  # TLC over the whole plan (6 s), not only NAVSIM's 4 s scoring horizon ...
+    red_creep_mps: float = 3.0  # ... where the plan is slower than this there (creeping or standing on red)
 
 
 class RuleSelector:
@@ -51,8 +55,10 @@ class RuleSelector:
              prev: tuple[float, np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """poses_world (N,T,3) plans at plan_dt_s, prob (N,) learned mode probabilities, prev = (time_s,
         (T,3) world poses) of the previous plan -> (N,) final ranking, (N,) rule score (0 = fails a multiplier)."""
-        scores = score_executed(self._planning_view(obs), poses_world, self.layers, self.m.num_lanes, self.scorer,
-                                self.cfg.plan_dt_s)
+        view = self._planning_view(obs)
+        scores = score_executed(view, poses_world, self.layers, self.m.num_lanes, self.scorer, self.cfg.plan_dt_s)
+        if self.cfg.red_whole_plan:
+            scores = {**scores, "tlc": scores["tlc"] * ~self._red_after_horizon(view, poses_world)}
         rule = selection_score(scores, self.scorer)
         self.last_scores = scores
         final = rule + self.cfg.learned_weight * prob + self._consistency(obs.time_s, poses_world, prev)
@@ -72,6 +78,38 @@ class RuleSelector:
             return obs
         mp = obs.map
         return replace(obs, map=replace(mp, tl_state=np.where(stop, TLState.RED, mp.tl_state).astype(mp.tl_state.dtype)))
+
+    def _red_after_horizon(self, view: Observation, poses_world: np.ndarray) -> np.ndarray:
+        """(N,) bool: a waypoint after the 4 s scoring horizon where the plan is slower than red_creep_mps puts
+        the ego's box on a red on-route connector (the lights as now). Why: a plan that brakes gently passes a
+        4 s TLC while it will stop beyond the stop line; re-planned every 0.5 s, the rules kept choosing such
+        plans and the ego crept into the junction on red (measured: suites/unseen.toml's grid, seed 2005: 6.5
+        m/s at yellow, 0.7 m/s^2 of braking, 37 s standing past the line, TLC 0.34), where a mode that stops in
+        time existed. Only slow waypoints: a plan still fast there is re-planned before it reaches the light
+        (flagging those too braked earlier and harder for every red ahead: default suite -0.004 EPDMS, HC)."""
+        k0 = int(round(self.scorer.horizon_steps * self.scorer.dt_s / self.cfg.plan_dt_s))
+        late = poses_world[:, k0:]
+        n, t = late.shape[:2]
+        out = np.zeros(n, bool)
+        if t == 0:
+            return out
+        step = np.linalg.norm(np.diff(poses_world[:, k0 - 1:, :2], axis=1), axis=-1)  # (N, t) m per waypoint
+        slow = step < self.cfg.red_creep_mps * self.cfg.plan_dt_s
+        if not slow.any():
+            return out
+        lane_states = np.zeros((1, self.m.num_lanes), np.int8)
+        lane_states[0, view.map.lane] = view.map.tl_state
+        red = np.flatnonzero(self.layers.red_light_mask(lane_states)[0])
+        if red.shape[0] == 0:
+            return out
+        states = np.zeros((n, t, 11))
+        states[..., :3] = late
+        geo = ego_geometry(states, self.scorer)
+        corners, boxes = geo.corners.reshape(-1, 4, 2), geo.boxes.reshape(-1, 5)
+        pair, poly = np.divmod(np.arange(n * t * red.shape[0]), red.shape[0])
+        hit = boxes_hit_polygons(corners[pair], boxes[pair], red[poly], self.layers.smap.index) & slow.reshape(-1)[pair]
+        out[np.unique(pair[hit] // t)] = True
+        return out
 
     def _consistency(self, t_s: float, poses: np.ndarray, prev) -> np.ndarray | float:
         if prev is None or self.cfg.consistency_weight <= 0:

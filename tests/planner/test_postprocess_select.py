@@ -266,3 +266,60 @@ def test_the_yellow_option_reaches_the_rules(nets):
         p = MomADv2Planner.from_spec(spec)
         p.reset(m, route, 0)
         assert p.selector.cfg.yellow_stop_decel_mps2 == want
+
+
+def _red_scene(nets, gap_m=27.0, v=8.0):
+    """The ego on the crossing's west arm at v, its front bumper gap_m before the stop line, every light red;
+    candidates (0.5 s poses): brake gently at 1 m/s^2 (its front 3 m before the line at 4 s, 3 m past it at
+    6 s), brake to stand 2 m before the line, and hold 5 m/s (past the line at 5.4 s, still at 5 m/s)."""
+    from cosim.map import load_map
+    from cosim.map.route import build_route
+    from cosim.observation import ObservationBuilder
+    from cosim.types import AgentStates
+    from cosim.control.state import make_state
+    from cosim.vehicle import PACIFICA
+
+    m = load_map(nets["cross"])
+    route = build_route(m, ["w_in", "c_e"])
+    s0 = float(route.junction_s_m[0, 0]) - PACIFICA.front_length_m - gap_m
+    x, y, h = route.centerline.interpolate(np.array([s0]))[0]
+    ego = make_state(x, y, h, v)
+    n_links = int(m.lane_link[m.lane_tls >= 0].max()) + 1
+    none = AgentStates(np.zeros(0, np.int64), np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0),
+                       np.zeros(0), np.zeros(0, np.int8))
+    obs = ObservationBuilder(m, route).build(3, 2, 1.5, ego, ego[None], none, ("r" * n_links,), s0)
+    t = 0.5 * np.arange(1, 13)
+    out = []
+    for a in (1.0, v * v / (2.0 * (gap_m - 2.0))):
+        tc = np.minimum(t, v / a)
+        out.append(route.centerline.interpolate(s0 + v * tc - 0.5 * a * tc ** 2))
+    out.append(route.centerline.interpolate(s0 + 5.0 * t))
+    return m, route, obs, np.stack(out)
+
+
+def test_rules_see_a_red_light_the_plan_reaches_after_the_scoring_horizon(nets):
+    """A gently braking plan that passes NAVSIM's 4 s TLC but stops past the stop line fails TLC in the rules;
+    the plan that stops before the line wins. With the 4 s horizon only (redplan=off), the gentle plan's
+    extra progress wins and the ego creeps into the junction on red. A plan still at 5 m/s when it reaches
+    the line after 4 s is not held back (it is re-planned long before it gets there)."""
+    from planner.select import RuleSelector, SelectConfig
+
+    m, route, obs, cands = _red_scene(nets)
+    prob = np.full(3, 1.0 / 3.0)
+    got = {}
+    for whole in (True, False):
+        sel = RuleSelector(m, route, cfg=SelectConfig(red_whole_plan=whole))
+        rank, _ = sel.rank(obs, cands, prob)
+        got[whole] = (int(np.argmax(rank)), sel.last_scores["tlc"].copy())
+    assert got[True][0] != 0 and list(got[True][1]) == [0.0, 1.0, 1.0]
+    assert got[False][0] == 0 and list(got[False][1]) == [1.0, 1.0, 1.0]
+
+
+def test_the_redplan_option_reaches_the_rules(nets):
+    from planner.agent import MomADv2Planner
+
+    m, route, _, _ = _red_scene(nets)
+    for spec, want in (("", True), ("redplan=off", False), ("redplan=on", True)):
+        p = MomADv2Planner.from_spec(spec)
+        p.reset(m, route, 0)
+        assert p.selector.cfg.red_whole_plan is want
