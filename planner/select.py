@@ -19,7 +19,6 @@ from cosim.map.route import Route
 from cosim.scoring.executed import score_executed, selection_score
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.ego_area import ego_geometry
-from cosim.scoring.shapes import boxes_hit_polygons
 from cosim.planners.idm_policy import stoppable_yellow
 from cosim.types import Observation, TLState
 
@@ -97,18 +96,29 @@ class RuleSelector:
         slow = step < self.cfg.red_creep_mps * self.cfg.plan_dt_s
         if not slow.any():
             return out
-        lane_states = np.zeros((1, self.m.num_lanes), np.int8)
-        lane_states[0, view.map.lane] = view.map.tl_state
-        red = np.flatnonzero(self.layers.red_light_mask(lane_states)[0])
-        if red.shape[0] == 0:
+        red_lanes = view.map.lane[view.map.tl_state == TLState.RED]
+        if red_lanes.shape[0] == 0:
             return out
-        states = np.zeros((n, t, 11))
-        states[..., :3] = late
+        lane_states = np.zeros((1, self.m.num_lanes), np.int8)
+        lane_states[0, red_lanes] = TLState.RED
+        red = np.flatnonzero(self.layers.red_light_mask(lane_states)[0])
+        which = np.flatnonzero(slow.reshape(-1))  # (cand, waypoint) entries to test: the slow ones only
+        states = np.zeros((1, which.shape[0], 11))
+        states[0, :, :3] = late.reshape(-1, 3)[which]
         geo = ego_geometry(states, self.scorer)
-        corners, boxes = geo.corners.reshape(-1, 4, 2), geo.boxes.reshape(-1, 5)
-        pair, poly = np.divmod(np.arange(n * t * red.shape[0]), red.shape[0])
-        hit = boxes_hit_polygons(corners[pair], boxes[pair], red[poly], self.layers.smap.index) & slow.reshape(-1)[pair]
-        out[np.unique(pair[hit] // t)] = True
+        # the box's corners and front and rear middles in a red connector: a planning rule, not the TLC metric
+        # (its exact box-polygon test cost 0.3 ms a plan; a box entering a connector does so corner first)
+        c = geo.corners[0]  # (K, 4, 2) FL, RL, RR, FR
+        pts = np.concatenate([c, 0.5 * (c[:, :1] + c[:, 3:]), 0.5 * (c[:, 1:2] + c[:, 2:3])], axis=1)  # (K, 6, 2)
+        lo, hi = pts.reshape(-1, 2).min(0), pts.reshape(-1, 2).max(0)
+        bb = self.layers.smap.index.bbox[red]
+        red = red[(bb[:, 0] <= hi[0]) & (bb[:, 2] >= lo[0]) & (bb[:, 1] <= hi[1]) & (bb[:, 3] >= lo[1])]
+        if red.shape[0] == 0:  # no red connector near the slow waypoints
+            return out
+        mask = np.zeros(self.layers.smap.n_polygons, bool)
+        mask[red] = True
+        hit_pt, _ = self.layers.smap.index.query(pts.reshape(-1, 2), mask)
+        out[np.unique(which[hit_pt // pts.shape[1]] // t)] = True
         return out
 
     def _consistency(self, t_s: float, poses: np.ndarray, prev) -> np.ndarray | float:
