@@ -15,6 +15,8 @@ Options:
   snap=center|blend|lanes|off  put re-timed waypoints on the route centre line, starting from the ego's own
                        offset (default) / pull them onto it keeping a fading share of the network's offset
                        (blend, the earlier default) / onto the nearest on-route lane
+  kinks=soft|raw       the route centre line the re-timed modes are snapped to and continued along: its kinks
+                       (SUMO's internal lanes) rounded off, planner.postprocess.soften_kinks (default) / as in the net
   select=rules|learned choose with the NAVSIM rules + 0.3 p + a consistency bonus (PLUTO-style,
                        planner.select; default), or by the learned score alone (with `rescore`)
   rescore=on|off       with select=learned: SparseDrive's collision rescore (CV agent forecasts) + a route penalty
@@ -43,7 +45,7 @@ from cosim.types import Observation, Plan
 from planner.features import DT, build_features, collate
 from planner.fmref import cumsum
 from planner.model import ModelConfig, MomADv2Model
-from planner.postprocess import brake_along, on_route_lines, retime, snap_to_center, snap_to_lanes
+from planner.postprocess import soften_kinks, brake_along, on_route_lines, retime, snap_to_center, snap_to_lanes
 from planner.select import RuleSelector, SelectConfig
 from planner.selective_ssm import TEMPORAL_MODELS
 from planner.ssmq import MEMORY_STRATEGIES, SSMQ, MemoryEntry, PlanningMemory
@@ -106,6 +108,10 @@ def parse_opts(opts: str) -> dict:
             if v not in ("center", "blend", "lanes", "off"):
                 raise InputError(f"momadv2 snap must be center, blend, lanes or off, not '{v}'")
             out[k] = v
+        elif k == "kinks":
+            if v not in ("soft", "raw"):
+                raise InputError(f"momadv2 kinks must be soft or raw, not '{v}'")
+            out[k] = v
         elif k == "select":
             if v not in ("rules", "learned"):
                 raise InputError(f"momadv2 select must be rules or learned, not '{v}'")
@@ -113,7 +119,7 @@ def parse_opts(opts: str) -> dict:
         elif k == "ckpt":
             out[k] = v
         else:
-            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, select, yellow, redplan, ckpt, jit)")
+            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, kinks, select, yellow, redplan, ckpt, jit)")
     return out
 
 
@@ -196,7 +202,7 @@ class MomADv2Planner:
     def __init__(self, ckpt: str | None = None, ssmq: bool = True, fmref: bool = True, memory: str | None = None,
                  temporal: str | None = None, K: int | None = None, solver: str | None = None, S: int | None = None,
                  rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules",
-                 jit: bool = True, yellow: bool = True, redplan: bool = True):
+                 jit: bool = True, yellow: bool = True, redplan: bool = True, kinks: str = "soft"):
         torch.set_num_threads(1)
         self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
         cfg = self.model.cfg
@@ -220,7 +226,7 @@ class MomADv2Planner:
         self.use_ssmq = ssmq and self.model.ssmq.cfg.strategy != "none" and not self.baseline_only
         self.use_fmref, self.rescore, self.retime = fmref and not self.baseline_only, rescore, retime
         self.select, self.selector, self.route, self.prev_plan = select, None, None, None
-        self.snap = snap
+        self.snap, self.soft_kinks = snap, kinks == "soft"
         self.select_cfg = SelectConfig(yellow_stop_decel_mps2=SelectConfig.yellow_stop_decel_mps2 if yellow else None,
                                        red_whole_plan=redplan)
         self.K = K or cfg.ssmq.K
@@ -336,6 +342,8 @@ class MomADv2Planner:
         if self.route is not None:
             s0 = obs.route_progress_m
             ahead = self.route.centerline.interpolate(s0 - 5.0 + 2.0 * np.arange(130))[:, :2]
+            if self.soft_kinks:  # the line the plans are snapped to and continued along, not the one they are scored on
+                ahead = soften_kinks(ahead)
             center = Polyline.from_points(obs.to_local(ahead))
         off_road = None if self.selector is None else (  # (...,2) local waypoints -> (...) outside the road
             lambda c: self.selector.off_road(obs.to_world(np.concatenate([c, np.zeros_like(c[..., :1])], -1))))

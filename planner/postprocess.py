@@ -240,3 +240,26 @@ def on_route_lines(feats: dict) -> np.ndarray | None:
     pm, at = feats["poly_mask"], feats["poly_attrs"]
     sel = pm & (at[:, 1] > 0.5) & ((at[:, 0] == 0) | (at[:, 0] == 3))
     return feats["polys"][sel].astype(float) if sel.any() else None
+
+
+def soften_kinks(points: np.ndarray, max_turn_rad: float = 0.2, passes: int = 3) -> np.ndarray:
+    """(K,2) evenly spaced centre-line points -> (K,2): each vertex that turns by more than max_turn_rad, and its
+    two neighbours, replaced by (previous + 2 x itself + next) / 4, pass by pass. Straights and curves gentler
+    than max_turn_rad per spacing are returned bit for bit.
+
+    Why: SUMO's internal lanes turn in kinks (netgenerate's random net: a 1.4 m connector turning 50 degrees; 35 of
+    its 273 connectors turn more than 10 degrees per metre, the roundabout's ring too); a plan snapped onto such a
+    line asks for a heading step the tracker cannot follow, and the ego left every sharp turn 1.2-1.5 m off the
+    line, swinging to the other side after it (DAC). At 2 m spacing and 0.2 rad a 50-degree kink becomes a curve
+    that cuts its corner by 0.8 m."""
+    p = np.array(points, float)
+    for _ in range(passes):
+        d = np.diff(p, axis=0)
+        ang = np.arctan2(d[:, 1], d[:, 0])
+        turn = np.abs((ang[1:] - ang[:-1] + np.pi) % (2 * np.pi) - np.pi)  # (K-2,) at the interior vertices
+        k = np.flatnonzero(turn > max_turn_rad) + 1
+        if k.shape[0] == 0:
+            break
+        idx = np.unique(np.clip(np.concatenate([k - 1, k, k + 1]), 1, len(p) - 2))
+        p[idx] = 0.25 * (p[idx - 1] + 2.0 * p[idx] + p[idx + 1])
+    return p

@@ -323,3 +323,39 @@ def test_the_redplan_option_reaches_the_rules(nets):
         p = MomADv2Planner.from_spec(spec)
         p.reset(m, route, 0)
         assert p.selector.cfg.red_whole_plan is want
+
+
+def test_soften_kinks_rounds_a_kinked_connector_and_leaves_smooth_lines_bit_for_bit():
+    from planner.postprocess import soften_kinks
+
+    straight = np.column_stack([2.0 * np.arange(40), np.full(40, 3.0)])
+    th = 2.0 * np.arange(40) / 50.0  # a 50 m radius at 2 m spacing: 0.04 rad per vertex
+    arc = np.column_stack([50.0 * np.sin(th), 50.0 * (1.0 - np.cos(th))])
+    for line in (straight, arc):
+        np.testing.assert_array_equal(soften_kinks(line), line)
+    # 20 m straight, then 50 degrees to the right at one vertex (a netgenerate connector)
+    a = -np.radians(50.0)
+    kink = np.vstack([np.column_stack([2.0 * np.arange(11), np.zeros(11)]),
+                      np.array([20.0, 0.0]) + 2.0 * np.arange(1, 11)[:, None] * np.array([[np.cos(a), np.sin(a)]])])
+    out = soften_kinks(kink)
+
+    def max_turn(p):
+        d = np.diff(p, axis=0)
+        h = np.arctan2(d[:, 1], d[:, 0])
+        return np.abs((np.diff(h) + np.pi) % (2 * np.pi) - np.pi).max()
+
+    assert max_turn(kink) == pytest.approx(-a)
+    assert max_turn(out) < 0.45 * -a  # the heading step spread over the neighbouring vertices
+    assert np.abs(out - kink).max() < 0.8  # the corner is cut by less than a metre
+    np.testing.assert_array_equal(out[[0, -1]], kink[[0, -1]])
+    np.testing.assert_array_equal(out[:7], kink[:7])  # away from the kink nothing moves
+
+
+def test_the_kinks_option_reaches_the_planner():
+    from cosim.errors import InputError
+    from planner.agent import MomADv2Planner, parse_opts
+
+    assert MomADv2Planner.from_spec("").soft_kinks is True
+    assert MomADv2Planner.from_spec("kinks=raw").soft_kinks is False
+    with pytest.raises(InputError, match="kinks"):
+        parse_opts("kinks=round")
