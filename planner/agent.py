@@ -22,6 +22,8 @@ Options:
   rescore=on|off       with select=learned: SparseDrive's collision rescore (CV agent forecasts) + a route penalty
   yellow=on|off        with select=rules: a yellow light the ego can stop for at 3 m/s^2 counts as red (default on;
                        off: the rules see red lights only, as before 2026-12-16)
+  cones=avoid|touch    with select=rules: a plan that hits a static object (a cone) fails NC (default avoid) /
+                       is only halved, as NAVSIM's NC 0.5 scores it (touch: as before 2026-12-16 11:30)
   redplan=on|off       with select=rules: a plan whose waypoints after the 4 s scoring horizon enter a red
                        on-route connector fails TLC too (default on; off: the 4 s horizon only, as before 2026-12-17)
   ckpt=PATH            another planner file
@@ -108,6 +110,10 @@ def parse_opts(opts: str) -> dict:
             if v not in ("center", "blend", "lanes", "off"):
                 raise InputError(f"momadv2 snap must be center, blend, lanes or off, not '{v}'")
             out[k] = v
+        elif k == "cones":
+            if v not in ("avoid", "touch"):
+                raise InputError(f"momadv2 cones must be avoid or touch, not '{v}'")
+            out[k] = v
         elif k == "kinks":
             if v not in ("soft", "raw"):
                 raise InputError(f"momadv2 kinks must be soft or raw, not '{v}'")
@@ -119,7 +125,7 @@ def parse_opts(opts: str) -> dict:
         elif k == "ckpt":
             out[k] = v
         else:
-            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, kinks, select, yellow, redplan, ckpt, jit)")
+            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, kinks, select, yellow, redplan, cones, ckpt, jit)")
     return out
 
 
@@ -202,7 +208,8 @@ class MomADv2Planner:
     def __init__(self, ckpt: str | None = None, ssmq: bool = True, fmref: bool = True, memory: str | None = None,
                  temporal: str | None = None, K: int | None = None, solver: str | None = None, S: int | None = None,
                  rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules",
-                 jit: bool = True, yellow: bool = True, redplan: bool = True, kinks: str = "soft"):
+                 jit: bool = True, yellow: bool = True, redplan: bool = True, kinks: str = "soft",
+                 cones: str = "avoid"):
         torch.set_num_threads(1)
         self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
         cfg = self.model.cfg
@@ -228,7 +235,7 @@ class MomADv2Planner:
         self.select, self.selector, self.route, self.prev_plan = select, None, None, None
         self.snap, self.soft_kinks = snap, kinks == "soft"
         self.select_cfg = SelectConfig(yellow_stop_decel_mps2=SelectConfig.yellow_stop_decel_mps2 if yellow else None,
-                                       red_whole_plan=redplan)
+                                       red_whole_plan=redplan, static_fatal=cones == "avoid")
         self.K = K or cfg.ssmq.K
         self.solver, self.S = solver or cfg.fmref.solver, S or cfg.fmref.S
         strategy = self.model.ssmq.cfg.strategy

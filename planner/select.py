@@ -34,6 +34,7 @@ class SelectConfig:
     # (as for the IDM / PDM-Closed proposals, cosim.planners.idm_policy); None: yellow never stops the ego
     red_whole_plan: bool = True  # TLC over the whole plan (6 s), not only NAVSIM's 4 s scoring horizon ...
     red_creep_mps: float = 3.0  # ... where the plan is slower than this there (creeping or standing on red)
+    static_fatal: bool = True  # hitting a static object (a cone; NAVSIM's NC 0.5) fails NC in the ranking
 
 
 class RuleSelector:
@@ -58,6 +59,11 @@ class RuleSelector:
         scores = score_executed(view, poses_world, self.layers, self.m.num_lanes, self.scorer, self.cfg.plan_dt_s)
         if self.cfg.red_whole_plan:
             scores = {**scores, "tlc": scores["tlc"] * ~self._red_after_horizon(view, poses_world)}
+        if self.cfg.static_fatal:
+            # NAVSIM halves a plan that hits a cone; a ranking that only halves it chose to plough through a work
+            # zone's cones when every mode stayed in the closed lane (grid_hard, lane-closure, seed 3000: 9 cones
+            # hit, 9 at-fault collisions); failing it, the planner brakes for them (0 hit)
+            scores = {**scores, "nc": np.where(scores["nc"] == 0.5, 0.0, scores["nc"])}
         rule = selection_score(scores, self.scorer)
         self.last_scores = scores
         final = rule + self.cfg.learned_weight * prob + self._consistency(obs.time_s, poses_world, prev)

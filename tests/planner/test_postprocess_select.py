@@ -359,3 +359,36 @@ def test_the_kinks_option_reaches_the_planner():
     assert MomADv2Planner.from_spec("kinks=raw").soft_kinks is False
     with pytest.raises(InputError, match="kinks"):
         parse_opts("kinks=round")
+
+
+def test_rules_brake_for_a_cone_instead_of_touching_it(nets):
+    """A cone 12 m ahead at 10 m/s: every candidate hits it (NAVSIM's NC 0.5). Halved only (cones=touch), a plan
+    is still chosen and the ego ploughs on; failing NC (the default), every mode fails and the planner brakes."""
+    from cosim.map import load_map
+    from cosim.map.route import build_route
+    from cosim.observation import ObservationBuilder
+    from cosim.types import AgentStates, AgentType
+    from cosim.control.state import make_state
+    from planner.agent import MomADv2Planner
+    from planner.select import RuleSelector, SelectConfig
+
+    m = load_map(nets["straight"])
+    route = build_route(m, ["ab"])
+    y = float(route.centerline.points[0, 1])
+    ego = make_state(100.0, y, 0.0, 10.0)
+    cone = AgentStates(np.array([900001]), np.array([[112.0 + 1.461 + 2.6, y]]), np.zeros(1), np.zeros(1), np.zeros(1),
+                       np.full(1, 0.4), np.full(1, 0.4), np.array([int(AgentType.STATIC)], np.int8))
+    obs = ObservationBuilder(m, route).build(3, 2, 1.5, ego, ego[None], cone, (), 100.0)
+    t = 0.5 * np.arange(1, 13)
+    keep = np.column_stack([100 + 10 * t, np.full(12, y), np.zeros(12)])
+    tc = np.minimum(t, 10 / 3.0)
+    brake = np.column_stack([100 + 10 * tc - 1.5 * tc ** 2, np.full(12, y), np.zeros(12)])
+    cands, prob = np.stack([keep, brake]), np.array([0.5, 0.5])
+    touch = RuleSelector(m, route, cfg=SelectConfig(static_fatal=False))
+    rank, _ = touch.rank(obs, cands, prob)
+    assert list(touch.last_scores["nc"]) == [0.5, 0.5] and (rank > 0).any()
+    avoid = RuleSelector(m, route, cfg=SelectConfig())
+    rank, _ = avoid.rank(obs, cands, prob)
+    assert list(avoid.last_scores["nc"]) == [0.0, 0.0] and (rank <= 0).all()  # -> the planner's brake fallback
+    assert MomADv2Planner.from_spec("").select_cfg.static_fatal is True
+    assert MomADv2Planner.from_spec("cones=touch").select_cfg.static_fatal is False
