@@ -17,6 +17,8 @@ Options:
                        (blend, the earlier default) / onto the nearest on-route lane
   kinks=soft|raw       the route centre line the re-timed modes are snapped to and continued along: its kinks
                        (SUMO's internal lanes) rounded off, planner.postprocess.soften_kinks (default) / as in the net
+  stops=on|off         with select=rules: three comfortable stops (1.5 / 2.5 / 3.5 m/s^2, jerk-limited) along the
+                       route centre line join the candidates (default on; off: the network's modes only)
   select=rules|learned choose with the NAVSIM rules + 0.3 p + a consistency bonus (PLUTO-style,
                        planner.select; default), or by the learned score alone (with `rescore`)
   rescore=on|off       with select=learned: SparseDrive's collision rescore (CV agent forecasts) + a route penalty
@@ -43,11 +45,12 @@ import torch
 
 from cosim.errors import InputError
 from cosim.map.polyline import Polyline
+from cosim.vehicle import PACIFICA
 from cosim.types import Observation, Plan
 from planner.features import DT, build_features, collate
 from planner.fmref import cumsum
 from planner.model import ModelConfig, MomADv2Model
-from planner.postprocess import soften_kinks, brake_along, on_route_lines, retime, snap_to_center, snap_to_lanes
+from planner.postprocess import comfort_stops, soften_kinks, brake_along, on_route_lines, retime, snap_to_center, snap_to_lanes
 from planner.select import RuleSelector, SelectConfig
 from planner.selective_ssm import TEMPORAL_MODELS
 from planner.ssmq import MEMORY_STRATEGIES, SSMQ, MemoryEntry, PlanningMemory
@@ -86,7 +89,7 @@ def parse_opts(opts: str) -> dict:
         k, v = k.strip(), v.strip()
         if not eq or not v:
             raise InputError(f"bad momadv2 option '{part}' (expected key=value)")
-        if k in ("ssmq", "fmref", "rescore", "retime", "jit", "yellow", "redplan"):
+        if k in ("ssmq", "fmref", "rescore", "retime", "jit", "yellow", "redplan", "stops"):
             if v.lower() not in _ONOFF:
                 raise InputError(f"momadv2 option {k} must be on or off, not '{v}'")
             out[k] = _ONOFF[v.lower()]
@@ -125,8 +128,12 @@ def parse_opts(opts: str) -> dict:
         elif k == "ckpt":
             out[k] = v
         else:
-            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, kinks, select, yellow, redplan, cones, ckpt, jit)")
+            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, kinks, stops, select, yellow, redplan, cones, ckpt, jit)")
     return out
+
+
+STOP_DECELS_MPS2 = (1.5, 2.5, 3.5)  # stops=on: the braking rates of the extra stop candidates ...
+STOP_CRAWL_MPS = 3.0  # ... none of which may be slower than this with the ego's box inside a junction
 
 
 def headings(xy: np.ndarray, min_step: float = 0.3) -> np.ndarray:
@@ -209,7 +216,7 @@ class MomADv2Planner:
                  temporal: str | None = None, K: int | None = None, solver: str | None = None, S: int | None = None,
                  rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules",
                  jit: bool = True, yellow: bool = True, redplan: bool = True, kinks: str = "soft",
-                 cones: str = "avoid"):
+                 cones: str = "avoid", stops: bool = True):
         torch.set_num_threads(1)
         self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
         cfg = self.model.cfg
@@ -233,7 +240,7 @@ class MomADv2Planner:
         self.use_ssmq = ssmq and self.model.ssmq.cfg.strategy != "none" and not self.baseline_only
         self.use_fmref, self.rescore, self.retime = fmref and not self.baseline_only, rescore, retime
         self.select, self.selector, self.route, self.prev_plan = select, None, None, None
-        self.snap, self.soft_kinks = snap, kinks == "soft"
+        self.snap, self.soft_kinks, self.stops = snap, kinks == "soft", stops
         self.select_cfg = SelectConfig(yellow_stop_decel_mps2=SelectConfig.yellow_stop_decel_mps2 if yellow else None,
                                        red_whole_plan=redplan, static_fatal=cones == "avoid")
         self.K = K or cfg.ssmq.K
@@ -265,12 +272,13 @@ class MomADv2Planner:
 
     @torch.inference_mode()
     def plan_local(self, feats: dict, frame_id: int, prev_id: int, time_s: float,
-                   select=None, center=None, off_road=None) -> tuple[np.ndarray, np.ndarray]:
+                   select=None, center=None, off_road=None, junctions_m=None) -> tuple[np.ndarray, np.ndarray]:
         """Ego-frame (T,2) plan and the (N,T,2) candidates it was chosen from, from one frame's features.
 
-        select(cands (N,T,2), prob (N,)) -> (N,) ranking (<= 0 everywhere: brake) replaces the default
+        select(cands (N,T,2), prob (N,), must_comply (N,) bool) -> (N,) ranking (<= 0 everywhere: brake) replaces the default
         choice (classification + SparseDrive collision rescore + route penalty); center: the route
-        centre line ahead (ego-frame Polyline) along which re-timed plans continue past their end."""
+        centre line ahead (ego-frame Polyline) along which re-timed plans continue past their end; junctions_m
+        (J,2): the route's junctions as (entry, exit) arc lengths from the ego's rear axle (for the stop candidates)."""
         t_start = time.perf_counter()
         model, cfg = self.model, self.model.cfg
         b = collate([compact(feats)])
@@ -313,8 +321,28 @@ class MomADv2Planner:
                 cands = snap_to_lanes(cands, center.points[None])
             elif self.snap == "lanes":
                 cands = snap_to_lanes(cands, on_route_lines(feats))
+        n_stops = 0
+        if select is not None and self.stops and self.retime and center is not None:
+            # comfortable stops along the route centre line, joined from the ego's offset as the modes are: the
+            # rules can then brake for a light or a queue at 1.5-3.5 m/s^2 where the modes offer only going on
+            # or a hard stop (their learned p: 0)
+            prof = comfort_stops(v0, a0, STOP_DECELS_MPS2, cands.shape[1])
+            if junctions_m is not None and len(junctions_m):
+                # never one that slows to a crawl with the ego's box inside a junction: standing there, in the
+                # crossing traffic's path, it was hit (measured: unseen_spider, seed 2016, a left turn)
+                slow = np.diff(np.concatenate([np.zeros((len(prof), 1)), prof], 1), axis=1) < STOP_CRAWL_MPS * DT
+                lo, hi = prof - PACIFICA.rear_length_m, prof + PACIFICA.front_length_m  # (D,T) the box on the route
+                inside = ((junctions_m[:, 0][None, None] < hi[..., None]) & (junctions_m[:, 1][None, None] > lo[..., None])).any(-1)
+                prof = prof[~(slow & inside).any(1)]
+            if len(prof):
+                s_ego = float(center.project(np.zeros(2))[0])
+                stops = snap_to_center(center.interpolate(s_ego + prof)[..., :2], center, off_road=off_road)
+                cands = np.concatenate([cands, stops])
+                prob = np.concatenate([prob, np.zeros(len(stops))])
+                n_stops = len(stops)
         if select is not None:
-            score = select(cands, prob)
+            # the stop candidates count only where they pass every multiplier (RuleSelector.rank)
+            score = select(cands, prob, np.arange(len(cands)) >= len(cands) - n_stops)
         else:
             score = logits.copy()
             if self.rescore:  # SparseDrive collision rescore + a route (drivable-corridor) penalty
@@ -343,8 +371,8 @@ class MomADv2Planner:
         feats = build_features(obs)
         t_feat = (time.perf_counter() - t0) * 1e3
         select = None if self.selector is None else (  # (N,T,2) local candidates -> the rules' ranking
-            lambda c, p: self.selector.rank(obs, obs.to_world(np.concatenate([c, headings(c)[..., None]], -1)), p,
-                                            self.prev_plan)[0])
+            lambda c, p, comply=None: self.selector.rank(
+                obs, obs.to_world(np.concatenate([c, headings(c)[..., None]], -1)), p, self.prev_plan, comply)[0])
         center = None
         if self.route is not None:
             s0 = obs.route_progress_m
@@ -354,7 +382,9 @@ class MomADv2Planner:
             center = Polyline.from_points(obs.to_local(ahead))
         off_road = None if self.selector is None else (  # (...,2) local waypoints -> (...) outside the road
             lambda c: self.selector.off_road(obs.to_world(np.concatenate([c, np.zeros_like(c[..., :1])], -1))))
-        xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s, select, center, off_road)
+        junctions = None if self.route is None else self.route.junction_s_m - obs.route_progress_m
+        xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s, select, center, off_road,
+                                    junctions)
         self.network_ms[-1] += t_feat
         poses = np.column_stack([xy, headings(xy)])
         cp = np.concatenate([cands, headings(cands)[..., None]], -1)

@@ -148,6 +148,34 @@ def retime(paths: np.ndarray, speed_mps: float, accel_mps2: float, cfg: RetimeCo
     return _along(pts, s_cum, out_s)
 
 
+def comfort_stops(speed_mps: float, accel_mps2: float, decels_mps2, n_steps: int, jerk_mps3: float = 2.0,
+                  dt_s: float = 0.5, sub_dt_s: float = 0.1) -> np.ndarray:
+    """(D, n_steps) distances travelled at dt_s, 2 dt_s, ... while stopping, one row per braking rate in
+    decels_mps2 (D,): the deceleration ramps from the ego's acceleration now to the rate at jerk_mps3, then
+    holds until standstill.
+
+    Why: the network's modes either keep going or stop short (a stop mode re-timed to honour its stop point
+    brakes at up to 8 m/s^2), so when a light turns yellow or red ahead the rules often had only moving modes
+    that cross the line and one hard stop to choose from (measured on suites/unseen.toml's nets, seeds
+    2012-2023: 389 of 1760 frames failed HC on their longitudinal acceleration, most inside the 5.5 s around
+    such a stop)."""
+    d = np.asarray(decels_mps2, float)[:, None]
+    n_sub = int(round(dt_s / sub_dt_s))
+    h, jh = sub_dt_s, jerk_mps3 * sub_dt_s
+    v = np.full((len(d), 1), max(speed_mps, 0.0))
+    a = np.full_like(v, min(accel_mps2, 0.0))
+    s = np.zeros_like(v)
+    out = np.empty((len(d), n_steps))
+    for k in range(n_steps * n_sub):  # D ~ 3 rows of 60 sub-steps
+        a_new = np.maximum(a - jh, -d)  # the acceleration is linear over a sub-step: exact but for the stop
+        v_new = v + 0.5 * (a + a_new) * h
+        s = s + np.where(v_new > 0.0, v * h + (2.0 * a + a_new) * h * h / 6.0, 0.5 * v * h)
+        v, a = np.maximum(v_new, 0.0), a_new
+        if (k + 1) % n_sub == 0:
+            out[:, (k + 1) // n_sub - 1] = s[:, 0]
+    return out
+
+
 def brake_along(path: np.ndarray, speed_mps: float, decel_mps2: float = 4.0, dt_s: float = 0.5) -> np.ndarray:
     """(T,2) path -> (T,2) waypoints braking to a stop along it at decel_mps2 (the emergency fallback)."""
     T = len(path)

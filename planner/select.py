@@ -52,9 +52,15 @@ class RuleSelector:
         return ~inside.reshape(pts.shape[:-1])
 
     def rank(self, obs: Observation, poses_world: np.ndarray, prob: np.ndarray,
-             prev: tuple[float, np.ndarray] | None = None) -> tuple[np.ndarray, np.ndarray]:
+             prev: tuple[float, np.ndarray] | None = None,
+             must_comply: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """poses_world (N,T,3) plans at plan_dt_s, prob (N,) learned mode probabilities, prev = (time_s,
-        (T,3) world poses) of the previous plan -> (N,) final ranking, (N,) rule score (0 = fails a multiplier)."""
+        (T,3) world poses) of the previous plan -> (N,) final ranking, (N,) rule score (0 = fails a multiplier).
+
+        must_comply (N,) bool: these candidates rank 0 unless they pass every multiplier, even one that all
+        candidates fail and the ranking otherwise leaves out (selection_score): the planner's own stop
+        candidates, which off the road after a missed turn would otherwise win for ever by standing (a full
+        LK and EP; measured: unseen_rand, seed 2012, 20 s standing off the road)."""
         view = self._planning_view(obs)
         scores = score_executed(view, poses_world, self.layers, self.m.num_lanes, self.scorer, self.cfg.plan_dt_s)
         if self.cfg.red_whole_plan:
@@ -65,6 +71,9 @@ class RuleSelector:
             # hit, 9 at-fault collisions); failing it, the planner brakes for them (0 hit)
             scores = {**scores, "nc": np.where(scores["nc"] == 0.5, 0.0, scores["nc"])}
         rule = selection_score(scores, self.scorer)
+        if must_comply is not None:
+            ok = scores["nc"] * scores["dac"] * scores["ddc"] * scores["tlc"] > 0
+            rule = np.where(np.asarray(must_comply, bool) & ~ok, 0.0, rule)
         self.last_scores = scores
         final = rule + self.cfg.learned_weight * prob + self._consistency(obs.time_s, poses_world, prev)
         return np.where(rule > 0, final, 0.0), rule

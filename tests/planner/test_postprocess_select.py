@@ -392,3 +392,89 @@ def test_rules_brake_for_a_cone_instead_of_touching_it(nets):
     assert list(avoid.last_scores["nc"]) == [0.0, 0.0] and (rank <= 0).all()  # -> the planner's brake fallback
     assert MomADv2Planner.from_spec("").select_cfg.static_fatal is True
     assert MomADv2Planner.from_spec("cones=touch").select_cfg.static_fatal is False
+
+
+def test_comfort_stops_ramp_the_braking_at_bounded_jerk_and_stop_where_the_kinematics_say():
+    """From 10 m/s and no acceleration, braking ramps to d at 2 m/s^3 and holds: the distance to standstill is
+    v t_r - j t_r^3 / 6 + (v - d^2 / 2j)^2 / 2d with t_r = d / j (26.09 m at 2.5 m/s^2); distances never shrink
+    and the implied deceleration never exceeds d."""
+    from planner.postprocess import comfort_stops
+
+    v, j = 10.0, 2.0
+    decels = (1.5, 2.5, 3.5)
+    s = comfort_stops(v, 0.0, decels, 24)  # 12 s: every row at a standstill
+    assert s.shape == (3, 24) and (np.diff(s, axis=1) >= -1e-12).all()
+    for row, d in zip(s, decels):
+        tr = d / j
+        want = v * tr - j * tr ** 3 / 6.0 + (v - d * d / (2.0 * j)) ** 2 / (2.0 * d)
+        assert abs(row[-1] - want) < 0.2
+        seg = np.diff(np.concatenate([[0.0], row])) / 0.5
+        assert (np.diff(np.concatenate([[v], seg])) / 0.5 >= -d - 1e-9).all()  # 0.5 s speed steps
+    assert s[0, -1] > s[1, -1] > s[2, -1]  # gentler braking stops farther away
+    # braking already under way (a = -2) continues from there instead of starting at zero
+    assert comfort_stops(v, -2.0, (2.5,), 24)[0, -1] < s[1, -1] - 1.0
+
+
+def test_the_planner_stops_for_a_yellow_light_comfortably_with_the_stop_candidates(nets):
+    """13.9 m/s, 40 m before a yellow light it can stop for (28 m at 3 m/s^2), the shipped checkpoint: the
+    network's modes either cross the line or stop short at ~8 m/s^2; with the comfortable stops among the
+    candidates the plan brakes at most at NAVSIM's comfort bound (4.05 m/s^2) and stands before the line.
+    stops=off leaves the candidates as the network's modes."""
+    from planner.agent import MomADv2Planner, STOP_DECELS_MPS2
+
+    v, gap = 13.9, 40.0
+    m, route, obs, _ = _yellow_scene(nets, gap, v)
+    got = {}
+    for spec in ("", "stops=off"):
+        p = MomADv2Planner.from_spec(spec)
+        p.reset(m, route, 0)
+        poses = p.plan(obs).poses
+        speeds = np.hypot(*np.diff(np.vstack([obs.ego_state[:2], poses[:, :2]]), axis=0).T) / 0.5
+        got[spec] = (np.diff(np.r_[v, speeds]) / 0.5, float(np.sum(speeds) * 0.5), len(p.plan(obs).candidates))
+    acc, dist, n = got[""]
+    assert acc.min() > -4.05 and dist < gap
+    seen = []  # the stop candidates reach the rules flagged must_comply (the network's modes not)
+    p = MomADv2Planner.from_spec("")
+    p.reset(m, route, 0)
+    rank = p.selector.rank
+    p.selector.rank = lambda *a: (seen.append(a[4]), rank(*a))[1]
+    p.plan(obs)
+    k = got["stops=off"][2]
+    assert list(seen[0]) == [False] * k + [True] * (n - k)
+    # 1.5 m/s^2 is still above 3 m/s in the junction at 6 s, 3.5 m/s^2 stands before the line, 2.5 m/s^2 would
+    # crawl across the line at < 3 m/s and is not offered (never slow inside a junction)
+    assert n - got["stops=off"][2] == len(STOP_DECELS_MPS2) - 1
+    assert got["stops=off"][0].min() < -4.05  # the hard stop the network offered
+
+
+def test_a_candidate_that_must_comply_never_wins_by_standing_off_the_road(nets):
+    """The ego 12 m off the road at 2 m/s: going on and braking to stand both fail DAC, which the ranking then
+    leaves out, and standing wins on the other terms. A candidate flagged must_comply (the planner's own stop
+    candidates) ranks 0 there, so the ego drives on instead of standing off the road for ever."""
+    from cosim.control.state import make_state
+    from cosim.map import load_map
+    from cosim.map.route import build_route
+    from cosim.observation import ObservationBuilder
+    from cosim.types import AgentStates
+    from planner.select import RuleSelector
+
+    m = load_map(nets["cross"])
+    route = build_route(m, ["w_in", "c_e"])
+    n_links = int(m.lane_link[m.lane_tls >= 0].max()) + 1
+    none = AgentStates(np.zeros(0, np.int64), np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0),
+                       np.zeros(0), np.zeros(0, np.int8))
+    v, s0 = 2.0, 30.0
+    x, y, h = route.centerline.interpolate(np.array([s0]))[0]
+    x, y = x - 12.0 * np.sin(h), y + 12.0 * np.cos(h)
+    ego = make_state(x, y, h, v)
+    obs = ObservationBuilder(m, route).build(3, 2, 1.5, ego, ego[None], none, ("G" * n_links,), s0)
+    t = 0.5 * np.arange(1, 13)
+    tc = np.minimum(t, v / 2.0)
+    cands = np.stack([np.stack([x + np.cos(h) * s, y + np.sin(h) * s, np.full(12, h)], 1)
+                      for s in (v * t, v * tc - tc ** 2)])  # go on at 2 m/s, brake at 2 m/s^2 to stand
+    sel = RuleSelector(m, route)
+    rank, _ = sel.rank(obs, cands, np.array([0.5, 0.5]))
+    assert list(sel.last_scores["dac"]) == [0.0, 0.0] and int(np.argmax(rank)) == 1
+    rank, rule = sel.rank(obs, cands, np.array([0.5, 0.5]), None, np.array([False, True]))
+    assert rule[1] == 0.0 and rank[1] == 0.0 and rank[0] > 0.0
+
