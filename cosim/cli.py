@@ -183,7 +183,12 @@ def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, obse
     phase["recording (close)"] = time.perf_counter() - t0
     _print_timing(phase, log, out)
     if log.error:
-        raise InputError(log.error + f" (the rollout so far is saved and scored in {out})")
+        where = out
+        if log.error_traceback:  # the planner's own bug: its traceback beside the run, the message on one line
+            with open(os.path.join(out, "error.txt"), "w") as f:
+                f.write(log.error_traceback)
+            where = f"{out}; its traceback in error.txt"
+        raise InputError(log.error + f" (the rollout so far is saved and scored in {where})")
     if getattr(rec, "error", None):
         print(f"cosim sim: warning: the recording is incomplete ({rec.error}); `cosim replay --salvage` can repair it",
               file=sys.stderr)

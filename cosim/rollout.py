@@ -6,6 +6,7 @@ Recording and scoring hang off the loop (observers and the finished RolloutLog),
 from __future__ import annotations
 
 import time
+import traceback
 from dataclasses import dataclass
 from typing import Callable
 
@@ -149,6 +150,11 @@ class _Loop:
                 poses = _check_plan(plan, self.planner.name, self.frame_id, cfg.tracking_horizon_s)
             except InputError as e:
                 self.log.error = str(e)
+                self.log.end_reason = "planner error"
+                return False
+            except Exception as e:  # a planner's own bug ends the rollout like a bad plan: what came before is kept
+                self.log.error = f"planner '{self.planner.name}' raised {type(e).__name__} at frame {self.frame_id}: {e}"
+                self.log.error_traceback = traceback.format_exc()
                 self.log.end_reason = "planner error"
                 return False
             dt_plan, cands = plan.dt_s, plan.candidates

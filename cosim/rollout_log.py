@@ -46,6 +46,7 @@ class RolloutLog:
     sumo_collisions: int = 0
     end_reason: str = ""
     error: str | None = None  # set when bad planner output stopped the run (exit code 2)
+    error_traceback: str | None = None  # the planner's own traceback when it raised (written as error.txt)
     nominal_s: float | None = None  # the duration the run was asked for; scoring judges every frame of it
     scenario: dict | None = None  # a scripted scenario's type, parameters, place and events (cosim/scenarios)
     route: Route | None = None  # the route as driven (its centre line starts in the ego's lane)

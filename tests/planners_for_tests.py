@@ -34,6 +34,17 @@ class NaNAfterTwoFrames(CruiseThenStop):
         return p
 
 
+class RaisesAtFrameThree(CruiseThenStop):
+    """A planner with a bug: raises at frame 3."""
+
+    name = "raises_at_frame_three"
+
+    def plan(self, obs):
+        if obs.frame_id >= 3:
+            raise ZeroDivisionError("division by zero")
+        return super().plan(obs)
+
+
 class VeerOffRoad(CruiseThenStop):
     """Turns 60° left at once and keeps going: leaves the road."""
 

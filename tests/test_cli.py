@@ -74,6 +74,20 @@ def test_nan_planner_exits_2_and_keeps_the_rollout(nets, tmp_path):
     assert (out / "rollout.npz").exists() and (out / "summary.json").exists()
 
 
+def test_a_planner_that_raises_exits_2_in_one_line_and_keeps_the_rollout(nets, tmp_path):
+    """A user's planner with a bug: its exception ends the rollout as a NaN plan does (one line naming the planner,
+    the frame and the exception, exit code 2), and what was computed before is written and scored."""
+    out = tmp_path / "run"
+    r = subprocess.run([sys.executable, "-m", "cosim", "sim", "--net", nets["cross"], "--seconds", "10", "--warmup", "0",
+                        "--planner", "tests/planners_for_tests.py:RaisesAtFrameThree", "--out", str(out), "--quiet"],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and "raised ZeroDivisionError" in lines[0] and "frame 3" in lines[0], lines
+    assert (out / "rollout.npz").exists() and (out / "summary.json").exists() and (out / "scores.json").exists()
+    assert "ZeroDivisionError" in (out / "error.txt").read_text() and "error.txt" in lines[0]
+
+
 def test_help_explains_itself():
     r = subprocess.run([sys.executable, "-m", "cosim", "sim", "--help"], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0 and "--planner" in r.stdout and "randomTrips" in r.stdout

@@ -108,6 +108,7 @@ def execute(payload: dict, reference: bytes | None = None) -> dict:
             out["reason"] = log.error
             return out
         out["planner_error"] = log.error  # a planner that fails is scored: its missing frames count as failed
+        out["traceback"] = log.error_traceback  # a planner that raised: its traceback goes to the run's error.txt
         if is_ref:
             out["reference"] = pickle.dumps(log, protocol=pickle.HIGHEST_PROTOCOL)
         if not is_ref or payload.get("score"):

@@ -40,7 +40,10 @@ def test_failing_runs_do_not_stop_the_others(nets, tmp_path, capsys):
     why = {r["label"] if r["routes"] == "cross" else "bad routes": (r["status"], r["reason"] or r["planner_error"] or "")
            for r in recs.values()}
     assert why["idm"] == ("ok", "")
-    assert why["boom"][0] == "failed" and "RuntimeError: planner exploded" in why["boom"][1]
+    # a planner that raises is scored as one that returns NaN (below), its traceback kept in the run's error.txt
+    assert why["boom"][0] == "ok" and "raised RuntimeError at frame 0: planner exploded" in why["boom"][1]
+    boom = next(r for r in recs.values() if r["label"] == "boom")["metrics"]
+    assert boom["failed_run"] and boom["epdms"] == 0.0
     assert why["hang"][0] == "failed" and "timed out after 4 s" in why["hang"][1]
     assert why["segfault"][0] == "failed" and "SIGSEGV" in why["segfault"][1]
     # a planner that returns NaN is scored, not excluded: every frame it never drove counts as failed
