@@ -17,6 +17,8 @@ Options:
                        (blend, the earlier default) / onto the nearest on-route lane
   kinks=soft|raw       the route centre line the re-timed modes are snapped to and continued along: its kinks
                        (SUMO's internal lanes) rounded off, planner.postprocess.soften_kinks (default) / as in the net
+  epnorm=kept|navsim   with select=rules: where every mode fails a map multiplier (off the road), EP is normalised by
+                       the best progress among the modes passing the rest (default), not 1 for all as NAVSIM's is
   stops=on|off         with select=rules: three comfortable stops (1.5 / 2.5 / 3.5 m/s^2, jerk-limited) along the
                        route centre line join the candidates (default on; off: the network's modes only)
   select=rules|learned choose with the NAVSIM rules + 0.3 p + a consistency bonus (PLUTO-style,
@@ -125,10 +127,14 @@ def parse_opts(opts: str) -> dict:
             if v not in ("rules", "learned"):
                 raise InputError(f"momadv2 select must be rules or learned, not '{v}'")
             out[k] = v
+        elif k == "epnorm":
+            if v not in ("kept", "navsim"):
+                raise InputError(f"momadv2 option epnorm must be kept or navsim, not '{v}'")
+            out[k] = v
         elif k == "ckpt":
             out[k] = v
         else:
-            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, kinks, stops, select, yellow, redplan, cones, ckpt, jit)")
+            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, kinks, stops, epnorm, select, yellow, redplan, cones, ckpt, jit)")
     return out
 
 
@@ -216,7 +222,7 @@ class MomADv2Planner:
                  temporal: str | None = None, K: int | None = None, solver: str | None = None, S: int | None = None,
                  rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules",
                  jit: bool = True, yellow: bool = True, redplan: bool = True, kinks: str = "soft",
-                 cones: str = "avoid", stops: bool = True):
+                 cones: str = "avoid", stops: bool = True, epnorm: str = "kept"):
         torch.set_num_threads(1)
         self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
         cfg = self.model.cfg
@@ -242,7 +248,8 @@ class MomADv2Planner:
         self.select, self.selector, self.route, self.prev_plan = select, None, None, None
         self.snap, self.soft_kinks, self.stops = snap, kinks == "soft", stops
         self.select_cfg = SelectConfig(yellow_stop_decel_mps2=SelectConfig.yellow_stop_decel_mps2 if yellow else None,
-                                       red_whole_plan=redplan, static_fatal=cones == "avoid")
+                                       red_whole_plan=redplan, static_fatal=cones == "avoid",
+                                       renormalise_ep=epnorm == "kept")
         self.K = K or cfg.ssmq.K
         self.solver, self.S = solver or cfg.fmref.solver, S or cfg.fmref.S
         strategy = self.model.ssmq.cfg.strategy

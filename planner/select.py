@@ -35,6 +35,8 @@ class SelectConfig:
     red_whole_plan: bool = True  # TLC over the whole plan (6 s), not only NAVSIM's 4 s scoring horizon ...
     red_creep_mps: float = 3.0  # ... where the plan is slower than this there (creeping or standing on red)
     static_fatal: bool = True  # hitting a static object (a cone; NAVSIM's NC 0.5) fails NC in the ranking
+    renormalise_ep: bool = True  # EP among the proposals passing the multipliers the ranking keeps (selection_score)
+    stop_margin_m: float = 1.5  # a must_comply (stop) candidate's last pose moved this far ahead must be off red
 
 
 class RuleSelector:
@@ -65,12 +67,22 @@ class RuleSelector:
         scores = score_executed(view, poses_world, self.layers, self.m.num_lanes, self.scorer, self.cfg.plan_dt_s)
         if self.cfg.red_whole_plan:
             scores = {**scores, "tlc": scores["tlc"] * ~self._red_after_horizon(view, poses_world)}
+        if must_comply is not None and self.cfg.stop_margin_m > 0 and np.any(must_comply):
+            # the tracker lets a stopping ego roll on ~1 m after its plan stands (its speed decays, measured on the
+            # arterial: 1.1 m in 5 s): a stop candidate must stand stop_margin_m short of a red connector
+            mc = np.flatnonzero(must_comply)
+            end = poses_world[mc, -1].copy()
+            end[:, 0] += self.cfg.stop_margin_m * np.cos(end[:, 2])
+            end[:, 1] += self.cfg.stop_margin_m * np.sin(end[:, 2])
+            tlc = scores["tlc"].copy()
+            tlc[mc] *= ~self._on_red(view, end)
+            scores = {**scores, "tlc": tlc}
         if self.cfg.static_fatal:
             # NAVSIM halves a plan that hits a cone; a ranking that only halves it chose to plough through a work
             # zone's cones when every mode stayed in the closed lane (grid_hard, lane-closure, seed 3000: 9 cones
             # hit, 9 at-fault collisions); failing it, the planner brakes for them (0 hit)
             scores = {**scores, "nc": np.where(scores["nc"] == 0.5, 0.0, scores["nc"])}
-        rule = selection_score(scores, self.scorer)
+        rule = selection_score(scores, self.scorer, renormalise_ep=self.cfg.renormalise_ep)
         if must_comply is not None:
             ok = scores["nc"] * scores["dac"] * scores["ddc"] * scores["tlc"] > 0
             rule = np.where(np.asarray(must_comply, bool) & ~ok, 0.0, rule)
@@ -111,29 +123,36 @@ class RuleSelector:
         slow = step < self.cfg.red_creep_mps * self.cfg.plan_dt_s
         if not slow.any():
             return out
+        which = np.flatnonzero(slow.reshape(-1))  # (cand, waypoint) entries to test: the slow ones only
+        hit = self._on_red(view, late.reshape(-1, 3)[which])
+        out[np.unique(which[hit] // t)] = True
+        return out
+
+    def _on_red(self, view: Observation, poses: np.ndarray) -> np.ndarray:
+        """(K,3) world poses -> (K,) bool: the ego's box (its corners and front and rear middles) on a red on-route
+        connector (the lights as in `view`). A planning rule, not the TLC metric: the exact box-polygon test cost
+        0.3 ms a plan, and a box entering a connector does so corner first."""
+        out = np.zeros(len(poses), bool)
         red_lanes = view.map.lane[view.map.tl_state == TLState.RED]
-        if red_lanes.shape[0] == 0:
+        if red_lanes.shape[0] == 0 or len(poses) == 0:
             return out
         lane_states = np.zeros((1, self.m.num_lanes), np.int8)
         lane_states[0, red_lanes] = TLState.RED
         red = np.flatnonzero(self.layers.red_light_mask(lane_states)[0])
-        which = np.flatnonzero(slow.reshape(-1))  # (cand, waypoint) entries to test: the slow ones only
-        states = np.zeros((1, which.shape[0], 11))
-        states[0, :, :3] = late.reshape(-1, 3)[which]
+        states = np.zeros((1, len(poses), 11))
+        states[0, :, :3] = poses
         geo = ego_geometry(states, self.scorer)
-        # the box's corners and front and rear middles in a red connector: a planning rule, not the TLC metric
-        # (its exact box-polygon test cost 0.3 ms a plan; a box entering a connector does so corner first)
         c = geo.corners[0]  # (K, 4, 2) FL, RL, RR, FR
         pts = np.concatenate([c, 0.5 * (c[:, :1] + c[:, 3:]), 0.5 * (c[:, 1:2] + c[:, 2:3])], axis=1)  # (K, 6, 2)
         lo, hi = pts.reshape(-1, 2).min(0), pts.reshape(-1, 2).max(0)
         bb = self.layers.smap.index.bbox[red]
         red = red[(bb[:, 0] <= hi[0]) & (bb[:, 2] >= lo[0]) & (bb[:, 1] <= hi[1]) & (bb[:, 3] >= lo[1])]
-        if red.shape[0] == 0:  # no red connector near the slow waypoints
+        if red.shape[0] == 0:  # no red connector near these poses
             return out
         mask = np.zeros(self.layers.smap.n_polygons, bool)
         mask[red] = True
         hit_pt, _ = self.layers.smap.index.query(pts.reshape(-1, 2), mask)
-        out[np.unique(which[hit_pt // pts.shape[1]] // t)] = True
+        out[np.unique(hit_pt // pts.shape[1])] = True
         return out
 
     def _consistency(self, t_s: float, poses: np.ndarray, prev) -> np.ndarray | float:

@@ -13,6 +13,7 @@ import numpy as np
 from cosim.control import plan_to_reference, simulate
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.layers import constant_velocity_agents
+from cosim.scoring.progress import ego_progress_v2
 from cosim.scoring.scene import SceneBatch, ScoringScene
 from cosim.scoring.scorer import score_proposal_batch
 from cosim.types import Observation
@@ -22,13 +23,17 @@ SCORE_PROPOSALS = 64  # proposals per scorer call: of 15 / 30 / 64 / 128 / 240, 
 __all__ = ["score_executed", "score_executed_many", "selection_score"]
 
 
-def selection_score(scores: dict, cfg: ScorerConfig) -> np.ndarray:
+def selection_score(scores: dict, cfg: ScorerConfig, renormalise_ep: bool = False) -> np.ndarray:
     """PDM's v2 `pdm_score`, except that a map multiplier (DAC, DDC, TLC) every proposal fails is left
     out of the ranking.
 
     Such a multiplier carries no information about which proposal is better (e.g. all 15 clip a
     tight roundabout kerb by a few centimetres); PDM-Closed would then take proposal 0 blindly and
     this planner would brake for ever. Deviation from tuplan_garage, documented in docs/scoring.md.
+
+    renormalise_ep: EP is normalised by the best progress among the proposals that pass the multipliers the
+    ranking keeps, not NAVSIM's every multiplier (which none passes there, so NAVSIM's EP is 1 for all and a
+    crawling proposal ranked with one that drives on). MomADv2's rules; PDM-Closed as before.
     """
     mult = scores["nc"].copy()  # a collision every proposal predicts is never ignored: brake
     for k in ("dac", "ddc", "tlc"):
@@ -37,7 +42,8 @@ def selection_score(scores: dict, cfg: ScorerConfig) -> np.ndarray:
             mult = mult * m
     weighted = scores["pdm_score_v2"] / np.maximum(scores["multiplicative"], 1e-12)
     w = (cfg.v2_weight_ep, cfg.v2_weight_ttc, cfg.v2_weight_lk, cfg.v2_weight_hc)
-    plain = (w[0] * scores["ep"] + w[1] * scores["ttc"] + w[2] * scores["lk"] + w[3] * scores["hc"]) / sum(w)
+    ep = ego_progress_v2(scores["progress_m"], mult, cfg) if renormalise_ep else scores["ep"]
+    plain = (w[0] * ep + w[1] * scores["ttc"] + w[2] * scores["lk"] + w[3] * scores["hc"]) / sum(w)
     weighted = np.where(scores["multiplicative"] > 0, weighted, plain)
     return mult * weighted
 

@@ -416,13 +416,13 @@ def test_comfort_stops_ramp_the_braking_at_bounded_jerk_and_stop_where_the_kinem
 
 
 def test_the_planner_stops_for_a_yellow_light_comfortably_with_the_stop_candidates(nets):
-    """13.9 m/s, 40 m before a yellow light it can stop for (28 m at 3 m/s^2), the shipped checkpoint: the
+    """13.9 m/s, 42 m before a yellow light it can stop for (32 m at 3 m/s^2), the shipped checkpoint: the
     network's modes either cross the line or stop short at ~8 m/s^2; with the comfortable stops among the
     candidates the plan brakes at most at NAVSIM's comfort bound (4.05 m/s^2) and stands before the line.
     stops=off leaves the candidates as the network's modes."""
     from planner.agent import MomADv2Planner, STOP_DECELS_MPS2
 
-    v, gap = 13.9, 40.0
+    v, gap = 13.9, 42.0
     m, route, obs, _ = _yellow_scene(nets, gap, v)
     got = {}
     for spec in ("", "stops=off"):
@@ -441,6 +441,18 @@ def test_the_planner_stops_for_a_yellow_light_comfortably_with_the_stop_candidat
     p.plan(obs)
     k = got["stops=off"][2]
     assert list(seen[0]) == [False] * k + [True] * (n - k)
+    # 40 m before the line the 3.5 m/s^2 stop would stand 0.7 m short of it, inside the 1.5 m the tracker may roll
+    # on after a plan stands: refused (the hard stop again); without the margin it is chosen
+    from dataclasses import replace
+
+    m, route, obs, _ = _yellow_scene(nets, 40.0, v)
+    for margin, comfortable in ((1.5, False), (0.0, True)):
+        p = MomADv2Planner.from_spec("")
+        p.select_cfg = replace(p.select_cfg, stop_margin_m=margin)
+        p.reset(m, route, 0)
+        poses = p.plan(obs).poses
+        speeds = np.hypot(*np.diff(np.vstack([obs.ego_state[:2], poses[:, :2]]), axis=0).T) / 0.5
+        assert bool((np.diff(np.r_[v, speeds]) / 0.5).min() > -4.05) is comfortable
     # 1.5 m/s^2 is still above 3 m/s in the junction at 6 s, 3.5 m/s^2 stands before the line, 2.5 m/s^2 would
     # crawl across the line at < 3 m/s and is not offered (never slow inside a junction)
     assert n - got["stops=off"][2] == len(STOP_DECELS_MPS2) - 1
@@ -478,3 +490,53 @@ def test_a_candidate_that_must_comply_never_wins_by_standing_off_the_road(nets):
     rank, rule = sel.rank(obs, cands, np.array([0.5, 0.5]), None, np.array([False, True]))
     assert rule[1] == 0.0 and rank[1] == 0.0 and rank[0] > 0.0
 
+
+
+def test_off_the_road_the_rules_rank_progress_among_the_modes_not_ep_1_for_all(nets):
+    """Every proposal fails DAC (left out of the ranking): NAVSIM's EP is 1 for all (no proposal passes its
+    multipliers), so a mode crawling at 0.3 m/s in its lane (LK 1) beat the modes that drive on (LK 0) and the
+    ego stood off the road for the rest of the run (unseen_spider, seed 2021). With EP normalised among the
+    proposals passing the multipliers the ranking keeps, driving on wins; PDM-Closed's ranking is unchanged."""
+    from cosim.scoring.config import ScorerConfig
+    from cosim.scoring.executed import selection_score
+    from planner.agent import MomADv2Planner
+
+    cfg = ScorerConfig()
+    one, zero = np.ones(2), np.zeros(2)
+    scores = {"nc": one, "dac": zero, "ddc": one, "tlc": one, "multiplicative": zero, "pdm_score_v2": zero,
+              "ep": one, "ttc": one, "hc": one, "lk": np.array([0.0, 1.0]), "progress_m": np.array([20.0, 1.2])}
+    navsim, kept = selection_score(scores, cfg), selection_score(scores, cfg, renormalise_ep=True)
+    assert int(np.argmax(navsim)) == 1 and int(np.argmax(kept)) == 0
+    np.testing.assert_allclose(kept, [(5 + 5 + 2) / 14, (5 * 1.2 / 20 + 5 + 2 + 2) / 14])
+    # where a proposal passes every multiplier, nothing changes
+    ok = dict(scores, dac=np.array([1.0, 0.0]), multiplicative=np.array([1.0, 0.0]), pdm_score_v2=np.array([0.9, 0.0]))
+    np.testing.assert_array_equal(selection_score(ok, cfg), selection_score(ok, cfg, renormalise_ep=True))
+    assert MomADv2Planner.from_spec("").select_cfg.renormalise_ep is True
+    assert MomADv2Planner.from_spec("epnorm=navsim").select_cfg.renormalise_ep is False
+    # the rules use it: 12 m right of the road at 3 m/s, going on vs braking to stand, both off the road
+    from cosim.control.state import make_state
+    from cosim.map import load_map
+    from cosim.map.route import build_route
+    from cosim.observation import ObservationBuilder
+    from cosim.types import AgentStates
+    from planner.select import RuleSelector, SelectConfig
+
+    m = load_map(nets["cross"])
+    route = build_route(m, ["w_in", "c_e"])
+    n_links = int(m.lane_link[m.lane_tls >= 0].max()) + 1
+    none = AgentStates(np.zeros(0, np.int64), np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0),
+                       np.zeros(0), np.zeros(0, np.int8))
+    x, y, h = route.centerline.interpolate(np.array([30.0]))[0]
+    x, y = x + 12.0 * np.sin(h), y - 12.0 * np.cos(h)
+    obs = ObservationBuilder(m, route).build(3, 2, 1.5, make_state(x, y, h, 3.0), make_state(x, y, h, 3.0)[None], none,
+                                             ("G" * n_links,), 30.0)
+    t = 0.5 * np.arange(1, 13)
+    tc = np.minimum(t, 1.5)
+    cands = np.stack([np.stack([x + np.cos(h) * d, y + np.sin(h) * d, np.full(12, h)], 1)
+                      for d in (3.0 * t, 3.0 * tc - tc ** 2)])
+    rules = {}
+    for renorm in (True, False):
+        sel = RuleSelector(m, route, cfg=SelectConfig(renormalise_ep=renorm))
+        rules[renorm] = sel.rank(obs, cands, np.array([0.5, 0.5]))[1]
+        assert list(sel.last_scores["dac"]) == [0.0, 0.0]
+    assert rules[True][1] < rules[True][0] and rules[False][1] == rules[False][0]
