@@ -19,8 +19,9 @@ Options:
                        (SUMO's internal lanes) rounded off, planner.postprocess.soften_kinks (default) / as in the net
   epnorm=kept|navsim   with select=rules: where every mode fails a map multiplier (off the road), EP is normalised by
                        the best progress among the modes passing the rest (default), not 1 for all as NAVSIM's is
-  stops=on|off         with select=rules: three comfortable stops (1.5 / 2.5 / 3.5 m/s^2, jerk-limited) along the
-                       route centre line join the candidates (default on; off: the network's modes only)
+  stops=lights|always|off  with select=rules: three comfortable stops (1.5 / 2.5 / 3.5 m/s^2, jerk-limited) along
+                       the route centre line join the candidates where a red or stoppable yellow stop line is within
+                       STOP_LIGHT_M ahead (lights, default) / every frame (always) / never (off)
   select=rules|learned choose with the NAVSIM rules + 0.3 p + a consistency bonus (PLUTO-style,
                        planner.select; default), or by the learned score alone (with `rescore`)
   rescore=on|off       with select=learned: SparseDrive's collision rescore (CV agent forecasts) + a route penalty
@@ -48,7 +49,8 @@ import torch
 from cosim.errors import InputError
 from cosim.map.polyline import Polyline
 from cosim.vehicle import PACIFICA
-from cosim.types import Observation, Plan
+from cosim.planners.idm_policy import stoppable_yellow
+from cosim.types import Observation, Plan, PolylineKind, TLState
 from planner.features import DT, build_features, collate
 from planner.fmref import cumsum
 from planner.model import ModelConfig, MomADv2Model
@@ -91,7 +93,7 @@ def parse_opts(opts: str) -> dict:
         k, v = k.strip(), v.strip()
         if not eq or not v:
             raise InputError(f"bad momadv2 option '{part}' (expected key=value)")
-        if k in ("ssmq", "fmref", "rescore", "retime", "jit", "yellow", "redplan", "stops"):
+        if k in ("ssmq", "fmref", "rescore", "retime", "jit", "yellow", "redplan"):
             if v.lower() not in _ONOFF:
                 raise InputError(f"momadv2 option {k} must be on or off, not '{v}'")
             out[k] = _ONOFF[v.lower()]
@@ -127,6 +129,10 @@ def parse_opts(opts: str) -> dict:
             if v not in ("rules", "learned"):
                 raise InputError(f"momadv2 select must be rules or learned, not '{v}'")
             out[k] = v
+        elif k == "stops":
+            if v not in ("lights", "always", "off"):
+                raise InputError(f"momadv2 option stops must be lights, always or off, not '{v}'")
+            out[k] = v
         elif k == "epnorm":
             if v not in ("kept", "navsim"):
                 raise InputError(f"momadv2 option epnorm must be kept or navsim, not '{v}'")
@@ -138,8 +144,9 @@ def parse_opts(opts: str) -> dict:
     return out
 
 
-STOP_DECELS_MPS2 = (1.5, 2.5, 3.5)  # stops=on: the braking rates of the extra stop candidates ...
+STOP_DECELS_MPS2 = (1.5, 2.5, 3.5)  # stops=lights|always: the braking rates of the extra stop candidates ...
 STOP_CRAWL_MPS = 3.0  # ... none of which may be slower than this with the ego's box inside a junction
+STOP_LIGHT_M = 100.0  # stops=lights: offered where a red / stoppable yellow stop line is this close ahead
 
 
 def headings(xy: np.ndarray, min_step: float = 0.3) -> np.ndarray:
@@ -222,7 +229,7 @@ class MomADv2Planner:
                  temporal: str | None = None, K: int | None = None, solver: str | None = None, S: int | None = None,
                  rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules",
                  jit: bool = True, yellow: bool = True, redplan: bool = True, kinks: str = "soft",
-                 cones: str = "avoid", stops: bool = True, epnorm: str = "kept"):
+                 cones: str = "avoid", stops: str = "lights", epnorm: str = "kept"):
         torch.set_num_threads(1)
         self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
         cfg = self.model.cfg
@@ -279,13 +286,15 @@ class MomADv2Planner:
 
     @torch.inference_mode()
     def plan_local(self, feats: dict, frame_id: int, prev_id: int, time_s: float,
-                   select=None, center=None, off_road=None, junctions_m=None) -> tuple[np.ndarray, np.ndarray]:
+                   select=None, center=None, off_road=None, junctions_m=None,
+                   stops: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """Ego-frame (T,2) plan and the (N,T,2) candidates it was chosen from, from one frame's features.
 
         select(cands (N,T,2), prob (N,), must_comply (N,) bool) -> (N,) ranking (<= 0 everywhere: brake) replaces the default
         choice (classification + SparseDrive collision rescore + route penalty); center: the route
         centre line ahead (ego-frame Polyline) along which re-timed plans continue past their end; junctions_m
-        (J,2): the route's junctions as (entry, exit) arc lengths from the ego's rear axle (for the stop candidates)."""
+        (J,2): the route's junctions as (entry, exit) arc lengths from the ego's rear axle, stops: add the stop
+        candidates (the rules' view decides, plan())."""
         t_start = time.perf_counter()
         model, cfg = self.model, self.model.cfg
         b = collate([compact(feats)])
@@ -329,7 +338,7 @@ class MomADv2Planner:
             elif self.snap == "lanes":
                 cands = snap_to_lanes(cands, on_route_lines(feats))
         n_stops = 0
-        if select is not None and self.stops and self.retime and center is not None:
+        if select is not None and stops and self.retime and center is not None:
             # comfortable stops along the route centre line, joined from the ego's offset as the modes are: the
             # rules can then brake for a light or a queue at 1.5-3.5 m/s^2 where the modes offer only going on
             # or a hard stop (their learned p: 0)
@@ -373,6 +382,21 @@ class MomADv2Planner:
         self.last_info = {"n_valid": float(info.get("n_valid", torch.zeros(1))[0]) if info else 0.0, "choice": j}
         return plan, cands
 
+    def _light_ahead(self, obs: Observation) -> bool:
+        """An on-route stop line within STOP_LIGHT_M ahead of the ego's front whose light is red, or yellow and
+        stoppable at the rules' rate (planner.select): where the stop candidates are offered with stops=lights."""
+        if self.route is None:
+            return False
+        mp, s0 = obs.map, obs.route_progress_m
+        stop = (mp.kind == PolylineKind.CONNECTOR_CENTER) & mp.on_route & (mp.tl_state == TLState.RED)
+        if self.select_cfg.yellow_stop_decel_mps2 is not None:
+            stop |= stoppable_yellow(self.route, obs, (s0 - 10.0, s0 + STOP_LIGHT_M + 10.0), self.select_cfg.yellow_stop_decel_mps2)
+        if not stop.any():
+            return False
+        s_line = self.route.centerline.project(mp.points_m[stop, 0], s_range_m=(s0 - 10.0, s0 + STOP_LIGHT_M + 10.0))[0]
+        room = s_line - (s0 + PACIFICA.front_length_m)
+        return bool(((room > -1.0) & (room < STOP_LIGHT_M)).any())
+
     def plan(self, obs: Observation) -> Plan:
         t0 = time.perf_counter()
         feats = build_features(obs)
@@ -391,7 +415,7 @@ class MomADv2Planner:
             lambda c: self.selector.off_road(obs.to_world(np.concatenate([c, np.zeros_like(c[..., :1])], -1))))
         junctions = None if self.route is None else self.route.junction_s_m - obs.route_progress_m
         xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s, select, center, off_road,
-                                    junctions)
+                                    junctions, self.stops == "always" or (self.stops == "lights" and self._light_ahead(obs)))
         self.network_ms[-1] += t_feat
         poses = np.column_stack([xy, headings(xy)])
         cp = np.concatenate([cands, headings(cands)[..., None]], -1)

@@ -540,3 +540,27 @@ def test_off_the_road_the_rules_rank_progress_among_the_modes_not_ep_1_for_all(n
         rules[renorm] = sel.rank(obs, cands, np.array([0.5, 0.5]))[1]
         assert list(sel.last_scores["dac"]) == [0.0, 0.0]
     assert rules[True][1] < rules[True][0] and rules[False][1] == rules[False][0]
+
+
+def test_the_stops_are_offered_for_lights_only_by_default(nets):
+    """stops=lights (default): the stop candidates join only where a red or stoppable yellow stop line is within
+    100 m (a braking lead is the network's: ranked against constant-velocity forecasts, a gentle stop behind a lead
+    that keeps braking looked safe and was not, hard suite cut-in); stops=always: every frame; stops=off: never."""
+    from dataclasses import replace
+
+    from cosim.types import TLState
+    from planner.agent import MomADv2Planner, STOP_DECELS_MPS2
+
+    m, route, yellow, _ = _yellow_scene(nets, 42.0, 13.9)
+    green = replace(yellow, map=replace(yellow.map, tl_state=np.full_like(yellow.map.tl_state, TLState.GREEN)))
+    n = {}
+    for spec in ("", "stops=always", "stops=off"):
+        for name, obs in (("yellow", yellow), ("green", green)):
+            p = MomADv2Planner.from_spec(spec)
+            p.reset(m, route, 0)
+            n[spec, name] = len(p.plan(obs).candidates)
+    modes = n["stops=off", "green"]
+    assert n["stops=off", "yellow"] == modes
+    assert n["", "green"] == modes and n["", "yellow"] > modes  # lights: only for the yellow light
+    assert n["stops=always", "green"] > modes and n["stops=always", "yellow"] > modes
+    assert max(n.values()) <= modes + len(STOP_DECELS_MPS2)
