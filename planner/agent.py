@@ -21,7 +21,8 @@ Options:
                        the best progress among the modes passing the rest (default), not 1 for all as NAVSIM's is
   stops=lights|always|off  with select=rules: three comfortable stops (1.5 / 2.5 / 3.5 m/s^2, jerk-limited) along
                        the route centre line join the candidates where a red or stoppable yellow stop line is within
-                       STOP_LIGHT_M ahead (lights, default) / every frame (always) / never (off)
+                       STOP_LIGHT_M ahead (lights) / every frame (always, default) / never (off); never one that
+                       would stand closer than LEAD_GAP_M to where a braking lead will
   select=rules|learned choose with the NAVSIM rules + 0.3 p + a consistency bonus (PLUTO-style,
                        planner.select; default), or by the learned score alone (with `rescore`)
   rescore=on|off       with select=learned: SparseDrive's collision rescore (CV agent forecasts) + a route penalty
@@ -147,6 +148,7 @@ def parse_opts(opts: str) -> dict:
 STOP_DECELS_MPS2 = (1.5, 2.5, 3.5)  # stops=lights|always: the braking rates of the extra stop candidates ...
 STOP_CRAWL_MPS = 3.0  # ... none of which may be slower than this with the ego's box inside a junction
 STOP_LIGHT_M = 100.0  # stops=lights: offered where a red / stoppable yellow stop line is this close ahead
+LEAD_GAP_M, LEAD_LATERAL_M = 2.0, 1.8  # a stop stands this far behind where a braking lead (this near the line) will
 
 
 def headings(xy: np.ndarray, min_step: float = 0.3) -> np.ndarray:
@@ -229,7 +231,7 @@ class MomADv2Planner:
                  temporal: str | None = None, K: int | None = None, solver: str | None = None, S: int | None = None,
                  rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules",
                  jit: bool = True, yellow: bool = True, redplan: bool = True, kinks: str = "soft",
-                 cones: str = "avoid", stops: str = "lights", epnorm: str = "kept"):
+                 cones: str = "avoid", stops: str = "always", epnorm: str = "kept"):
         torch.set_num_threads(1)
         self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
         cfg = self.model.cfg
@@ -287,14 +289,16 @@ class MomADv2Planner:
     @torch.inference_mode()
     def plan_local(self, feats: dict, frame_id: int, prev_id: int, time_s: float,
                    select=None, center=None, off_road=None, junctions_m=None,
-                   stops: bool = False) -> tuple[np.ndarray, np.ndarray]:
+                   stops: bool = False, lead_stand_m: float | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Ego-frame (T,2) plan and the (N,T,2) candidates it was chosen from, from one frame's features.
 
         select(cands (N,T,2), prob (N,), must_comply (N,) bool) -> (N,) ranking (<= 0 everywhere: brake) replaces the default
         choice (classification + SparseDrive collision rescore + route penalty); center: the route
         centre line ahead (ego-frame Polyline) along which re-timed plans continue past their end; junctions_m
         (J,2): the route's junctions as (entry, exit) arc lengths from the ego's rear axle, stops: add the stop
-        candidates (the rules' view decides, plan())."""
+        candidates (the rules' view decides, plan()), lead_stand_m: where a braking lead will stand (its rear, arc length
+        from the ego's rear axle; None: no braking lead), which no stop candidate may stand closer than
+        LEAD_GAP_M to."""
         t_start = time.perf_counter()
         model, cfg = self.model, self.model.cfg
         b = collate([compact(feats)])
@@ -343,6 +347,11 @@ class MomADv2Planner:
             # rules can then brake for a light or a queue at 1.5-3.5 m/s^2 where the modes offer only going on
             # or a hard stop (their learned p: 0)
             prof = comfort_stops(v0, a0, STOP_DECELS_MPS2, cands.shape[1])
+            if lead_stand_m is not None:
+                # the rules forecast agents at constant velocity, so behind a lead that keeps braking a gentle stop
+                # looked safe and was not (hard suite, junction cut-in: the lead braking at 4 m/s^2, the ego chose
+                # 2.5 and hit it); a stop must stand LEAD_GAP_M short of where the lead will, braking as it is now
+                prof = prof[prof[:, -1] + PACIFICA.front_length_m + LEAD_GAP_M <= lead_stand_m]
             if junctions_m is not None and len(junctions_m):
                 # never one that slows to a crawl with the ego's box inside a junction: standing there, in the
                 # crossing traffic's path, it was hit (measured: unseen_spider, seed 2016, a left turn)
@@ -382,6 +391,24 @@ class MomADv2Planner:
         self.last_info = {"n_valid": float(info.get("n_valid", torch.zeros(1))[0]) if info else 0.0, "choice": j}
         return plan, cands
 
+    def _braking_lead(self, obs: Observation) -> float | None:
+        """Where the nearest agent ahead on the route (within LEAD_LATERAL_M of its centre line) will stand if it keeps
+        braking as now (harder than 0.5 m/s^2): its rear's arc length from the ego's rear axle; None otherwise."""
+        a = obs.agents
+        if self.route is None or not len(a):
+            return None
+        s0 = obs.route_progress_m
+        s, lat = self.route.centerline.project(a.xy_m, s_range_m=(s0, s0 + 120.0))
+        along = np.cos(a.yaw_rad - self.route.centerline.interpolate(s)[:, 2])  # heading along the route
+        ahead = (s > s0) & (np.abs(lat) < LEAD_LATERAL_M) & (along > 0.5)
+        if not ahead.any():
+            return None
+        i = np.flatnonzero(ahead)[np.argmin(s[ahead])]
+        if a.accel_mps2[i] > -0.5:
+            return None
+        v = max(float(a.speed_mps[i]) * float(along[i]), 0.0)
+        return float(s[i] - s0 - 0.5 * a.length_m[i] + v * v / (2.0 * -float(a.accel_mps2[i])))
+
     def _light_ahead(self, obs: Observation) -> bool:
         """An on-route stop line within STOP_LIGHT_M ahead of the ego's front whose light is red, or yellow and
         stoppable at the rules' rate (planner.select): where the stop candidates are offered with stops=lights."""
@@ -415,7 +442,8 @@ class MomADv2Planner:
             lambda c: self.selector.off_road(obs.to_world(np.concatenate([c, np.zeros_like(c[..., :1])], -1))))
         junctions = None if self.route is None else self.route.junction_s_m - obs.route_progress_m
         xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s, select, center, off_road,
-                                    junctions, self.stops == "always" or (self.stops == "lights" and self._light_ahead(obs)))
+                                    junctions, self.stops == "always" or (self.stops == "lights" and self._light_ahead(obs)),
+                                    self._braking_lead(obs) if self.stops != "off" else None)
         self.network_ms[-1] += t_feat
         poses = np.column_stack([xy, headings(xy)])
         cp = np.concatenate([cands, headings(cands)[..., None]], -1)

@@ -542,10 +542,9 @@ def test_off_the_road_the_rules_rank_progress_among_the_modes_not_ep_1_for_all(n
     assert rules[True][1] < rules[True][0] and rules[False][1] == rules[False][0]
 
 
-def test_the_stops_are_offered_for_lights_only_by_default(nets):
-    """stops=lights (default): the stop candidates join only where a red or stoppable yellow stop line is within
-    100 m (a braking lead is the network's: ranked against constant-velocity forecasts, a gentle stop behind a lead
-    that keeps braking looked safe and was not, hard suite cut-in); stops=always: every frame; stops=off: never."""
+def test_the_stops_are_offered_every_frame_or_for_lights_only(nets):
+    """stops=always (default): the stop candidates join every frame; stops=lights: only where a red or stoppable
+    yellow stop line is within 100 m (hard suite: -0.022 EPDMS against always, the same at-fault runs); off: never."""
     from dataclasses import replace
 
     from cosim.types import TLState
@@ -554,13 +553,41 @@ def test_the_stops_are_offered_for_lights_only_by_default(nets):
     m, route, yellow, _ = _yellow_scene(nets, 42.0, 13.9)
     green = replace(yellow, map=replace(yellow.map, tl_state=np.full_like(yellow.map.tl_state, TLState.GREEN)))
     n = {}
-    for spec in ("", "stops=always", "stops=off"):
+    for spec in ("stops=lights", "", "stops=off"):
         for name, obs in (("yellow", yellow), ("green", green)):
             p = MomADv2Planner.from_spec(spec)
             p.reset(m, route, 0)
             n[spec, name] = len(p.plan(obs).candidates)
     modes = n["stops=off", "green"]
     assert n["stops=off", "yellow"] == modes
-    assert n["", "green"] == modes and n["", "yellow"] > modes  # lights: only for the yellow light
-    assert n["stops=always", "green"] > modes and n["stops=always", "yellow"] > modes
+    assert n["stops=lights", "green"] == modes and n["stops=lights", "yellow"] > modes  # only for the yellow light
+    assert n["", "green"] > modes and n["", "yellow"] > modes
     assert max(n.values()) <= modes + len(STOP_DECELS_MPS2)
+
+
+def test_no_stop_candidate_stands_closer_than_2_m_to_where_a_braking_lead_will(nets):
+    """The rules forecast agents at constant velocity, so behind a lead that keeps braking a gentle stop looked safe
+    and was not (hard suite, junction cut-in: the lead braking at 4 m/s^2, the ego chose 2.5 m/s^2 and hit it). A
+    lead 30 m ahead at 10 m/s braking at 4 m/s^2 will stand 40 m ahead (its rear): every stop from 13.9 m/s runs
+    past that and none is offered; the same lead not braking leaves them all."""
+    from dataclasses import replace
+
+    from cosim.types import AgentStates, TLState
+    from planner.agent import MomADv2Planner, STOP_DECELS_MPS2
+
+    m, route, obs, _ = _yellow_scene(nets, 80.0, 13.9)
+    obs = replace(obs, map=replace(obs.map, tl_state=np.full_like(obs.map.tl_state, TLState.GREEN)))
+    x, y, h = route.centerline.interpolate(np.array([obs.route_progress_m + 30.0 + 2.3]))[0]
+    n = {}
+    for accel in (-4.0, 0.0):
+        lead = AgentStates(np.array([7]), np.array([[x, y]]), np.array([h]), np.array([10.0]), np.array([accel]),
+                           np.array([4.6]), np.array([1.9]), np.zeros(1, np.int8))
+        p = MomADv2Planner.from_spec("")
+        p.reset(m, route, 0)
+        assert abs(p._braking_lead(replace(obs, agents=lead)) - (30.0 + 100.0 / 8.0)) < 0.5 if accel < 0 else \
+            p._braking_lead(replace(obs, agents=lead)) is None
+        n[accel] = len(p.plan(replace(obs, agents=lead)).candidates)
+    p = MomADv2Planner.from_spec("stops=off")
+    p.reset(m, route, 0)
+    modes = len(p.plan(obs).candidates)
+    assert n[-4.0] == modes and n[0.0] == modes + len(STOP_DECELS_MPS2)
