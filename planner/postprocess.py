@@ -159,21 +159,23 @@ def comfort_stops(speed_mps: float, accel_mps2: float, decels_mps2, n_steps: int
     that cross the line and one hard stop to choose from (measured on suites/unseen.toml's nets, seeds
     2012-2023: 389 of 1760 frames failed HC on their longitudinal acceleration, most inside the 5.5 s around
     such a stop)."""
-    d = np.asarray(decels_mps2, float)[:, None]
     n_sub = int(round(dt_s / sub_dt_s))
     h, jh = sub_dt_s, jerk_mps3 * sub_dt_s
-    v = np.full((len(d), 1), max(speed_mps, 0.0))
-    a = np.full_like(v, min(accel_mps2, 0.0))
-    s = np.zeros_like(v)
-    out = np.empty((len(d), n_steps))
-    for k in range(n_steps * n_sub):  # D ~ 3 rows of 60 sub-steps
-        a_new = np.maximum(a - jh, -d)  # the acceleration is linear over a sub-step: exact but for the stop
-        v_new = v + 0.5 * (a + a_new) * h
-        s = s + np.where(v_new > 0.0, v * h + (2.0 * a + a_new) * h * h / 6.0, 0.5 * v * h)
-        v, a = np.maximum(v_new, 0.0), a_new
-        if (k + 1) % n_sub == 0:
-            out[:, (k + 1) // n_sub - 1] = s[:, 0]
-    return out
+    out = []
+    for d in map(float, decels_mps2):  # D ~ 3 rows of 60 sub-steps, on floats (numpy on (D,1) arrays cost ms)
+        v, a, s = max(speed_mps, 0.0), min(accel_mps2, 0.0), 0.0
+        row = []
+        for k in range(n_steps * n_sub):
+            a_new = max(a - jh, -d)  # the acceleration is linear over a sub-step: exact but for the stop
+            v_new = v + 0.5 * (a + a_new) * h
+            s = s + (v * h + (2.0 * a + a_new) * h * h / 6.0 if v_new > 0.0 else 0.5 * v * h)
+            v, a = max(v_new, 0.0), a_new
+            if (k + 1) % n_sub == 0:
+                row.append(s)
+            if v == 0.0:  # standing: s stays where it is
+                break
+        out.append(row + [s] * (n_steps - len(row)))
+    return np.array(out, float).reshape(-1, n_steps)
 
 
 def brake_along(path: np.ndarray, speed_mps: float, decel_mps2: float = 4.0, dt_s: float = 0.5) -> np.ndarray:
