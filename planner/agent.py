@@ -87,6 +87,13 @@ def load_model(path: str) -> tuple[MomADv2Model, dict, dict]:
     return model, variants, meta
 
 
+_CHOICES = {  # the options that take one of a few words
+    "solver": ("euler", "heun"), "snap": ("center", "blend", "lanes", "off"), "cones": ("avoid", "touch"),
+    "kinks": ("soft", "raw"), "select": ("rules", "learned"), "stops": ("lights", "always", "off"),
+    "epnorm": ("kept", "navsim"),
+}
+
+
 def parse_opts(opts: str) -> dict:
     out = {}
     for part in filter(None, (p.strip() for p in (opts or "").split(","))):
@@ -110,33 +117,10 @@ def parse_opts(opts: str) -> dict:
             if not v.isdigit() or not (1 <= int(v) <= 8):
                 raise InputError(f"momadv2 option {k} must be an integer in 1..8, not '{v}'")
             out[k] = int(v)
-        elif k == "solver":
-            if v not in ("euler", "heun"):
-                raise InputError(f"momadv2 solver must be euler or heun, not '{v}'")
-            out[k] = v
-        elif k == "snap":
-            if v not in ("center", "blend", "lanes", "off"):
-                raise InputError(f"momadv2 snap must be center, blend, lanes or off, not '{v}'")
-            out[k] = v
-        elif k == "cones":
-            if v not in ("avoid", "touch"):
-                raise InputError(f"momadv2 cones must be avoid or touch, not '{v}'")
-            out[k] = v
-        elif k == "kinks":
-            if v not in ("soft", "raw"):
-                raise InputError(f"momadv2 kinks must be soft or raw, not '{v}'")
-            out[k] = v
-        elif k == "select":
-            if v not in ("rules", "learned"):
-                raise InputError(f"momadv2 select must be rules or learned, not '{v}'")
-            out[k] = v
-        elif k == "stops":
-            if v not in ("lights", "always", "off"):
-                raise InputError(f"momadv2 option stops must be lights, always or off, not '{v}'")
-            out[k] = v
-        elif k == "epnorm":
-            if v not in ("kept", "navsim"):
-                raise InputError(f"momadv2 option epnorm must be kept or navsim, not '{v}'")
+        elif k in _CHOICES:
+            if v not in _CHOICES[k]:
+                *head, last = _CHOICES[k]
+                raise InputError(f"momadv2 {k} must be {', '.join(head)} or {last}, not '{v}'")
             out[k] = v
         elif k == "ckpt":
             out[k] = v
