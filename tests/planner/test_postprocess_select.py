@@ -209,26 +209,44 @@ def test_waypoint_headings_are_the_path_tangent_not_the_lagging_chord():
     np.testing.assert_array_equal(headings(np.zeros((5, 2))), 0.0)
 
 
-def _yellow_scene(nets, gap_m, v=10.0):
-    """The ego on the crossing's west arm, gap_m before its stop line at v, every light yellow; candidates:
-    keep v, and brake to stand 2 m before the line (ego frame poses at 0.5 s)."""
+def _cross_obs(nets, gap_m, v, light, left_m=0.0, s0_m=None):
+    """(map, route, observation) of the ego on the crossing's west arm at v, its front bumper gap_m before the stop
+    line (or at route progress s0_m) and left_m to the left of the route line (negative: right), every light
+    `light` ("G", "y", "r"), no agents."""
+    from cosim.control.state import make_state
     from cosim.map import load_map
     from cosim.map.route import build_route
     from cosim.observation import ObservationBuilder
     from cosim.types import AgentStates
-    from cosim.control.state import make_state
     from cosim.vehicle import PACIFICA
 
     m = load_map(nets["cross"])
     route = build_route(m, ["w_in", "c_e"])
-    s_line = float(route.junction_s_m[0, 0])  # the stop line: where the connector starts
-    s0 = s_line - PACIFICA.front_length_m - gap_m
+    s0 = float(route.junction_s_m[0, 0]) - PACIFICA.front_length_m - gap_m  # the stop line: where the connector starts
+    s0 = s0 if s0_m is None else s0_m
     x, y, h = route.centerline.interpolate(np.array([s0]))[0]
+    x, y = x - left_m * np.sin(h), y + left_m * np.cos(h)
     ego = make_state(x, y, h, v)
     n_links = int(m.lane_link[m.lane_tls >= 0].max()) + 1
     none = AgentStates(np.zeros(0, np.int64), np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0),
                        np.zeros(0), np.zeros(0, np.int8))
-    obs = ObservationBuilder(m, route).build(3, 2, 1.5, ego, ego[None], none, ("y" * n_links,), s0)
+    return m, route, ObservationBuilder(m, route).build(3, 2, 1.5, ego, ego[None], none, (light * n_links,), s0)
+
+
+def _go_or_stand(obs, v, decel_mps2=2.0):
+    """(2, 12, 3) world plans at 0.5 s from the ego's pose, straight along its heading: go on at v, brake to stand."""
+    x, y, h = obs.ego_state[:3]
+    t = 0.5 * np.arange(1, 13)
+    tc = np.minimum(t, v / decel_mps2)
+    return np.stack([np.stack([x + np.cos(h) * d, y + np.sin(h) * d, np.full(12, h)], 1)
+                     for d in (v * t, v * tc - 0.5 * decel_mps2 * tc ** 2)])
+
+
+def _yellow_scene(nets, gap_m, v=10.0):
+    """The ego on the crossing's west arm, gap_m before its stop line at v, every light yellow; candidates:
+    keep v, and brake to stand 2 m before the line (ego frame poses at 0.5 s)."""
+    m, route, obs = _cross_obs(nets, gap_m, v, "y")
+    s0 = obs.route_progress_m
     t = 0.5 * np.arange(1, 13)
     a = v * v / (2.0 * max(gap_m - 2.0, 0.5))
     tc = np.minimum(t, v / a)
@@ -272,22 +290,8 @@ def _red_scene(nets, gap_m=27.0, v=8.0):
     """The ego on the crossing's west arm at v, its front bumper gap_m before the stop line, every light red;
     candidates (0.5 s poses): brake gently at 1 m/s^2 (its front 3 m before the line at 4 s, 3 m past it at
     6 s), brake to stand 2 m before the line, and hold 5 m/s (past the line at 5.4 s, still at 5 m/s)."""
-    from cosim.map import load_map
-    from cosim.map.route import build_route
-    from cosim.observation import ObservationBuilder
-    from cosim.types import AgentStates
-    from cosim.control.state import make_state
-    from cosim.vehicle import PACIFICA
-
-    m = load_map(nets["cross"])
-    route = build_route(m, ["w_in", "c_e"])
-    s0 = float(route.junction_s_m[0, 0]) - PACIFICA.front_length_m - gap_m
-    x, y, h = route.centerline.interpolate(np.array([s0]))[0]
-    ego = make_state(x, y, h, v)
-    n_links = int(m.lane_link[m.lane_tls >= 0].max()) + 1
-    none = AgentStates(np.zeros(0, np.int64), np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0),
-                       np.zeros(0), np.zeros(0, np.int8))
-    obs = ObservationBuilder(m, route).build(3, 2, 1.5, ego, ego[None], none, ("r" * n_links,), s0)
+    m, route, obs = _cross_obs(nets, gap_m, v, "r")
+    s0 = obs.route_progress_m
     t = 0.5 * np.arange(1, 13)
     out = []
     for a in (1.0, v * v / (2.0 * (gap_m - 2.0))):
@@ -463,27 +467,10 @@ def test_a_candidate_that_must_comply_never_wins_by_standing_off_the_road(nets):
     """The ego 12 m off the road at 2 m/s: going on and braking to stand both fail DAC, which the ranking then
     leaves out, and standing wins on the other terms. A candidate flagged must_comply (the planner's own stop
     candidates) ranks 0 there, so the ego drives on instead of standing off the road for ever."""
-    from cosim.control.state import make_state
-    from cosim.map import load_map
-    from cosim.map.route import build_route
-    from cosim.observation import ObservationBuilder
-    from cosim.types import AgentStates
     from planner.select import RuleSelector
 
-    m = load_map(nets["cross"])
-    route = build_route(m, ["w_in", "c_e"])
-    n_links = int(m.lane_link[m.lane_tls >= 0].max()) + 1
-    none = AgentStates(np.zeros(0, np.int64), np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0),
-                       np.zeros(0), np.zeros(0, np.int8))
-    v, s0 = 2.0, 30.0
-    x, y, h = route.centerline.interpolate(np.array([s0]))[0]
-    x, y = x - 12.0 * np.sin(h), y + 12.0 * np.cos(h)
-    ego = make_state(x, y, h, v)
-    obs = ObservationBuilder(m, route).build(3, 2, 1.5, ego, ego[None], none, ("G" * n_links,), s0)
-    t = 0.5 * np.arange(1, 13)
-    tc = np.minimum(t, v / 2.0)
-    cands = np.stack([np.stack([x + np.cos(h) * s, y + np.sin(h) * s, np.full(12, h)], 1)
-                      for s in (v * t, v * tc - tc ** 2)])  # go on at 2 m/s, brake at 2 m/s^2 to stand
+    m, route, obs = _cross_obs(nets, 0.0, 2.0, "G", left_m=12.0, s0_m=30.0)
+    cands = _go_or_stand(obs, 2.0)  # go on at 2 m/s, brake at 2 m/s^2 to stand
     sel = RuleSelector(m, route)
     rank, _ = sel.rank(obs, cands, np.array([0.5, 0.5]))
     assert list(sel.last_scores["dac"]) == [0.0, 0.0] and int(np.argmax(rank)) == 1
@@ -514,26 +501,10 @@ def test_off_the_road_the_rules_rank_progress_among_the_modes_not_ep_1_for_all(n
     assert MomADv2Planner.from_spec("").select_cfg.renormalise_ep is True
     assert MomADv2Planner.from_spec("epnorm=navsim").select_cfg.renormalise_ep is False
     # the rules use it: 12 m right of the road at 3 m/s, going on vs braking to stand, both off the road
-    from cosim.control.state import make_state
-    from cosim.map import load_map
-    from cosim.map.route import build_route
-    from cosim.observation import ObservationBuilder
-    from cosim.types import AgentStates
     from planner.select import RuleSelector, SelectConfig
 
-    m = load_map(nets["cross"])
-    route = build_route(m, ["w_in", "c_e"])
-    n_links = int(m.lane_link[m.lane_tls >= 0].max()) + 1
-    none = AgentStates(np.zeros(0, np.int64), np.zeros((0, 2)), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0),
-                       np.zeros(0), np.zeros(0, np.int8))
-    x, y, h = route.centerline.interpolate(np.array([30.0]))[0]
-    x, y = x + 12.0 * np.sin(h), y - 12.0 * np.cos(h)
-    obs = ObservationBuilder(m, route).build(3, 2, 1.5, make_state(x, y, h, 3.0), make_state(x, y, h, 3.0)[None], none,
-                                             ("G" * n_links,), 30.0)
-    t = 0.5 * np.arange(1, 13)
-    tc = np.minimum(t, 1.5)
-    cands = np.stack([np.stack([x + np.cos(h) * d, y + np.sin(h) * d, np.full(12, h)], 1)
-                      for d in (3.0 * t, 3.0 * tc - tc ** 2)])
+    m, route, obs = _cross_obs(nets, 0.0, 3.0, "G", left_m=-12.0, s0_m=30.0)
+    cands = _go_or_stand(obs, 3.0)
     rules = {}
     for renorm in (True, False):
         sel = RuleSelector(m, route, cfg=SelectConfig(renormalise_ep=renorm))
