@@ -345,10 +345,10 @@ class MomADv2Planner:
                 prof = prof[~(slow & inside).any(1)]
             if len(prof):
                 s_ego = float(center.project(np.zeros(2))[0])
-                stops = snap_to_center(center.interpolate(s_ego + prof)[..., :2], center, off_road=off_road)
-                cands = np.concatenate([cands, stops])
-                prob = np.concatenate([prob, np.zeros(len(stops))])
-                n_stops = len(stops)
+                stop_plans = snap_to_center(center.interpolate(s_ego + prof)[..., :2], center, off_road=off_road)
+                cands = np.concatenate([cands, stop_plans])
+                prob = np.concatenate([prob, np.zeros(len(stop_plans))])
+                n_stops = len(stop_plans)
         if select is not None:
             # the stop candidates count only where they pass every multiplier (RuleSelector.rank)
             score = select(cands, prob, np.arange(len(cands)) >= len(cands) - n_stops)
