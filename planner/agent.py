@@ -15,6 +15,8 @@ Options:
   snap=center|blend|lanes|off  put re-timed waypoints on the route centre line, starting from the ego's own
                        offset (default) / pull them onto it keeping a fading share of the network's offset
                        (blend, the earlier default) / onto the nearest on-route lane
+  ramp=SECONDS         snap=center: the ego's offset fades out over this much of the plan (default SNAP_RAMP_S =
+                       2.5; 1.5 as before 2026-12-16 15:00, when the tracker swung past the line after sharp turns)
   kinks=soft|raw       the route centre line the re-timed modes are snapped to and continued along: its kinks
                        (SUMO's internal lanes) rounded off, planner.postprocess.soften_kinks (default) / as in the net
   epnorm=kept|navsim   with select=rules: where every mode fails a map multiplier (off the road), EP is normalised by
@@ -26,6 +28,9 @@ Options:
   select=rules|learned choose with the NAVSIM rules + 0.3 p + a consistency bonus (PLUTO-style,
                        planner.select; default), or by the learned score alone (with `rescore`)
   rescore=on|off       with select=learned: SparseDrive's collision rescore (CV agent forecasts) + a route penalty
+  forecast=brake|cv    with select=rules: agents braking harder than BRAKING_LEAD_MPS2 are forecast braking on to a
+                       stop (default brake) / every agent at constant velocity (cv, PDM-Closed's view, as before
+                       2026-12-16 15:10)
   yellow=on|off        with select=rules: a yellow light the ego can stop for at 3 m/s^2 counts as red (default on;
                        off: the rules see red lights only, as before 2026-12-16)
   cones=avoid|touch    with select=rules: a plan that hits a static object (a cone) fails NC (default avoid) /
@@ -55,7 +60,8 @@ from cosim.types import Observation, Plan, PolylineKind, TLState
 from planner.features import DT, build_features, collate
 from planner.fmref import cumsum
 from planner.model import ModelConfig, MomADv2Model
-from planner.postprocess import comfort_stops, soften_kinks, brake_along, on_route_lines, retime, snap_to_center, snap_to_lanes
+from planner.postprocess import (SnapConfig, brake_along, comfort_stops, on_route_lines, retime, snap_to_center,
+                                 snap_to_lanes, soften_kinks)
 from planner.select import RuleSelector, SelectConfig
 from planner.selective_ssm import TEMPORAL_MODELS
 from planner.ssmq import MEMORY_STRATEGIES, SSMQ, MemoryEntry, PlanningMemory
@@ -87,10 +93,17 @@ def load_model(path: str) -> tuple[MomADv2Model, dict, dict]:
     return model, variants, meta
 
 
+# snap=center: the ego's offset from the route line fades out over this many seconds of the plan. 1.5 s (the
+# SnapConfig default, kept for snap=blend|lanes) returned it so steeply after sharp turns that the tracker swung
+# past the line (tests/planner/test_postprocess_select.py::test_the_planners_snap_ramp_...)
+SNAP_RAMP_S = 2.5
+# forecast=brake: the rules forecast agents braking harder than this braking on to a stop (constant velocity else)
+BRAKING_LEAD_MPS2 = 0.5
+
 _CHOICES = {  # the options that take one of a few words
     "solver": ("euler", "heun"), "snap": ("center", "blend", "lanes", "off"), "cones": ("avoid", "touch"),
     "kinks": ("soft", "raw"), "select": ("rules", "learned"), "stops": ("lights", "always", "off"),
-    "epnorm": ("kept", "navsim"),
+    "epnorm": ("kept", "navsim"), "forecast": ("cv", "brake"),
 }
 
 
@@ -122,10 +135,17 @@ def parse_opts(opts: str) -> dict:
                 *head, last = _CHOICES[k]
                 raise InputError(f"momadv2 {k} must be {', '.join(head)} or {last}, not '{v}'")
             out[k] = v
+        elif k == "ramp":
+            try:
+                out[k] = float(v)
+            except ValueError:
+                out[k] = float("nan")
+            if not 0.5 <= out[k] <= 6.0:
+                raise InputError(f"momadv2 ramp must be a number of seconds in 0.5..6, not '{v}'")
         elif k == "ckpt":
             out[k] = v
         else:
-            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, kinks, stops, epnorm, select, yellow, redplan, cones, ckpt, jit)")
+            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, ramp, kinks, stops, epnorm, select, forecast, yellow, redplan, cones, ckpt, jit)")
     return out
 
 
@@ -215,7 +235,8 @@ class MomADv2Planner:
                  temporal: str | None = None, K: int | None = None, solver: str | None = None, S: int | None = None,
                  rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules",
                  jit: bool = True, yellow: bool = True, redplan: bool = True, kinks: str = "soft",
-                 cones: str = "avoid", stops: str = "always", epnorm: str = "kept"):
+                 cones: str = "avoid", stops: str = "always", epnorm: str = "kept",
+                 ramp: float | None = None, forecast: str = "brake"):
         torch.set_num_threads(1)
         self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
         cfg = self.model.cfg
@@ -240,9 +261,11 @@ class MomADv2Planner:
         self.use_fmref, self.rescore, self.retime = fmref and not self.baseline_only, rescore, retime
         self.select, self.selector, self.route, self.prev_plan = select, None, None, None
         self.snap, self.soft_kinks, self.stops = snap, kinks == "soft", stops
+        self.snap_cfg = SnapConfig(ramp_s=SNAP_RAMP_S if ramp is None else ramp)
         self.select_cfg = SelectConfig(yellow_stop_decel_mps2=SelectConfig.yellow_stop_decel_mps2 if yellow else None,
                                        red_whole_plan=redplan, static_fatal=cones == "avoid",
-                                       renormalise_ep=epnorm == "kept")
+                                       renormalise_ep=epnorm == "kept",
+                                       braking_mps2=BRAKING_LEAD_MPS2 if forecast == "brake" else None)
         self.K = K or cfg.ssmq.K
         self.solver, self.S = solver or cfg.fmref.solver, S or cfg.fmref.S
         strategy = self.model.ssmq.cfg.strategy
@@ -320,7 +343,7 @@ class MomADv2Planner:
         if self.retime:  # each mode re-timed from the ego's speed, then pulled onto the route's lanes
             cands = retime(cands, v0, a0, center=center)
             if self.snap == "center" and center is not None:
-                cands = snap_to_center(cands, center, off_road=off_road)
+                cands = snap_to_center(cands, center, self.snap_cfg, off_road=off_road)
             elif self.snap == "blend" and center is not None:
                 cands = snap_to_lanes(cands, center.points[None])
             elif self.snap == "lanes":
@@ -345,7 +368,7 @@ class MomADv2Planner:
                 prof = prof[~(slow & inside).any(1)]
             if len(prof):
                 s_ego = float(center.project(np.zeros(2))[0])
-                stop_plans = snap_to_center(center.interpolate(s_ego + prof)[..., :2], center, off_road=off_road)
+                stop_plans = snap_to_center(center.interpolate(s_ego + prof)[..., :2], center, self.snap_cfg, off_road=off_road)
                 cands = np.concatenate([cands, stop_plans])
                 prob = np.concatenate([prob, np.zeros(len(stop_plans))])
                 n_stops = len(stop_plans)

@@ -37,6 +37,7 @@ class SelectConfig:
     static_fatal: bool = True  # hitting a static object (a cone; NAVSIM's NC 0.5) fails NC in the ranking
     renormalise_ep: bool = True  # EP among the proposals passing the multipliers the ranking keeps (selection_score)
     stop_margin_m: float = 1.5  # a must_comply (stop) candidate's last pose moved this far ahead must be off red
+    braking_mps2: float | None = None  # agents braking harder than this are forecast braking to a stop (None: CV)
 
 
 class RuleSelector:
@@ -64,7 +65,8 @@ class RuleSelector:
         candidates, which off the road after a missed turn would otherwise win for ever by standing (a full
         LK and EP; measured: unseen_rand, seed 2012, 20 s standing off the road)."""
         view = self._planning_view(obs)
-        scores = score_executed(view, poses_world, self.layers, self.m.num_lanes, self.scorer, self.cfg.plan_dt_s)
+        scores = score_executed(view, poses_world, self.layers, self.m.num_lanes, self.scorer, self.cfg.plan_dt_s,
+                                self.cfg.braking_mps2)
         if self.cfg.red_whole_plan:
             scores = {**scores, "tlc": scores["tlc"] * ~self._red_after_horizon(view, poses_world)}
         if must_comply is not None and self.cfg.stop_margin_m > 0 and np.any(must_comply):
@@ -76,7 +78,11 @@ class RuleSelector:
             end[:, 1] += self.cfg.stop_margin_m * np.sin(end[:, 2])
             tlc = scores["tlc"].copy()
             tlc[mc] *= ~self._on_red(view, end)
-            scores = {**scores, "tlc": tlc}
+            if tlc.max() > 0.0 or scores["tlc"][mc].max() <= 0.0:
+                scores = {**scores, "tlc": tlc}
+            # else the margin is a preference, not a rule: where it fails every stop and nothing else passes TLC,
+            # the ranking would drop TLC and drive on through the red (measured: unseen_grid, seed 2023, the ego
+            # standing within 1.5 m of the line at 0.9 m/s when the light turned red, then 10 s through it)
         if self.cfg.static_fatal:
             # NAVSIM halves a plan that hits a cone; a ranking that only halves it chose to plough through a work
             # zone's cones when every mode stayed in the closed lane (grid_hard, lane-closure, seed 3000: 9 cones

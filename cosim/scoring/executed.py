@@ -49,15 +49,16 @@ def selection_score(scores: dict, cfg: ScorerConfig, renormalise_ep: bool = Fals
 
 
 def score_executed(obs: Observation, poses: np.ndarray, layers, num_lanes: int, scorer: ScorerConfig,
-                   plan_dt_s: float = 0.5) -> dict:
+                   plan_dt_s: float = 0.5, braking_mps2: float | None = None) -> dict:
     """NAVSIM subscores of plans as they would be executed: (N, T, 3) world poses at plan_dt_s, tracked from
     the real ego state by LQR + bicycle, against constant-velocity agents with red on-route connectors as
-    obstacles. Shared by PDM-Closed and MomADv2's rule selection."""
-    return score_executed_many([obs], np.asarray(poses)[None], layers, num_lanes, scorer, plan_dt_s)[0]
+    obstacles (braking_mps2: agents braking harder keep braking, layers.constant_velocity_agents). Shared by
+    PDM-Closed and MomADv2's rule selection."""
+    return score_executed_many([obs], np.asarray(poses)[None], layers, num_lanes, scorer, plan_dt_s, braking_mps2)[0]
 
 
 def score_executed_many(observations: list, poses: np.ndarray, layers, num_lanes: int, scorer: ScorerConfig,
-                        plan_dt_s: float = 0.5) -> list[dict]:
+                        plan_dt_s: float = 0.5, braking_mps2: float | None = None) -> list[dict]:
     """score_executed for many frames of one rollout at once: (F, N, T, 3) poses, one observation each.
 
     One LQR + bicycle call over every proposal of every frame, then one scorer call per SCORE_PROPOSALS
@@ -71,7 +72,8 @@ def score_executed_many(observations: list, poses: np.ndarray, layers, num_lanes
     for f, obs in enumerate(observations):
         lane_states[f, obs.map.lane] = obs.map.tl_state
     red = layers.red_light_mask(lane_states)
-    scenes = [ScoringScene(layers.smap, constant_velocity_agents(obs.agents, red[f], scorer.n_samples))
+    scenes = [ScoringScene(layers.smap, constant_velocity_agents(obs.agents, red[f], scorer.n_samples,
+                                                                   braking_mps2=braking_mps2))
               for f, obs in enumerate(observations)]
     states = states.reshape(F, N, *states.shape[1:])
     per = max(1, SCORE_PROPOSALS // N)

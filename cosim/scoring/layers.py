@@ -132,15 +132,27 @@ class RolloutAgents:
 
 
 def constant_velocity_agents(agents: AgentStates, red_light_now: np.ndarray, n_frames: int = 41,
-                             dt_s: float = 0.1) -> ScoringAgents:
-    """PDM-Closed's planning observation: current agents moved at constant velocity; lights held."""
+                             dt_s: float = 0.1, braking_mps2: float | None = None) -> ScoringAgents:
+    """PDM-Closed's planning observation: current agents moved at constant velocity; lights held.
+
+    braking_mps2: agents decelerating harder than this (a positive rate) keep their deceleration until they stand
+    (a braking lead forecast at its current speed looks 20-30 m farther away after 4 s than it will be)."""
     t = np.arange(n_frames) * dt_s
     N = len(agents)
     boxes = np.repeat(agents.boxes()[None], n_frames, axis=0)
-    if N:
-        d = np.stack([np.cos(agents.yaw_rad), np.sin(agents.yaw_rad)], 1) * agents.speed_mps[:, None]
-        boxes[:, :, :2] += t[:, None, None] * d[None]
     speed = np.repeat(agents.speed_mps[None], n_frames, axis=0)
+    if N:
+        heading = np.stack([np.cos(agents.yaw_rad), np.sin(agents.yaw_rad)], 1)
+        d = heading * agents.speed_mps[:, None]
+        boxes[:, :, :2] += t[:, None, None] * d[None]
+        if braking_mps2 is not None:
+            brake = np.flatnonzero((agents.accel_mps2 < -braking_mps2) & (agents.speed_mps > 0.0))
+            if brake.shape[0]:
+                v, a = agents.speed_mps[brake], agents.accel_mps2[brake]
+                tc = np.minimum(t[:, None], v[None] / -a[None])  # (T, K) time braking before standing
+                dist = v[None] * tc + 0.5 * a[None] * tc * tc
+                boxes[:, brake, :2] = agents.boxes()[None, brake, :2] + dist[..., None] * heading[None, brake]
+                speed[:, brake] = np.maximum(v[None] + a[None] * t[:, None], 0.0)
     red = np.repeat(np.asarray(red_light_now, bool)[None], n_frames, axis=0)
     return ScoringAgents.build(boxes, np.ones((n_frames, N), bool), speed, agents.kind != AgentType.STATIC, red,
                                ids=[str(u) for u in agents.uid])

@@ -106,6 +106,65 @@ def test_snap_to_center_starts_from_the_egos_offset_not_the_networks():
     np.testing.assert_allclose(snap_to_center(far, center, cfg), far)
 
 
+def _replanned_offsets(ramp_s: float, l0_m: float, yaw0_rad: float, v_mps: float = 5.0, frames: int = 20) -> np.ndarray:
+    """Lateral offsets (m, left +) of an ego re-planned every 0.5 s on a straight line, as in closed loop: each
+    frame a straight plan at v is snapped to the line from where the tracker (LQR + bicycle) put the ego."""
+    from cosim.control import plan_to_reference, simulate
+    from cosim.control.state import make_state
+
+    st, lat = make_state(0.0, l0_m, yaw0_rad, v_mps), []
+    for _ in range(frames):
+        x, y, h = st[:3]
+        c, s = np.cos(h), np.sin(h)
+        d = np.column_stack([np.linspace(-20.0, 400.0, 211) - x, np.full(211, -y)])  # the line, ego frame
+        center = Polyline.from_points(np.column_stack([d[:, 0] * c + d[:, 1] * s, -d[:, 0] * s + d[:, 1] * c]))
+        plan = snap_to_center(_straight(v_mps)[None], center, SnapConfig(ramp_s=ramp_s))[0]
+        w = np.column_stack([x + plan[:, 0] * c - plan[:, 1] * s, y + plan[:, 0] * s + plan[:, 1] * c])
+        step = np.diff(np.vstack([[x, y], w]), axis=0)
+        states = simulate(plan_to_reference(st, np.column_stack([w, np.arctan2(step[:, 1], step[:, 0])]))[None], st)[0]
+        lat += list(states[1:6, 1])
+        st = states[5]
+    return np.array(lat)
+
+
+@pytest.mark.parametrize("l0_m,yaw0_rad", [(0.9, 0.0), (0.9, 0.1), (-0.5, -0.05)])
+def test_the_planners_snap_ramp_brings_the_ego_back_to_the_line_without_overshooting(l0_m, yaw0_rad):
+    """Out of a sharp turn the ego is ~1 m off its lane's centre line, still heading away from it. Re-planned every
+    0.5 s, the 1.5 s ramp returned it so steeply that the tracker swung 0.4-0.6 m past the line, and kept
+    oscillating (measured closed loop: the unseen spider net, +0.94 m -> -0.58 m, the right corners off a 3.2 m
+    lane); the planner's ramp returns it with at most 0.2 m past the line and within 0.15 m of it after 6 s."""
+    from planner.agent import SNAP_RAMP_S
+
+    lat = _replanned_offsets(SNAP_RAMP_S, l0_m, yaw0_rad)
+    past = -lat.min() if l0_m > 0 else lat.max()
+    assert past <= 0.2 and abs(lat[59]) <= 0.15
+    old = _replanned_offsets(1.5, l0_m, yaw0_rad)  # the ramp before: what the test is about
+    assert (-old.min() if l0_m > 0 else old.max()) > 0.3
+
+
+def test_the_ramp_option_reaches_the_planner(nets):
+    from cosim.errors import InputError
+    from planner.agent import SNAP_RAMP_S, STOP_DECELS_MPS2, MomADv2Planner, parse_opts
+
+    assert MomADv2Planner.from_spec("").snap_cfg.ramp_s == SNAP_RAMP_S
+    assert MomADv2Planner.from_spec("ramp=1.5").snap_cfg.ramp_s == 1.5
+    # and the plans: the ego 0.8 m left of its lane's centre, every mode is snapped from there; with the longer
+    # ramp each keeps as much of the offset at 1 s or more (the stop candidates too: they are snapped the same way)
+    m, route, obs = _cross_obs(nets, 60.0, 8.0, "G", left_m=0.8)
+    lat = {}
+    for r in (1.5, 3.0):
+        p = MomADv2Planner.from_spec(f"ramp={r}")
+        p.reset(m, route, 0)
+        c = np.asarray(p.plan(obs).candidates)
+        lat[r] = route.centerline.project(c[:, 1, :2])[1]  # every candidate's lateral offset at 1 s
+    d = lat[3.0] - lat[1.5]
+    assert len(d) == 6 + len(STOP_DECELS_MPS2) and (d >= 0.0).all()
+    assert np.median(d[:6]) > 0.1 and (d[6:] > 0.05).all()  # the network's 6 modes, then the stops
+    for bad in ("ramp=fast", "ramp=0", "ramp=9"):
+        with pytest.raises(InputError, match="ramp"):
+            parse_opts(bad)
+
+
 def test_snap_to_center_takes_far_waypoints_off_the_road_as_errors_not_manoeuvres():
     """Far from the centre line on another lane: a manoeuvre, kept. Far and outside the drivable area (the
     network running straight off a curved single-lane ramp): its error, put on the line."""
@@ -398,6 +457,42 @@ def test_rules_brake_for_a_cone_instead_of_touching_it(nets):
     assert MomADv2Planner.from_spec("cones=touch").select_cfg.static_fatal is False
 
 
+def test_rules_brake_hard_enough_behind_a_lead_that_keeps_braking(nets):
+    """13.9 m/s, a lead 30 m ahead at 10 m/s braking at 7 m/s^2 (the hard suite's hard-braking lead). Forecast at
+    constant velocity it is 40 m farther on in 4 s, so braking at 2 m/s^2 looks safe and wins on progress; it
+    stands in 1.4 s, 7 m on, and only the 6 m/s^2 stop avoids it. With forecast=brake (the planner's default) the
+    rules see that (measured: 4 of the hard suite's 8 at-fault runs, every hard-braking lead but grid_hard's)."""
+    from cosim.map import load_map
+    from cosim.map.route import build_route
+    from cosim.observation import ObservationBuilder
+    from cosim.types import AgentStates, AgentType
+    from cosim.control.state import make_state
+    from planner.agent import MomADv2Planner
+    from planner.select import RuleSelector, SelectConfig
+
+    m = load_map(nets["straight"])
+    route = build_route(m, ["ab"])
+    y = float(route.centerline.points[0, 1])
+    ego = make_state(100.0, y, 0.0, 13.9)
+    lead = AgentStates(np.array([7]), np.array([[130.0, y]]), np.zeros(1), np.array([10.0]), np.array([-7.0]),
+                       np.full(1, 5.0), np.full(1, 2.0), np.array([int(AgentType.CAR)], np.int8))
+    obs = ObservationBuilder(m, route).build(3, 2, 1.5, ego, ego[None], lead, (), 100.0)
+    t = 0.5 * np.arange(1, 13)
+    plans = []
+    for a in (2.0, 6.0):
+        tc = np.minimum(t, 13.9 / a)
+        plans.append(np.column_stack([100 + 13.9 * tc - 0.5 * a * tc ** 2, np.full(12, y), np.zeros(12)]))
+    cands, prob = np.stack(plans), np.array([0.5, 0.5])
+    cv = RuleSelector(m, route, cfg=SelectConfig())
+    rank, _ = cv.rank(obs, cands, prob)
+    assert list(cv.last_scores["nc"]) == [1.0, 1.0] and int(np.argmax(rank)) == 0
+    brake = RuleSelector(m, route, cfg=SelectConfig(braking_mps2=0.5))
+    rank, _ = brake.rank(obs, cands, prob)
+    assert brake.last_scores["nc"][0] == 0.0 and brake.last_scores["nc"][1] == 1.0 and int(np.argmax(rank)) == 1
+    assert MomADv2Planner.from_spec("").select_cfg.braking_mps2 == 0.5
+    assert MomADv2Planner.from_spec("forecast=cv").select_cfg.braking_mps2 is None
+
+
 def test_comfort_stops_ramp_the_braking_at_bounded_jerk_and_stop_where_the_kinematics_say():
     """From 10 m/s and no acceleration, braking ramps to d at 2 m/s^3 and holds: the distance to standstill is
     v t_r - j t_r^3 / 6 + (v - d^2 / 2j)^2 / 2d with t_r = d / j (26.09 m at 2.5 m/s^2); distances never shrink
@@ -477,6 +572,25 @@ def test_a_candidate_that_must_comply_never_wins_by_standing_off_the_road(nets):
     rank, rule = sel.rank(obs, cands, np.array([0.5, 0.5]), None, np.array([False, True]))
     assert rule[1] == 0.0 and rank[1] == 0.0 and rank[0] > 0.0
 
+
+
+def test_a_stop_within_the_margin_of_a_red_line_still_beats_driving_through_it(nets):
+    """1.5 m before a red light at 0.9 m/s: the stop candidate fails the 1.5 m margin (its last pose moved 1.5 m
+    ahead is on the red connector) and going on crosses the red. The margin is a preference: were it a rule, every
+    candidate would fail TLC, the ranking would drop TLC and the ego would drive through the red (measured:
+    unseen_grid, seed 2023)."""
+    from planner.select import RuleSelector
+
+    m, route, obs = _cross_obs(nets, 1.5, 0.9, "r")
+    go = _go_or_stand(obs, 3.0)[0]  # on at 3 m/s: across the line
+    stand = _go_or_stand(obs, 0.9)[1]  # 2 m/s^2 to stand, 0.2 m on
+    sel = RuleSelector(m, route)
+    end = stand[-1].copy()
+    end[:2] += sel.cfg.stop_margin_m * np.array([np.cos(end[2]), np.sin(end[2])])
+    assert sel._on_red(obs, end[None])[0]  # the margin fails the stop here (the case at stake)
+    rank, rule = sel.rank(obs, np.stack([go, stand]), np.array([0.9, 0.1]), None, np.array([False, True]))
+    assert list(sel.last_scores["tlc"]) == [0.0, 1.0]
+    assert int(np.argmax(rank)) == 1 and rule[1] > 0.0 and rank[0] == 0.0
 
 
 def test_off_the_road_the_rules_rank_progress_among_the_modes_not_ep_1_for_all(nets):
