@@ -61,7 +61,7 @@ def test_bad_suite_is_one_line_exit_2(tmp_path, capsys):
     assert rc == 2 and len(err) == 1 and "suite file not found" in err[0]
 
 
-@pytest.mark.parametrize("name", ["default", "ablations", "consistency", "hard", "dev", "unseen"])
+@pytest.mark.parametrize("name", ["default", "ablations", "consistency", "hard", "dev", "unseen", "unseen_fresh"])
 def test_shipped_suites_load_and_their_planners_exist(name):
     import os
 
