@@ -31,6 +31,9 @@ Options:
   forecast=brake|cv    with select=rules: agents braking harder than BRAKING_LEAD_MPS2 are forecast braking on to a
                        stop (default brake) / every agent at constant velocity (cv, PDM-Closed's view, as before
                        2026-12-16 15:10)
+  detour=on|off        with select=rules: where a static object (a cone) stands on the route's lane ahead, two
+                       candidates change into the lanes beside it (and one returns past it); each counts only where it
+                       passes every multiplier (default on; off: as before 2026-12-16 16:00, waiting behind the cones)
   yellow=on|off        with select=rules: a yellow light the ego can stop for at 3 m/s^2 counts as red (default on;
                        off: the rules see red lights only, as before 2026-12-16)
   cones=avoid|touch    with select=rules: a plan that hits a static object (a cone) fails NC (default avoid) /
@@ -56,12 +59,12 @@ from cosim.errors import InputError
 from cosim.map.polyline import Polyline
 from cosim.vehicle import PACIFICA
 from cosim.planners.idm_policy import stoppable_yellow
-from cosim.types import Observation, Plan, PolylineKind, TLState
+from cosim.types import AgentType, Observation, Plan, PolylineKind, TLState
 from planner.features import DT, build_features, collate
 from planner.fmref import cumsum
 from planner.model import ModelConfig, MomADv2Model
-from planner.postprocess import (SnapConfig, brake_along, comfort_stops, on_route_lines, retime, snap_to_center,
-                                 snap_to_lanes, soften_kinks)
+from planner.postprocess import (SnapConfig, brake_along, comfort_stops, detour_paths, on_route_lines, retime,
+                                 snap_to_center, snap_to_lanes, soften_kinks)
 from planner.select import RuleSelector, SelectConfig
 from planner.selective_ssm import TEMPORAL_MODELS
 from planner.ssmq import MEMORY_STRATEGIES, SSMQ, MemoryEntry, PlanningMemory
@@ -114,7 +117,7 @@ def parse_opts(opts: str) -> dict:
         k, v = k.strip(), v.strip()
         if not eq or not v:
             raise InputError(f"bad momadv2 option '{part}' (expected key=value)")
-        if k in ("ssmq", "fmref", "rescore", "retime", "jit", "yellow", "redplan"):
+        if k in ("ssmq", "fmref", "rescore", "retime", "jit", "yellow", "redplan", "detour"):
             if v.lower() not in _ONOFF:
                 raise InputError(f"momadv2 option {k} must be on or off, not '{v}'")
             out[k] = _ONOFF[v.lower()]
@@ -145,13 +148,15 @@ def parse_opts(opts: str) -> dict:
         elif k == "ckpt":
             out[k] = v
         else:
-            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, ramp, kinks, stops, epnorm, select, forecast, yellow, redplan, cones, ckpt, jit)")
+            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, ramp, kinks, stops, epnorm, select, forecast, detour, yellow, redplan, cones, ckpt, jit)")
     return out
 
 
 STOP_DECELS_MPS2 = (1.5, 2.5, 3.5)  # stops=lights|always: the braking rates of the extra stop candidates ...
 STOP_CRAWL_MPS = 3.0  # ... none of which may be slower than this with the ego's box inside a junction
 STOP_LIGHT_M = 100.0  # stops=lights: offered where a red / stoppable yellow stop line is this close ahead
+DETOUR_AHEAD_M, DETOUR_LATERAL_M = 60.0, 2.0  # detour=on: a static object this near the route line ahead ...
+DETOUR_SHIFT_S, RETURN_SHIFT_S = 2.5, 4.0  # ... the detour's lane change, and the return past it
 LEAD_GAP_M, LEAD_LATERAL_M = 2.0, 1.8  # a stop stands this far behind where a braking lead (this near the line) will
 
 
@@ -236,7 +241,7 @@ class MomADv2Planner:
                  rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules",
                  jit: bool = True, yellow: bool = True, redplan: bool = True, kinks: str = "soft",
                  cones: str = "avoid", stops: str = "always", epnorm: str = "kept",
-                 ramp: float | None = None, forecast: str = "brake"):
+                 ramp: float | None = None, forecast: str = "brake", detour: bool = True):
         torch.set_num_threads(1)
         self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
         cfg = self.model.cfg
@@ -262,6 +267,7 @@ class MomADv2Planner:
         self.select, self.selector, self.route, self.prev_plan = select, None, None, None
         self.snap, self.soft_kinks, self.stops = snap, kinks == "soft", stops
         self.snap_cfg = SnapConfig(ramp_s=SNAP_RAMP_S if ramp is None else ramp)
+        self.detour, self.route_lane_width_m = detour, 3.2
         self.select_cfg = SelectConfig(yellow_stop_decel_mps2=SelectConfig.yellow_stop_decel_mps2 if yellow else None,
                                        red_whole_plan=redplan, static_fatal=cones == "avoid",
                                        renormalise_ep=epnorm == "kept",
@@ -292,11 +298,15 @@ class MomADv2Planner:
         self.selector = (RuleSelector(m, route, cfg=self.select_cfg)
                          if self.select == "rules" and m is not None and route is not None else None)
         self.route, self.prev_plan = route, None
+        if m is not None and route is not None:  # the detours' offset: the route's (normal) lanes' width
+            lanes = np.flatnonzero(route.on_route_lane & ~m.lane_is_connector)
+            self.route_lane_width_m = float(np.median(m.lane_width_m[lanes])) if len(lanes) else 3.2
 
     @torch.inference_mode()
     def plan_local(self, feats: dict, frame_id: int, prev_id: int, time_s: float,
                    select=None, center=None, off_road=None, junctions_m=None,
-                   stops: bool = False, lead_stand_m: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+                   stops: bool = False, lead_stand_m: float | None = None,
+                   detours: tuple[np.ndarray, float] | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Ego-frame (T,2) plan and the (N,T,2) candidates it was chosen from, from one frame's features.
 
         select(cands (N,T,2), prob (N,), must_comply (N,) bool) -> (N,) ranking (<= 0 everywhere: brake) replaces the default
@@ -372,8 +382,15 @@ class MomADv2Planner:
                 cands = np.concatenate([cands, stop_plans])
                 prob = np.concatenate([prob, np.zeros(len(stop_plans))])
                 n_stops = len(stop_plans)
+        if select is not None and detours is not None and self.retime and center is not None:
+            # around a static obstacle in the route's lane (cones): into the lanes beside it, each counting only where
+            # it passes every multiplier (on the road, the right direction, clear of the cones and the traffic)
+            way = retime(detour_paths(center, detours[0], v0, cands.shape[1], shift_s=detours[1]), v0, a0, center=center)
+            cands = np.concatenate([cands, way])
+            prob = np.concatenate([prob, np.zeros(len(way))])
+            n_stops += len(way)
         if select is not None:
-            # the stop candidates count only where they pass every multiplier (RuleSelector.rank)
+            # the stop and detour candidates count only where they pass every multiplier (RuleSelector.rank)
             score = select(cands, prob, np.arange(len(cands)) >= len(cands) - n_stops)
         else:
             score = logits.copy()
@@ -416,6 +433,30 @@ class MomADv2Planner:
         v = max(float(a.speed_mps[i]) * float(along[i]), 0.0)
         return float(s[i] - s0 - 0.5 * a.length_m[i] + v * v / (2.0 * -float(a.accel_mps2[i])))
 
+    def _detours(self, obs: Observation) -> tuple[np.ndarray, float] | None:
+        """(lateral offsets (m, left +), shift time (s)) of the detour candidates: into the lanes beside the route's
+        where a static object (a cone) stands within DETOUR_LATERAL_M of the route line within DETOUR_AHEAD_M ahead,
+        back to the route's lane past it; None otherwise."""
+        a = obs.agents
+        if self.route is None or not len(a):
+            return None
+        static = a.kind == int(AgentType.STATIC)
+        if not static.any():
+            return None
+        s0 = obs.route_progress_m
+        s, lat = self.route.centerline.project(a.xy_m[static], s_range_m=(s0 - DETOUR_AHEAD_M, s0 + DETOUR_AHEAD_M))
+        near = np.abs(lat) < DETOUR_LATERAL_M
+        if ((s > s0) & (s < s0 + DETOUR_AHEAD_M) & near).any():
+            w = float(self.route_lane_width_m)
+            return np.array([w, -w]), DETOUR_SHIFT_S
+        _, l0 = self.route.centerline.project(obs.ego_state[:2], s_range_m=(s0 - 5.0, s0 + 5.0))
+        if abs(float(l0)) > 1.0 and ((s <= s0) & (s > s0 - DETOUR_AHEAD_M) & near).any():
+            # past the work zone, still in the lane beside it: back to the route's lane, more gently than the snapped
+            # modes (over RETURN_SHIFT_S: they swung across the lane after the detour and clipped the kerb, and every
+            # moving mode then failed DAC; measured: arterial, lane closure, seed 3000, standing for the last 14 s)
+            return np.array([0.0]), RETURN_SHIFT_S
+        return None
+
     def _light_ahead(self, obs: Observation) -> bool:
         """An on-route stop line within STOP_LIGHT_M ahead of the ego's front whose light is red, or yellow and
         stoppable at the rules' rate (planner.select): where the stop candidates are offered with stops=lights."""
@@ -450,7 +491,8 @@ class MomADv2Planner:
         junctions = None if self.route is None else self.route.junction_s_m - obs.route_progress_m
         xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s, select, center, off_road,
                                     junctions, self.stops == "always" or (self.stops == "lights" and self._light_ahead(obs)),
-                                    self._braking_lead(obs) if self.stops != "off" else None)
+                                    self._braking_lead(obs) if self.stops != "off" else None,
+                                    self._detours(obs) if self.detour else None)
         self.network_ms[-1] += t_feat
         poses = np.column_stack([xy, headings(xy)])
         cp = np.concatenate([cands, headings(cands)[..., None]], -1)

@@ -178,6 +178,26 @@ def comfort_stops(speed_mps: float, accel_mps2: float, decels_mps2, n_steps: int
     return np.array(out, float).reshape(-1, n_steps)
 
 
+def detour_paths(center: Polyline, offsets_m, speed_mps: float, n_steps: int, dt_s: float = 0.5,
+                 min_speed_mps: float = 6.0, shift_s: float = 2.5, min_shift_m: float = 12.0) -> np.ndarray:
+    """(D, n_steps, 2) ego-frame paths along `center` that move from the ego's offset to each lateral offset in
+    offsets_m (D,) (left +, from the centre line) over max(min_shift_m, shift_s x speed) with a smoothstep, then
+    keep it; waypoints spaced for max(speed, min_speed_mps) (re-time them for a feasible speed profile).
+
+    Why: a work zone's cones closing the route's lane left only standing behind them (the rules fail NC for a plan
+    that hits a cone): the network's modes and the snapping keep to the route's lane, so the planner waited until
+    the run ended (hard suite, lane closure: 5 of 8 runs "not resolved")."""
+    s_ego, l0 = (float(v) for v in center.project(np.zeros(2)))
+    v = max(float(speed_mps), min_speed_mps)
+    d = v * dt_s * np.arange(1, n_steps + 1)
+    u = np.minimum(d / max(min_shift_m, shift_s * v), 1.0)
+    w = u * u * (3.0 - 2.0 * u)
+    poses = center.interpolate(s_ego + d)
+    nrm = np.stack([-np.sin(poses[:, 2]), np.cos(poses[:, 2])], -1)
+    lat = l0 + (np.asarray(offsets_m, float)[:, None] - l0) * w[None]
+    return poses[None, :, :2] + lat[..., None] * nrm[None]
+
+
 def brake_along(path: np.ndarray, speed_mps: float, decel_mps2: float = 4.0, dt_s: float = 0.5) -> np.ndarray:
     """(T,2) path -> (T,2) waypoints braking to a stop along it at decel_mps2 (the emergency fallback)."""
     T = len(path)

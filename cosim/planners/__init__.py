@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 from cosim.errors import InputError
 from cosim.planners.base import Planner
 
@@ -63,6 +65,10 @@ def make_planner(spec: str) -> Planner:
         from cosim.planners.pdm import PDMClosedPlanner
         return PDMClosedPlanner()
     if name == "momadv2":
+        # a missing planner file is bad input: said before torch is imported (seconds on a loaded machine)
+        ckpt = next((p.partition("=")[2].strip() for p in (opts or "").split(",") if p.strip().startswith("ckpt=")), "")
+        if ckpt and not os.path.isfile(ckpt):
+            raise InputError(f"MomADv2 checkpoint not found: {ckpt} (train one with `make train`)")
         from planner.agent import MomADv2Planner  # the learned planner lives in the top-level `planner` package
         return MomADv2Planner.from_spec(opts)
     check_name(spec)

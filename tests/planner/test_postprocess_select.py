@@ -493,6 +493,75 @@ def test_rules_brake_hard_enough_behind_a_lead_that_keeps_braking(nets):
     assert MomADv2Planner.from_spec("forecast=cv").select_cfg.braking_mps2 is None
 
 
+def test_detour_paths_shift_to_the_offset_smoothly_and_keep_it():
+    from planner.postprocess import detour_paths
+
+    center = Polyline.from_points(np.column_stack([np.linspace(-10, 200, 106), np.full(106, -0.4)]))  # ego 0.4 m left
+    p = detour_paths(center, [3.2, -3.2], 8.0, 12)
+    np.testing.assert_allclose(p[:, :, 0], np.tile(4.0 * np.arange(1, 13), (2, 1)), atol=1e-9)  # 8 m/s spacing
+    lat = p[..., 1] + 0.4  # from the centre line
+    # from the ego's own offset along a smoothstep over 2.5 s x 8 m/s = 20 m: at 4 m, 3 (0.2)^2 - 2 (0.2)^3 = 0.104
+    np.testing.assert_allclose(lat[:, 0], [0.4 + 2.8 * 0.104, 0.4 - 3.6 * 0.104], atol=1e-9)
+    np.testing.assert_allclose(lat[:, 5:], np.array([[3.2], [-3.2]]) * np.ones((2, 7)), atol=1e-9)  # 20 m on: there
+    assert (np.diff(lat[0]) >= -1e-12).all() and (np.diff(lat[1]) <= 1e-12).all()  # monotone, no overshoot
+    slow = detour_paths(center, [3.2], 1.0, 12)  # a standing ego still plans at 6 m/s (the re-timing starts it)
+    np.testing.assert_allclose(slow[0, :, 0], 3.0 * np.arange(1, 13), atol=1e-9)
+
+
+def _cones(xy):
+    from cosim.types import AgentStates, AgentType
+
+    xy = np.atleast_2d(np.asarray(xy, float))
+    n = len(xy)
+    return AgentStates(900000 + np.arange(n), xy, np.zeros(n), np.zeros(n), np.zeros(n), np.full(n, 0.5),
+                       np.full(n, 0.5), np.full(n, int(AgentType.STATIC), np.int8))
+
+
+def test_the_planner_detours_around_cones_in_its_lane_into_the_free_lane_beside_it(nets):
+    """The ego at 8 m/s on a 2-lane arm, cones on its lane's centre 20-40 m ahead, the left lane free: with the
+    detour candidates (default) the plan moves into the left lane and keeps going; without them (detour=off) every
+    mode in the lane would hit a cone and the planner brakes to stand behind them (hard suite, lane closure)."""
+    from cosim.observation import ObservationBuilder
+    from planner.agent import MomADv2Planner
+
+    m, route, obs0 = _cross_obs(nets, 120.0, 8.0, "G")
+    s0 = obs0.route_progress_m
+    cones = route.centerline.interpolate(s0 + np.arange(20.0, 41.0, 4.0))[:, :2]
+    n_links = int(m.lane_link[m.lane_tls >= 0].max()) + 1
+    obs = ObservationBuilder(m, route).build(3, 2, 1.5, obs0.ego_state, obs0.ego_state[None], _cones(cones),
+                                             ("G" * n_links,), s0)
+    got = {}
+    for spec in ("", "detour=off"):
+        p = MomADv2Planner.from_spec(spec)
+        p.reset(m, route, 0)
+        plan = p.plan(obs).poses
+        _, lat = route.centerline.project(plan[:, :2])
+        got[spec] = (lat, float(np.linalg.norm(plan[-1, :2] - obs.ego_state[:2])))
+    lat, dist = got[""]
+    assert lat[5] > 2.5 and dist > 30.0  # into the left lane (3.2 m) by 3 s, still driving
+    lat, dist = got["detour=off"]
+    assert np.abs(lat).max() < 1.0 and dist < 25.0  # stays in its lane and stops short of the first cone
+
+
+def test_detours_are_offered_only_for_a_static_object_near_the_route_line_ahead(nets):
+    from planner.agent import MomADv2Planner
+
+    m, route, obs = _cross_obs(nets, 120.0, 8.0, "G")
+    s0 = obs.route_progress_m
+    p = MomADv2Planner.from_spec("")
+    p.reset(m, route, 0)
+    on_line = route.centerline.interpolate(np.array([s0 + 30.0]))[0, :2]
+    side = on_line + np.array([0.0, 5.0])  # the arm runs along x: 5 m to the side
+    behind = route.centerline.interpolate(np.array([s0 - 10.0]))[0, :2]
+    from dataclasses import replace
+
+    ask = lambda xy: p._detours(replace(obs, agents=_cones(xy)))
+    np.testing.assert_allclose(ask(on_line)[0], [p.route_lane_width_m, -p.route_lane_width_m])
+    assert abs(p.route_lane_width_m - 3.2) < 0.01  # SUMO's default lane width
+    assert ask(side) is None and ask(behind) is None and p._detours(obs) is None  # behind: the ego is in its lane
+    assert MomADv2Planner.from_spec("detour=off").detour is False
+
+
 def test_comfort_stops_ramp_the_braking_at_bounded_jerk_and_stop_where_the_kinematics_say():
     """From 10 m/s and no acceleration, braking ramps to d at 2 m/s^3 and holds: the distance to standstill is
     v t_r - j t_r^3 / 6 + (v - d^2 / 2j)^2 / 2d with t_r = d / j (26.09 m at 2.5 m/s^2); distances never shrink
