@@ -58,13 +58,13 @@ import torch
 from cosim.errors import InputError
 from cosim.map.polyline import Polyline
 from cosim.vehicle import PACIFICA
-from cosim.planners.idm_policy import stoppable_yellow
-from cosim.types import AgentType, Observation, Plan, PolylineKind, TLState
+from cosim.types import Observation, Plan
 from planner.features import DT, build_features, collate
 from planner.fmref import cumsum
 from planner.model import ModelConfig, MomADv2Model
 from planner.postprocess import (SnapConfig, brake_along, comfort_stops, detour_paths, on_route_lines, retime,
                                  snap_to_center, snap_to_lanes, soften_kinks)
+from planner.scene import braking_lead_stand_m, detour_offsets, light_ahead
 from planner.select import RuleSelector, SelectConfig
 from planner.selective_ssm import TEMPORAL_MODELS
 from planner.ssmq import MEMORY_STRATEGIES, SSMQ, MemoryEntry, PlanningMemory
@@ -154,10 +154,7 @@ def parse_opts(opts: str) -> dict:
 
 STOP_DECELS_MPS2 = (1.5, 2.5, 3.5)  # stops=lights|always: the braking rates of the extra stop candidates ...
 STOP_CRAWL_MPS = 3.0  # ... none of which may be slower than this with the ego's box inside a junction
-STOP_LIGHT_M = 100.0  # stops=lights: offered where a red / stoppable yellow stop line is this close ahead
-DETOUR_AHEAD_M, DETOUR_LATERAL_M = 60.0, 2.0  # detour=on: a static object this near the route line ahead ...
-DETOUR_SHIFT_S, RETURN_SHIFT_S = 2.5, 4.0  # ... the detour's lane change, and the return past it
-LEAD_GAP_M, LEAD_LATERAL_M = 2.0, 1.8  # a stop stands this far behind where a braking lead (this near the line) will
+LEAD_GAP_M = 2.0  # a stop stands this far behind where a braking lead will (planner.scene.braking_lead_stand_m)
 
 
 def headings(xy: np.ndarray, min_step: float = 0.3) -> np.ndarray:
@@ -415,63 +412,6 @@ class MomADv2Planner:
         self.last_info = {"n_valid": float(info.get("n_valid", torch.zeros(1))[0]) if info else 0.0, "choice": j}
         return plan, cands
 
-    def _braking_lead(self, obs: Observation) -> float | None:
-        """Where the nearest agent ahead on the route (within LEAD_LATERAL_M of its centre line) will stand if it keeps
-        braking as now (harder than 0.5 m/s^2): its rear's arc length from the ego's rear axle; None otherwise."""
-        a = obs.agents
-        if self.route is None or not len(a):
-            return None
-        s0 = obs.route_progress_m
-        s, lat = self.route.centerline.project(a.xy_m, s_range_m=(s0, s0 + 120.0))
-        along = np.cos(a.yaw_rad - self.route.centerline.interpolate(s)[:, 2])  # heading along the route
-        ahead = (s > s0) & (np.abs(lat) < LEAD_LATERAL_M) & (along > 0.5)
-        if not ahead.any():
-            return None
-        i = np.flatnonzero(ahead)[np.argmin(s[ahead])]
-        if a.accel_mps2[i] > -0.5:
-            return None
-        v = max(float(a.speed_mps[i]) * float(along[i]), 0.0)
-        return float(s[i] - s0 - 0.5 * a.length_m[i] + v * v / (2.0 * -float(a.accel_mps2[i])))
-
-    def _detours(self, obs: Observation) -> tuple[np.ndarray, float] | None:
-        """(lateral offsets (m, left +), shift time (s)) of the detour candidates: into the lanes beside the route's
-        where a static object (a cone) stands within DETOUR_LATERAL_M of the route line within DETOUR_AHEAD_M ahead,
-        back to the route's lane past it; None otherwise."""
-        a = obs.agents
-        if self.route is None or not len(a):
-            return None
-        static = a.kind == int(AgentType.STATIC)
-        if not static.any():
-            return None
-        s0 = obs.route_progress_m
-        s, lat = self.route.centerline.project(a.xy_m[static], s_range_m=(s0 - DETOUR_AHEAD_M, s0 + DETOUR_AHEAD_M))
-        near = np.abs(lat) < DETOUR_LATERAL_M
-        if ((s > s0) & (s < s0 + DETOUR_AHEAD_M) & near).any():
-            w = float(self.route_lane_width_m)
-            return np.array([w, -w]), DETOUR_SHIFT_S
-        _, l0 = self.route.centerline.project(obs.ego_state[:2], s_range_m=(s0 - 5.0, s0 + 5.0))
-        if abs(float(l0)) > 1.0 and ((s <= s0) & (s > s0 - DETOUR_AHEAD_M) & near).any():
-            # past the work zone, still in the lane beside it: back to the route's lane, more gently than the snapped
-            # modes (over RETURN_SHIFT_S: they swung across the lane after the detour and clipped the kerb, and every
-            # moving mode then failed DAC; measured: arterial, lane closure, seed 3000, standing for the last 14 s)
-            return np.array([0.0]), RETURN_SHIFT_S
-        return None
-
-    def _light_ahead(self, obs: Observation) -> bool:
-        """An on-route stop line within STOP_LIGHT_M ahead of the ego's front whose light is red, or yellow and
-        stoppable at the rules' rate (planner.select): where the stop candidates are offered with stops=lights."""
-        if self.route is None:
-            return False
-        mp, s0 = obs.map, obs.route_progress_m
-        stop = (mp.kind == PolylineKind.CONNECTOR_CENTER) & mp.on_route & (mp.tl_state == TLState.RED)
-        if self.select_cfg.yellow_stop_decel_mps2 is not None:
-            stop |= stoppable_yellow(self.route, obs, (s0 - 10.0, s0 + STOP_LIGHT_M + 10.0), self.select_cfg.yellow_stop_decel_mps2)
-        if not stop.any():
-            return False
-        s_line = self.route.centerline.project(mp.points_m[stop, 0], s_range_m=(s0 - 10.0, s0 + STOP_LIGHT_M + 10.0))[0]
-        room = s_line - (s0 + PACIFICA.front_length_m)
-        return bool(((room > -1.0) & (room < STOP_LIGHT_M)).any())
-
     def plan(self, obs: Observation) -> Plan:
         t0 = time.perf_counter()
         feats = build_features(obs)
@@ -490,9 +430,10 @@ class MomADv2Planner:
             lambda c: self.selector.off_road(obs.to_world(np.concatenate([c, np.zeros_like(c[..., :1])], -1))))
         junctions = None if self.route is None else self.route.junction_s_m - obs.route_progress_m
         xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s, select, center, off_road,
-                                    junctions, self.stops == "always" or (self.stops == "lights" and self._light_ahead(obs)),
-                                    self._braking_lead(obs) if self.stops != "off" else None,
-                                    self._detours(obs) if self.detour else None)
+                                    junctions, self.stops == "always" or (self.stops == "lights" and light_ahead(
+                                        self.route, obs, self.select_cfg.yellow_stop_decel_mps2)),
+                                    braking_lead_stand_m(self.route, obs) if self.stops != "off" else None,
+                                    detour_offsets(self.route, obs, self.route_lane_width_m) if self.detour else None)
         self.network_ms[-1] += t_feat
         poses = np.column_stack([xy, headings(xy)])
         cp = np.concatenate([cands, headings(cands)[..., None]], -1)

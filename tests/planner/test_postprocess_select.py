@@ -555,10 +555,12 @@ def test_detours_are_offered_only_for_a_static_object_near_the_route_line_ahead(
     behind = route.centerline.interpolate(np.array([s0 - 10.0]))[0, :2]
     from dataclasses import replace
 
-    ask = lambda xy: p._detours(replace(obs, agents=_cones(xy)))
+    from planner.scene import detour_offsets
+
+    ask = lambda xy: detour_offsets(route, replace(obs, agents=_cones(xy)), p.route_lane_width_m)
     np.testing.assert_allclose(ask(on_line)[0], [p.route_lane_width_m, -p.route_lane_width_m])
     assert abs(p.route_lane_width_m - 3.2) < 0.01  # SUMO's default lane width
-    assert ask(side) is None and ask(behind) is None and p._detours(obs) is None  # behind: the ego is in its lane
+    assert ask(side) is None and ask(behind) is None and detour_offsets(route, obs, 3.2) is None  # behind: the ego is in its lane
     assert MomADv2Planner.from_spec("detour=off").detour is False
 
 
@@ -728,6 +730,7 @@ def test_no_stop_candidate_stands_closer_than_2_m_to_where_a_braking_lead_will(n
 
     from cosim.types import AgentStates, TLState
     from planner.agent import MomADv2Planner, STOP_DECELS_MPS2
+    from planner.scene import braking_lead_stand_m
 
     m, route, obs, _ = _yellow_scene(nets, 80.0, 13.9)
     obs = replace(obs, map=replace(obs.map, tl_state=np.full_like(obs.map.tl_state, TLState.GREEN)))
@@ -738,8 +741,8 @@ def test_no_stop_candidate_stands_closer_than_2_m_to_where_a_braking_lead_will(n
                            np.array([4.6]), np.array([1.9]), np.zeros(1, np.int8))
         p = MomADv2Planner.from_spec("")
         p.reset(m, route, 0)
-        assert abs(p._braking_lead(replace(obs, agents=lead)) - (30.0 + 100.0 / 8.0)) < 0.5 if accel < 0 else \
-            p._braking_lead(replace(obs, agents=lead)) is None
+        assert abs(braking_lead_stand_m(route, replace(obs, agents=lead)) - (30.0 + 100.0 / 8.0)) < 0.5 if accel < 0 \
+            else braking_lead_stand_m(route, replace(obs, agents=lead)) is None
         n[accel] = len(p.plan(replace(obs, agents=lead)).candidates)
     p = MomADv2Planner.from_spec("stops=off")
     p.reset(m, route, 0)
