@@ -312,7 +312,8 @@ class MomADv2Planner:
         (J,2): the route's junctions as (entry, exit) arc lengths from the ego's rear axle, stops: add the stop
         candidates (the rules' view decides, plan()), lead_stand_m: where a braking lead will stand (its rear, arc length
         from the ego's rear axle; None: no braking lead), which no stop candidate may stand closer than
-        LEAD_GAP_M to."""
+        LEAD_GAP_M to; detours: (lateral offsets (D,) m, shift time s) of detour candidates to add
+        (planner.scene.detour_offsets; None: none)."""
         t_start = time.perf_counter()
         model, cfg = self.model, self.model.cfg
         b = collate([compact(feats)])
