@@ -356,7 +356,7 @@ class MomADv2Planner:
                 cands = snap_to_lanes(cands, center.points[None])
             elif self.snap == "lanes":
                 cands = snap_to_lanes(cands, on_route_lines(feats))
-        n_stops = 0
+        n_comply = 0  # the last n_comply candidates (stops, detours) count only where they pass every multiplier
         if select is not None and stops and self.retime and center is not None:
             # comfortable stops along the route centre line, joined from the ego's offset as the modes are: the
             # rules can then brake for a light or a queue at 1.5-3.5 m/s^2 where the modes offer only going on
@@ -379,17 +379,17 @@ class MomADv2Planner:
                 stop_plans = snap_to_center(center.interpolate(s_ego + prof)[..., :2], center, self.snap_cfg, off_road=off_road)
                 cands = np.concatenate([cands, stop_plans])
                 prob = np.concatenate([prob, np.zeros(len(stop_plans))])
-                n_stops = len(stop_plans)
+                n_comply = len(stop_plans)
         if select is not None and detours is not None and self.retime and center is not None:
             # around a static obstacle in the route's lane (cones): into the lanes beside it, each counting only where
             # it passes every multiplier (on the road, the right direction, clear of the cones and the traffic)
             way = retime(detour_paths(center, detours[0], v0, cands.shape[1], shift_s=detours[1]), v0, a0, center=center)
             cands = np.concatenate([cands, way])
             prob = np.concatenate([prob, np.zeros(len(way))])
-            n_stops += len(way)
+            n_comply += len(way)
         if select is not None:
             # the stop and detour candidates count only where they pass every multiplier (RuleSelector.rank)
-            score = select(cands, prob, np.arange(len(cands)) >= len(cands) - n_stops)
+            score = select(cands, prob, np.arange(len(cands)) >= len(cands) - n_comply)
         else:
             score = logits.copy()
             if self.rescore:  # SparseDrive collision rescore + a route (drivable-corridor) penalty

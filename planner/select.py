@@ -78,11 +78,11 @@ class RuleSelector:
             end[:, 1] += self.cfg.stop_margin_m * np.sin(end[:, 2])
             tlc = scores["tlc"].copy()
             tlc[mc] *= ~self._on_red(view, end)
+            # the margin is a preference, not a rule: where it alone would leave no candidate passing TLC, the ranking
+            # would drop TLC and drive on through the red (measured: unseen_grid, seed 2023, the ego standing within
+            # 1.5 m of the line at 0.9 m/s when the light turned red, then 10 s through it)
             if tlc.max() > 0.0 or scores["tlc"][mc].max() <= 0.0:
                 scores = {**scores, "tlc": tlc}
-            # else the margin is a preference, not a rule: where it fails every stop and nothing else passes TLC,
-            # the ranking would drop TLC and drive on through the red (measured: unseen_grid, seed 2023, the ego
-            # standing within 1.5 m of the line at 0.9 m/s when the light turned red, then 10 s through it)
         if self.cfg.static_fatal:
             # NAVSIM halves a plan that hits a cone; a ranking that only halves it chose to plough through a work
             # zone's cones when every mode stayed in the closed lane (grid_hard, lane-closure, seed 3000: 9 cones

@@ -139,7 +139,8 @@ def constant_velocity_agents(agents: AgentStates, red_light_now: np.ndarray, n_f
     (a braking lead forecast at its current speed looks 20-30 m farther away after 4 s than it will be)."""
     t = np.arange(n_frames) * dt_s
     N = len(agents)
-    boxes = np.repeat(agents.boxes()[None], n_frames, axis=0)
+    now = agents.boxes()
+    boxes = np.repeat(now[None], n_frames, axis=0)
     speed = np.repeat(agents.speed_mps[None], n_frames, axis=0)
     if N:
         heading = np.stack([np.cos(agents.yaw_rad), np.sin(agents.yaw_rad)], 1)
@@ -151,7 +152,7 @@ def constant_velocity_agents(agents: AgentStates, red_light_now: np.ndarray, n_f
                 v, a = agents.speed_mps[brake], agents.accel_mps2[brake]
                 tc = np.minimum(t[:, None], v[None] / -a[None])  # (T, K) time braking before standing
                 dist = v[None] * tc + 0.5 * a[None] * tc * tc
-                boxes[:, brake, :2] = agents.boxes()[None, brake, :2] + dist[..., None] * heading[None, brake]
+                boxes[:, brake, :2] = now[None, brake, :2] + dist[..., None] * heading[None, brake]
                 speed[:, brake] = np.maximum(v[None] + a[None] * t[:, None], 0.0)
     red = np.repeat(np.asarray(red_light_now, bool)[None], n_frames, axis=0)
     return ScoringAgents.build(boxes, np.ones((n_frames, N), bool), speed, agents.kind != AgentType.STATIC, red,
