@@ -41,8 +41,10 @@ Options:
   redplan=on|off       with select=rules: a plan whose waypoints after the 4 s scoring horizon enter a red
                        on-route connector fails TLC too (default on; off: the 4 s horizon only, as before 2026-12-17)
   ckpt=PATH            another planner file
-  jit=on|off           run the network as frozen TorchScript traces (planner.traced; default on: the same
-                       outputs to float32 rounding, ~2 ms faster per plan) or eagerly
+  engine=numpy|torch   run the network on numpy (planner.numpy_net; default: no torch import, the same outputs to
+                       float32 rounding; temporal=mlp|gru|lstm|transformer run on torch) or on torch
+  jit=on|off           engine=torch: run the network as frozen TorchScript traces (planner.traced; default on: the
+                       same outputs to float32 rounding, ~2 ms faster per plan) or eagerly
 Pure network output, as the paper evaluates it: `momadv2:select=learned,retime=off`.
 """
 
@@ -53,22 +55,19 @@ import os
 import time
 
 import numpy as np
-import torch
 
 from cosim.errors import InputError
 from cosim.map.polyline import Polyline
 from cosim.vehicle import PACIFICA
 from cosim.types import Observation, Plan
+from planner.cache import file_digest
 from planner.features import DT, build_features, collate
-from planner.fmref import cumsum
-from planner.model import ModelConfig, MomADv2Model
+from planner.memory import MEMORY_STRATEGIES, TEMPORAL_MODELS, MemoryEntry, PlanningMemory
+from planner.numpy_net import NUMPY_TEMPORAL, NumpyNetwork, load_weights
 from planner.postprocess import (SnapConfig, brake_along, comfort_stops, detour_paths, on_route_lines, retime,
                                  snap_to_center, snap_to_lanes, soften_kinks)
 from planner.scene import braking_lead_stand_m, detour_offsets, light_ahead
 from planner.select import RuleSelector, SelectConfig
-from planner.selective_ssm import TEMPORAL_MODELS
-from planner.ssmq import MEMORY_STRATEGIES, SSMQ, MemoryEntry, PlanningMemory
-from planner.traced import TracedNetwork, file_digest
 
 DEFAULT_CKPT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "checkpoints", "momadv2.pt")
 _ONOFF = {"on": True, "off": False, "1": True, "0": False, "true": True, "false": False}
@@ -76,9 +75,14 @@ EGO_HALF_LEN, EGO_HALF_WID, EGO_CENTER_X = 2.6, 1.0, 1.4  # box around the rear 
 ROUTE_W, ROUTE_FREE_M = 6.0, 0.5  # rescore: score -= ROUTE_W * max(mean deviation from the route - ROUTE_FREE_M, 0)
 
 
-def load_model(path: str) -> tuple[MomADv2Model, dict, dict]:
+def load_model(path: str) -> tuple:
+    """(torch MomADv2Model, {temporal: SSM-Q state dict}, meta) of a planner file (imports torch)."""
     if not os.path.isfile(path):
         raise InputError(f"MomADv2 checkpoint not found: {path} (train one with `make train`)")
+    import torch
+
+    from planner.model import ModelConfig, MomADv2Model
+
     try:
         obj = torch.load(path, map_location="cpu", weights_only=True)
         cfg = ModelConfig.from_dict(json.loads(obj["config"]))
@@ -106,7 +110,7 @@ BRAKING_LEAD_MPS2 = 0.5
 _CHOICES = {  # the options that take one of a few words
     "solver": ("euler", "heun"), "snap": ("center", "blend", "lanes", "off"), "cones": ("avoid", "touch"),
     "kinks": ("soft", "raw"), "select": ("rules", "learned"), "stops": ("lights", "always", "off"),
-    "epnorm": ("kept", "navsim"), "forecast": ("cv", "brake"),
+    "epnorm": ("kept", "navsim"), "forecast": ("cv", "brake"), "engine": ("numpy", "torch"),
 }
 
 
@@ -148,7 +152,7 @@ def parse_opts(opts: str) -> dict:
         elif k == "ckpt":
             out[k] = v
         else:
-            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, ramp, kinks, stops, epnorm, select, forecast, detour, yellow, redplan, cones, ckpt, jit)")
+            raise InputError(f"unknown momadv2 option '{k}' (ssmq, fmref, memory, temporal, K, solver, S, rescore, retime, snap, ramp, kinks, stops, epnorm, select, forecast, detour, yellow, redplan, cones, ckpt, engine, jit)")
     return out
 
 
@@ -238,28 +242,26 @@ class MomADv2Planner:
                  rescore: bool = True, retime: bool = True, snap: str = "center", select: str = "rules",
                  jit: bool = True, yellow: bool = True, redplan: bool = True, kinks: str = "soft",
                  cones: str = "avoid", stops: str = "always", epnorm: str = "kept",
-                 ramp: float | None = None, forecast: str = "brake", detour: bool = True):
-        torch.set_num_threads(1)
-        self.model, variants, self.meta = load_model(ckpt or DEFAULT_CKPT)
-        cfg = self.model.cfg
-        if temporal and temporal != cfg.ssmq.temporal:
-            if temporal not in variants:
-                raise InputError(f"the checkpoint has no trained temporal={temporal} variant")
-            vc = ModelConfig.from_dict(cfg.to_dict()).ssmq
-            vc.temporal = temporal
-            self.model.ssmq = SSMQ(cfg.d, vc, K_max=cfg.ssmq.K)
-            self.model.ssmq.load_state_dict(variants[temporal])
-            self.model.ssmq.eval()
-        if memory:
-            self.model.ssmq.cfg.strategy = memory
+                 ramp: float | None = None, forecast: str = "brake", detour: bool = True, engine: str = "numpy"):
+        self.ckpt = ckpt or DEFAULT_CKPT
+        if not os.path.isfile(self.ckpt):
+            raise InputError(f"MomADv2 checkpoint not found: {self.ckpt} (train one with `make train`)")
+        digest = file_digest(self.ckpt)
+        # the file's arrays as numpy (converted once, through torch, then cached): config, weights, variants, meta
+        cfg, sd, variants, self.meta = load_weights(self.ckpt, digest)
+        self.cfg, scfg = cfg, cfg["ssmq"]
+        self.temporal = temporal or scfg["temporal"]
+        if self.temporal != scfg["temporal"] and self.temporal not in variants:
+            raise InputError(f"the checkpoint has no trained temporal={self.temporal} variant")
+        self.strategy = memory or scfg["strategy"]
         # concat+MLP and the transformer have a fixed window of K_max + 1 tokens (their trained input size /
         # positions): a longer memory would crash the transformer and be silently cut to K_max by the MLP
-        if (K or 0) > self.model.ssmq.K_max and self.model.ssmq.cfg.temporal in ("mlp", "transformer"):
-            raise InputError(f"temporal={self.model.ssmq.cfg.temporal} was trained with K <= {self.model.ssmq.K_max} "
+        if (K or 0) > scfg["K"] and self.temporal in ("mlp", "transformer"):
+            raise InputError(f"temporal={self.temporal} was trained with K <= {scfg['K']} "
                              f"(a fixed window); K={K} needs the selective SSM, vssm, gru or lstm")
         # a stage-I file (baseline planner only) plans with the baseline heads
         self.baseline_only = self.meta.get("stage") == "I"
-        self.use_ssmq = ssmq and self.model.ssmq.cfg.strategy != "none" and not self.baseline_only
+        self.use_ssmq = ssmq and self.strategy != "none" and not self.baseline_only
         self.use_fmref, self.rescore, self.retime = fmref and not self.baseline_only, rescore, retime
         self.select, self.selector, self.route, self.prev_plan = select, None, None, None
         self.snap, self.soft_kinks, self.stops = snap, kinks == "soft", stops
@@ -269,17 +271,22 @@ class MomADv2Planner:
                                        red_whole_plan=redplan, static_fatal=cones == "avoid",
                                        renormalise_ep=epnorm == "kept",
                                        braking_mps2=BRAKING_LEAD_MPS2 if forecast == "brake" else None)
-        self.K = K or cfg.ssmq.K
-        self.solver, self.S = solver or cfg.fmref.solver, S or cfg.fmref.S
-        strategy = self.model.ssmq.cfg.strategy
-        self.memory = PlanningMemory(self.K, cfg.ssmq.dt_frame, check_continuity=strategy in ("continuity", "alignment", "full"))
-        self.model.freeze_queries()
-        self.traced = None
-        if jit:  # the weights as loaded: the file, with the temporal variant swapped in
-            weights = f"{file_digest(ckpt or DEFAULT_CKPT)}:{temporal or ''}"
-            self.traced = TracedNetwork(self.model, self.use_ssmq, self.K, self.S, self.solver, weights)
+        self.K = K or scfg["K"]
+        self.solver, self.S = solver or cfg["fmref"]["solver"], S or cfg["fmref"]["S"]
+        # the numpy engine runs the (vanilla or selective) SSM; the other temporal models, and the ego-lane input,
+        # run on torch
+        self.engine = ("numpy" if engine == "numpy" and self.temporal in NUMPY_TEMPORAL and not cfg.get("lane_feat")
+                       else "torch")
+        self._jit, self._weights = jit, f"{digest}:{temporal or ''}"  # the file, with the temporal variant swapped in
+        self._model = self.traced = self.net = None
+        if self.engine == "numpy":
+            vsd = variants.get(self.temporal) if self.temporal != scfg["temporal"] else None
+            self.net = NumpyNetwork(cfg, sd, vsd, self.temporal, self.strategy)
+        else:
+            self._torch_engine()
+        self.memory = self._new_memory()
         self.last_info: dict = {}
-        self.trace = False  # True: plan_local keeps its intermediates in last_trace (planner.diagnose)
+        self._trace = False
         self.last_trace: dict = {}
         self.timings_ms: list[float] = []  # whole plan() per frame
         self.network_ms: list[float] = []  # features + network (encoder to FM-Ref), before post-processing
@@ -288,9 +295,66 @@ class MomADv2Planner:
     def from_spec(cls, opts: str = "") -> "MomADv2Planner":
         return cls(**parse_opts(opts))
 
+    def _new_memory(self) -> PlanningMemory:
+        """The online memory; the torch engine's reads torch tensors (planner.ssmq.PlanningMemory)."""
+        cls = PlanningMemory
+        if self.engine == "torch":
+            from planner.ssmq import PlanningMemory as cls
+        return cls(self.K, self.cfg["ssmq"]["dt_frame"],
+                   check_continuity=self.strategy in ("continuity", "alignment", "full"))
+
+    @property
+    def model(self):
+        """The torch MomADv2Model with this planner's variant and strategy (loaded on first use by the numpy
+        engine: the tests and the diagnostics look inside it)."""
+        if self._model is None:
+            import torch
+
+            from planner.model import ModelConfig
+            from planner.ssmq import SSMQ
+
+            torch.set_num_threads(1)
+            model, variants, _ = load_model(self.ckpt)
+            cfg = model.cfg
+            if self.temporal != cfg.ssmq.temporal:
+                vc = ModelConfig.from_dict(cfg.to_dict()).ssmq
+                vc.temporal = self.temporal
+                model.ssmq = SSMQ(cfg.d, vc, K_max=cfg.ssmq.K)
+                model.ssmq.load_state_dict(variants[self.temporal])
+                model.ssmq.eval()
+            model.ssmq.cfg.strategy = self.strategy
+            model.freeze_queries()
+            self._model = model
+        return self._model
+
+    def _torch_engine(self) -> None:
+        self.engine = "torch"
+        model = self.model
+        if self._jit:
+            from planner.traced import TracedNetwork
+
+            self.traced = TracedNetwork(model, self.use_ssmq, self.K, self.S, self.solver, self._weights)
+
+    @property
+    def trace(self) -> bool:
+        """True: plan_local keeps its intermediates in last_trace (planner.diagnose); they are SSM-Q's torch
+        intermediates, so a numpy-engine planner switches to the torch engine (eager) for good."""
+        return self._trace
+
+    @trace.setter
+    def trace(self, on: bool) -> None:
+        if on and self.engine == "numpy":
+            self.net = None
+            self._torch_engine()
+            self.memory = self._new_memory()
+        self._trace = bool(on)
+
     def reset(self, m, route, seed: int) -> None:
         self.memory.reset()
-        torch.manual_seed(seed)
+        if self.engine == "torch":
+            import torch
+
+            torch.manual_seed(seed)
         # the rules need the map and route; without them (synthetic frames) the learned choice is used
         self.selector = (RuleSelector(m, route, cfg=self.select_cfg)
                          if self.select == "rules" and m is not None and route is not None else None)
@@ -299,7 +363,68 @@ class MomADv2Planner:
             lanes = np.flatnonzero(route.on_route_lane & ~m.lane_is_connector)
             self.route_lane_width_m = float(np.median(m.lane_width_m[lanes])) if len(lanes) else 3.2
 
-    @torch.inference_mode()
+    def _network_torch(self, feats: dict, frame_id: int, prev_id: int, time_s: float) -> tuple:
+        """The torch engine (traced, or eager with the diagnostics' intermediates): (M, T, 2) cumulative modes,
+        (M,) logits, n_valid; the memory written."""
+        import torch
+
+        from planner.fmref import cumsum
+
+        with torch.inference_mode():
+            model, cfg = self.model, self.model.cfg
+            b = collate([compact(feats)])
+            cmd = b["command"]
+            net = None if self.trace else self.traced  # the diagnostics need SSM-Q's intermediates: eager
+            Q, cls, Yb, st = (net or model).base(b)
+            Qc, Ybc = model.cmd_slice(Q, cmd), model.cmd_slice(Yb, cmd)
+            hist = None
+            if self.use_ssmq:  # read before write
+                hist = self.memory.read(frame_id, prev_id, time_s, feats["pose"], Q.shape[1], cfg.d, cfg.T)
+            if self.baseline_only:
+                Qt, cls_s, Ys, info = Qc, model.cmd_slice(cls, cmd), Ybc, {}
+            elif net is not None and self.use_ssmq:
+                Qt, cls_s, Ys, n_valid = net.stage2(Qc, Ybc, cmd, hist)
+                info = {"n_valid": n_valid}
+            else:
+                Qt, cls_s, Ys, st_s, info = model.stage2(Qc, Ybc, cmd, hist, use_ssmq=self.use_ssmq, K=self.K)
+            if self.use_fmref:  # refine every mode (one batched call), so the choice is among executable plans
+                if net is not None:
+                    yc = net.refine(Qt[0], Ys[0])
+                else:
+                    yc = model.fmref.refine(Qt[0], Ys[0], S=self.S, solver=self.solver)[1]
+                cands = yc.numpy()
+            else:
+                cands = cumsum(Ys)[0].numpy()
+            if self.trace:  # the command's modes before (f_ref) and after FM-Ref, SSM-Q's masks and gates
+                self.last_trace = {"cmd": int(cmd[0]), "Q": Qc[0].clone(), "hist": hist, "info": info,
+                                   "logits": cls_s[0].numpy().copy(), "unrefined": cumsum(Ys)[0].numpy().copy(),
+                                   "network": cands.copy()}
+            if self.use_ssmq:  # write the pre-enhancement query and baseline trajectories only
+                self.memory.write(MemoryEntry(frame_id, prev_id, time_s, int(cmd[0]), Q[0].clone(),
+                                              cumsum(Yb[0]).clone(), np.asarray(feats["pose"], float)))
+            n_valid = float(info.get("n_valid", torch.zeros(1))[0]) if info else 0.0
+            return cands, cls_s[0].numpy(), n_valid
+
+    def _network_numpy(self, feats: dict, frame_id: int, prev_id: int, time_s: float) -> tuple:
+        """The numpy engine (planner.numpy_net): what _network_torch gives, to float32 rounding."""
+        net, f = self.net, compact(feats)
+        cmd = int(f["command"])
+        Q, cls, Yb = net.base(f)
+        g = net.cmd_index(cmd)
+        hist = None
+        if self.use_ssmq:  # read before write
+            hist = self.memory.read(frame_id, prev_id, time_s, feats["pose"], net.N, net.d, net.T)
+        if self.baseline_only:
+            cls_s, Ys, n_valid = cls[g], Yb[g], 0.0
+            Qt = Q[g]
+        else:
+            Qt, cls_s, Ys, n_valid = net.stage2(Q[g], Yb[g], cmd, hist if self.use_ssmq else None, self.K)
+        cands = net.refine(Qt, Ys, self.S, self.solver) if self.use_fmref else np.cumsum(Ys, -2)
+        if self.use_ssmq:  # write the pre-enhancement query and baseline trajectories only
+            self.memory.write(MemoryEntry(frame_id, prev_id, time_s, cmd, Q, np.cumsum(Yb, -2),
+                                          np.asarray(feats["pose"], float)))
+        return cands, cls_s, n_valid
+
     def plan_local(self, feats: dict, frame_id: int, prev_id: int, time_s: float,
                    select=None, center=None, off_road=None, junctions_m=None,
                    stops: bool = False, lead_stand_m: float | None = None,
@@ -315,36 +440,10 @@ class MomADv2Planner:
         LEAD_GAP_M to; detours: (lateral offsets (D,) m, shift time s) of detour candidates to add
         (planner.scene.detour_offsets; None: none)."""
         t_start = time.perf_counter()
-        model, cfg = self.model, self.model.cfg
-        b = collate([compact(feats)])
-        cmd = b["command"]
-        net = None if self.trace else self.traced  # the diagnostics need SSM-Q's intermediates: eager
-        Q, cls, Yb, st = (net or model).base(b)
-        Qc, Ybc = model.cmd_slice(Q, cmd), model.cmd_slice(Yb, cmd)
-        hist = None
-        if self.use_ssmq:  # read before write
-            hist = self.memory.read(frame_id, prev_id, time_s, feats["pose"], Q.shape[1], cfg.d, cfg.T)
-        if self.baseline_only:
-            Qt, cls_s, Ys, info = Qc, model.cmd_slice(cls, cmd), Ybc, {}
-        elif net is not None and self.use_ssmq:
-            Qt, cls_s, Ys, n_valid = net.stage2(Qc, Ybc, cmd, hist)
-            info = {"n_valid": n_valid}
-        else:
-            Qt, cls_s, Ys, st_s, info = model.stage2(Qc, Ybc, cmd, hist, use_ssmq=self.use_ssmq, K=self.K)
-        if self.use_fmref:  # refine every mode (one batched call), so the choice is among executable plans
-            if net is not None:
-                yc = net.refine(Qt[0], Ys[0])
-            else:
-                yc = model.fmref.refine(Qt[0], Ys[0], S=self.S, solver=self.solver)[1]
-            cands = yc.numpy()
-        else:
-            cands = cumsum(Ys)[0].numpy()
+        network = self._network_numpy if self.engine == "numpy" else self._network_torch
+        cands, logits, n_valid = network(feats, frame_id, prev_id, time_s)
         self.network_ms.append((time.perf_counter() - t_start) * 1e3)
-        if self.trace:  # the command's modes before (f_ref) and after FM-Ref, SSM-Q's masks and gates
-            self.last_trace = {"cmd": int(cmd[0]), "Q": Qc[0].clone(), "hist": hist, "info": info,
-                               "logits": cls_s[0].numpy().copy(), "unrefined": cumsum(Ys)[0].numpy().copy(),
-                               "network": cands.copy()}
-        logits = cls_s[0].numpy().astype(float)
+        logits = np.asarray(logits, float)
         prob = np.exp(logits - logits.max())
         prob /= prob.sum()
         v0, a0 = float(feats["ego"][0]), float(feats["ego"][2])
@@ -404,13 +503,10 @@ class MomADv2Planner:
             plan, j = brake_along(cands[int(np.argmax(prob))], v0), -1
         else:
             plan = cands[j]
-        if self.use_ssmq:  # write the pre-enhancement query and baseline trajectories only
-            self.memory.write(MemoryEntry(frame_id, prev_id, time_s, int(cmd[0]), Q[0].clone(), cumsum(Yb[0]).clone(),
-                                          np.asarray(feats["pose"], float)))
         if self.trace:
             self.last_trace.update(final=np.array(cands, copy=True), score=np.asarray(score, float).copy(), choice=j,
                                    plan=np.array(plan, copy=True))
-        self.last_info = {"n_valid": float(info.get("n_valid", torch.zeros(1))[0]) if info else 0.0, "choice": j}
+        self.last_info = {"n_valid": n_valid, "choice": j}
         return plan, cands
 
     def plan(self, obs: Observation) -> Plan:

@@ -11,7 +11,6 @@ import sys
 import time
 
 import numpy as np
-import torch
 
 
 def synthetic_obs(frame: int, rng, n_agents=32, n_polys=64):
@@ -36,9 +35,7 @@ def measure(opts: str = "", n: int = 300) -> dict:
     (no map here, so the learned choice) and the network alone (features to FM-Ref), p50/p90/p99 in ms."""
     from planner.agent import MomADv2Planner
 
-    torch.set_num_threads(1)
-    p = MomADv2Planner.from_spec(opts)
-    torch.set_num_threads(1)
+    p = MomADv2Planner.from_spec(opts)  # one thread: the torch engine sets it (MomADv2Planner.model)
     rng = np.random.default_rng(0)
     obs = [synthetic_obs(i, rng) for i in range(n + 20)]
     p.reset(None, None, 0)

@@ -15,6 +15,8 @@ import torch
 import torch.nn as nn
 import torch.nn.functional as F
 
+from planner.memory import TEMPORAL_MODELS  # noqa: F401 (re-exported)
+
 
 class SelectiveSSMBlock(nn.Module):
     def __init__(self, d: int, d_state: int = 16, expand: int = 2, d_conv: int = 4, selective: bool = True):
@@ -133,7 +135,6 @@ class TransformerTemporalEncoder(nn.Module):
         return self.enc(x + self.pos[:, -L:], src_mask=mask)
 
 
-TEMPORAL_MODELS = ("mlp", "gru", "lstm", "transformer", "vssm", "ssm")
 
 
 def make_temporal(kind: str, d: int, K_max: int) -> nn.Module:

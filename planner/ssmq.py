@@ -17,9 +17,10 @@ import numpy as np
 import torch
 import torch.nn as nn
 
+from planner.memory import MEMORY_STRATEGIES, MemoryEntry  # noqa: F401 (re-exported)
+from planner.memory import PlanningMemory as _Memory
 from planner.selective_ssm import SelectiveSSMEncoder, make_temporal
 
-MEMORY_STRATEGIES = ("none", "naive", "command", "continuity", "alignment", "full")
 
 
 @dataclass
@@ -195,37 +196,12 @@ class SSMQ(nn.Module):
         return Qt, info
 
 
-@dataclass
-class MemoryEntry:
-    chi: int
-    prev: int
-    time_s: float
-    cmd: int
-    Q_raw: torch.Tensor  # (N, d)
-    Y_base: torch.Tensor  # (N, T, 2) cumulative, own ego frame
-    pose: np.ndarray  # (3,) world
-
-
-class PlanningMemory:
-    """Token-keyed FIFO of K entries (eq. 1), read before write, with the paper's reset rules."""
-
-    def __init__(self, K: int = 4, dt_frame: float = 0.5, check_continuity: bool = True, tol_s: float = 0.05):
-        self.K, self.dt_frame, self.check, self.tol = K, dt_frame, check_continuity, tol_s
-        self.entries: list[MemoryEntry] = []  # newest first
-        self.resets = 0
-
-    def reset(self) -> None:
-        self.entries.clear()
-        self.resets += 1
+class PlanningMemory(_Memory):
+    """planner.memory.PlanningMemory whose `read` gives torch tensors (the torch engine, training's checks)."""
 
     def read(self, chi: int, prev: int, time_s: float, pose: np.ndarray, N: int, d: int, T: int) -> dict:
         """Tensors for SSMQ at batch 1. Applies the reset rules for the current frame first."""
-        if prev < 0:  # sequence start
-            self.reset()
-        elif self.check and self.entries:
-            last = self.entries[0]
-            if last.chi != prev or abs((time_s - last.time_s) - self.dt_frame) > self.tol:
-                self.reset()  # missing predecessor / wrong frame interval
+        slots, used, links = self._slots(chi, prev, time_s)
         K = self.K
         hQ = torch.zeros(1, K, N, d)
         hY = torch.zeros(1, K, N, T, 2)
@@ -233,28 +209,12 @@ class PlanningMemory:
         present = torch.zeros(1, K, dtype=torch.bool)
         chain = torch.zeros(1, K, dtype=torch.bool)
         rel = torch.zeros(1, K, 3)
-        want = prev  # prev^k(chi_t)
-        ok = True
-        slots, used, links = [], [], []
-        for i, e in enumerate(self.entries[:K]):
-            if e.chi == chi:  # the current frame never retrieves itself
-                ok = False
-                continue
-            ok = ok and e.chi == want
-            want = e.prev
-            slots.append(i)
-            used.append(e)
-            links.append(ok)
         if slots:  # one copy per tensor, not one per entry (the read ran ~0.35 ms a frame)
-            hQ[0, slots] = torch.stack([e.Q_raw for e in used])
-            hY[0, slots] = torch.stack([e.Y_base for e in used])
+            hQ[0, slots] = torch.stack([torch.as_tensor(e.Q_raw) for e in used])
+            hY[0, slots] = torch.stack([torch.as_tensor(e.Y_base) for e in used])
             hc[0, slots] = torch.tensor([e.cmd for e in used])
             present[0, slots] = True
             chain[0, slots] = torch.tensor(links)
             poses = torch.as_tensor(np.stack([np.asarray(e.pose, float) for e in used]), dtype=torch.float32)
             rel[0, slots] = relative_pose(poses, torch.as_tensor(pose, dtype=torch.float32))
         return dict(hist_Q=hQ, hist_Y=hY, hist_cmd=hc, hist_present=present, hist_chain=chain, rel=rel)
-
-    def write(self, entry: MemoryEntry) -> None:
-        self.entries.insert(0, entry)
-        del self.entries[self.K:]

@@ -28,6 +28,7 @@ import warnings
 import torch
 from torch import nn
 
+from planner.cache import cache_dir, file_digest  # noqa: F401 (file_digest: re-exported)
 from planner.features import AGENT_DIM, EGO_DIM, N_PTS, POLY_ATTR
 from planner.model import MomADv2Model
 
@@ -71,17 +72,6 @@ _SOURCES = ("model.py", "ssmq.py", "selective_ssm.py", "fmref.py", "traced.py")
 _MEMO: dict[str, torch.jit.ScriptModule] = {}  # key -> trace, for every planner of this process
 
 
-def cache_dir() -> str:
-    if os.environ.get("COSIM_CACHE_DIR"):
-        return os.environ["COSIM_CACHE_DIR"]
-    home = os.path.expanduser("~")
-    if home.startswith("~"):  # no home directory: not a folder named "~" in the working directory
-        import tempfile
-
-        home = tempfile.gettempdir()
-    return os.path.join(home, ".cache", "cosim")
-
-
 def trace_key(ckpt_digest: str, *options) -> str:
     """What a trace depends on: the weights, the options, torch, and the code that was traced."""
     h = hashlib.sha256(f"{ckpt_digest}|{torch.__version__}|{options!r}".encode())
@@ -90,11 +80,6 @@ def trace_key(ckpt_digest: str, *options) -> str:
         with open(os.path.join(here, name), "rb") as f:
             h.update(f.read())
     return h.hexdigest()[:24]
-
-
-def file_digest(path: str) -> str:
-    with open(path, "rb") as f:
-        return hashlib.sha256(f.read()).hexdigest()
 
 
 def _trace(module: nn.Module, example: tuple, key: str | None = None) -> torch.jit.ScriptModule:

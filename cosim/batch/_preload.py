@@ -1,6 +1,6 @@
 """What the local backend's forkserver imports once, so that every forked run starts warm.
 
-Extra modules (e.g. planner.agent for MomADv2, which imports torch) come from COSIM_BATCH_PRELOAD;
+Extra modules (e.g. planner.agent for MomADv2: its numpy engine and post-processing) come from COSIM_BATCH_PRELOAD;
 one that fails to import is skipped here, and the run that needs it reports the error itself.
 """
 

@@ -33,7 +33,7 @@ def test_traced_base_matches_eager_for_other_sizes_than_traced(cache, n_agents, 
 
 
 def _plans(spec: str, n: int = 10):
-    p = MomADv2Planner.from_spec(spec)
+    p = MomADv2Planner.from_spec(",".join(filter(None, ("engine=torch", spec))))  # the traces are the torch engine's
     p.reset(None, None, 0)
     rng = np.random.default_rng(3)
     out = [p.plan(synthetic_obs(i, rng, n_agents=5 + i, n_polys=20 + 3 * i)) for i in range(n)]
