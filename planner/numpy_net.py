@@ -26,6 +26,12 @@ NUMPY_TEMPORAL = ("ssm", "vssm")  # the temporal models this engine runs (the ot
 F32 = np.float32
 
 
+def uses_torch(opts: str) -> bool:
+    """Whether a `momadv2:` option string runs the torch engine (asked for, or a temporal model this one lacks)."""
+    kv = dict(p.strip().partition("=")[::2] for p in (opts or "").split(",") if "=" in p)
+    return kv.get("engine", "").strip() == "torch" or kv.get("temporal", "ssm").strip() not in NUMPY_TEMPORAL
+
+
 # ---- weights ------------------------------------------------------------------------------------------------
 def _convert(ckpt: str) -> dict:
     """The checkpoint's arrays as numpy (imports torch; planner.agent.load_model validates the file)."""

@@ -41,6 +41,18 @@ def add_parser(sub) -> None:
     p.add_argument("--strict", action="store_true", help="exit code 1 when any run failed")
 
 
+def preload_modules(specs: list[str]) -> tuple[str, ...]:
+    """What the forkserver imports once for these planners: MomADv2's planner and, where a spec runs on torch
+    (engine=torch, or a temporal model the numpy engine lacks), torch with the traced network: seconds a run
+    otherwise."""
+    mom = [s.partition(":")[2] for s in specs if s.partition(":")[0] == "momadv2"]
+    if not mom:
+        return ()
+    from planner.numpy_net import uses_torch
+
+    return ("planner.agent",) + (("planner.traced",) if any(uses_torch(o) for o in mom) else ())
+
+
 def cmd_batch(a: argparse.Namespace) -> int:
     from cosim.batch.report import write_report
     from cosim.batch.runner import run_batch
@@ -75,7 +87,7 @@ def cmd_batch(a: argparse.Namespace) -> int:
     else:
         from cosim.batch.local import LocalBackend
 
-        preload = ("planner.agent",) if any(p.spec.startswith("momadv2") for p in suite.planners) else ()
+        preload = preload_modules([p.spec for p in suite.planners])
         backend = LocalBackend(a.workers or default_workers(), preload)
     print(f"cosim batch: suite {suite.name}: {len(suite.tasks)} runs ({len(suite.scenarios)} scenarios x "
           f"{len(suite.planners)} planners), {backend.describe()}, out {out}", flush=True)

@@ -158,3 +158,15 @@ def test_numpy_stage2_equals_torch_on_a_hand_made_memory(strategy):
 
     want = torch_relative_pose(torch.tensor(poses, dtype=torch.float32), torch.tensor(pose, dtype=torch.float32))
     np.testing.assert_allclose(relative_pose(poses, pose), want.numpy(), atol=1e-6)
+
+
+@pytest.mark.parametrize("opts", ["", "engine=torch", "temporal=gru,K=2", "temporal=vssm", "memory=naive,temporal=mlp",
+                                  "engine=numpy,temporal=lstm"])
+def test_the_batch_preloads_torch_exactly_for_the_torch_engine(opts):
+    """cosim batch's forkserver imports torch once where a MomADv2 spec will run on it (else every run would)."""
+    from cosim.batch.cli import preload_modules
+    from planner.numpy_net import uses_torch
+
+    assert uses_torch(opts) == (MomADv2Planner.from_spec(opts).engine == "torch")
+    assert ("planner.traced" in preload_modules(["pdm", f"momadv2:{opts}"])) == uses_torch(opts)
+    assert preload_modules(["pdm", "idm"]) == ()
