@@ -61,13 +61,19 @@ def score_executed_many(observations: list, poses: np.ndarray, layers, num_lanes
                         plan_dt_s: float = 0.5, braking_mps2: float | None = None) -> list[dict]:
     """score_executed for many frames of one rollout at once: (F, N, T, 3) poses, one observation each.
 
-    One LQR + bicycle call over every proposal of every frame, then one scorer call per SCORE_PROPOSALS
-    proposals (cosim.scoring.scorer.score_proposal_batch). Identical results to scoring frame by frame."""
+    One LQR + bicycle call over every distinct proposal of every frame, then one scorer call per about
+    SCORE_PROPOSALS of them (cosim.scoring.scorer.score_proposal_batch). A frame's proposals that are the same
+    reference bit for bit (PDM-Closed's: about half, its speed factors clipped to one profile; MomADv2's stops and
+    modes: one in seven) are tracked and scored once: every subscore of a proposal is its own but EP, whose
+    normaliser (the group's best progress) copies do not change. Identical results to scoring frame by frame."""
     F, N = poses.shape[:2]
     horizon_s = scorer.horizon_steps * scorer.dt_s
     refs = np.stack([plan_to_reference(o.ego_state, p, plan_dt_s, horizon_s, scorer.dt_s) for o, p in zip(observations, poses)])
-    init = np.repeat(np.stack([o.ego_state for o in observations]), N, axis=0)
-    states = simulate(refs.reshape(F * N, *refs.shape[2:]), init, scorer.dt_s)
+    first, inverse = distinct_rows(refs.reshape(F, N, -1))
+    counts = [len(u) for u in first]
+    init = np.repeat(np.stack([o.ego_state for o in observations]), counts, axis=0)
+    states = simulate(np.concatenate([refs[f, u] for f, u in enumerate(first)]), init, scorer.dt_s)
+    start = np.concatenate([[0], np.cumsum(counts)])
     lane_states = np.zeros((F, num_lanes), np.int8)
     for f, obs in enumerate(observations):
         lane_states[f, obs.map.lane] = obs.map.tl_state
@@ -75,10 +81,37 @@ def score_executed_many(observations: list, poses: np.ndarray, layers, num_lanes
     scenes = [ScoringScene(layers.smap, constant_velocity_agents(obs.agents, red[f], scorer.n_samples,
                                                                    braking_mps2=braking_mps2))
               for f, obs in enumerate(observations)]
-    states = states.reshape(F, N, *states.shape[1:])
-    per = max(1, SCORE_PROPOSALS // N)
     out = []
-    for i in range(0, F, per):  # ranking: v2 only
-        got = score_proposal_batch(states[i:i + per], SceneBatch.stack(scenes[i:i + per]), scorer, v1=False)
-        out += [{k: v[f] for k, v in got.items()} for f in range(got["nc"].shape[0])]
+    for fs in _chunks(counts, SCORE_PROPOSALS):  # ranking: v2 only
+        width = max(counts[f] for f in fs)
+        # each frame's distinct proposals, padded to the chunk's widest with copies of its first (EP unchanged)
+        rows = [start[f] + np.minimum(np.arange(width), counts[f] - 1) for f in fs]
+        got = score_proposal_batch(states[np.stack(rows)], SceneBatch.stack([scenes[f] for f in fs]), scorer, v1=False)
+        out += [{k: v[g][inverse[f]] for k, v in got.items()} for g, f in enumerate(fs)]
+    return out
+
+
+def distinct_rows(x: np.ndarray) -> tuple[list[np.ndarray], list[np.ndarray]]:
+    """Per group of (G, N, D) rows: the indices of its distinct rows (bit for bit, first occurrences in order)
+    and, per row, the position of its copy among them ((N,) each)."""
+    first, inverse = [], []
+    for rows in x:
+        seen: dict[bytes, int] = {}
+        inv = np.array([seen.setdefault(r.tobytes(), len(seen)) for r in rows])
+        first.append(np.unique(inv, return_index=True)[1])
+        inverse.append(inv)
+    return first, inverse
+
+
+def _chunks(counts: list[int], budget: int) -> list[list[int]]:
+    """Consecutive frames whose padded width x count stays within budget proposals (at least one frame each)."""
+    out, cur, width = [], [], 0
+    for f, c in enumerate(counts):
+        if cur and max(width, c) * (len(cur) + 1) > budget:
+            out.append(cur)
+            cur, width = [], 0
+        cur.append(f)
+        width = max(width, c)
+    if cur:
+        out.append(cur)
     return out

@@ -100,3 +100,42 @@ def test_a_block_of_frames_scores_as_its_frames_one_at_a_time(tmp_path):
                 np.testing.assert_allclose(block[view][k][i], one[view][k][0], rtol=0, atol=1e-9, err_msg=f"{view} {k} {i}")
         # tracked in one call of many proposals or of a few (numpy or float path): equal to rounding
         np.testing.assert_allclose(block["plan_states"][i], one["plan_states"][0], rtol=0, atol=1e-9)
+
+
+def test_copies_among_a_frames_proposals_are_tracked_once_and_scored_as_before(junction_run):
+    """score_executed_many tracks and scores each frame's distinct proposals once (PDM-Closed's 15 hold about half
+    copies); every subscore of every proposal, EP included, equals tracking and scoring all of them (to the rounding of the
+    batch's shape, 1e-14 m of progress)."""
+    from cosim.control import plan_to_reference, simulate
+    from cosim.planners.idm_policy import idm_proposals_many
+    from cosim.planners.pdm import LATERAL_OFFSETS_M, SPEED_FRACTIONS
+    from cosim.scoring.config import ScorerConfig
+    from cosim.scoring.executed import distinct_rows, score_executed_many
+    from cosim.scoring.layers import constant_velocity_agents, scoring_map
+    from cosim.scoring.scene import SceneBatch, ScoringScene
+    from cosim.scoring.scorer import score_proposal_batch
+
+    m, log, seen = junction_run
+    cfg, layers = ScorerConfig(), scoring_map(m, log.route)
+    obs = seen[::3]
+    pdm = PDMClosedPlanner(plan_steps=40)
+    pdm.reset(m, log.route, 2)
+    props = idm_proposals_many(pdm.route, obs, [o.route_progress_m for o in obs], np.array(LATERAL_OFFSETS_M),
+                               np.array(SPEED_FRACTIONS), steps=40, dt_s=0.1, cfg=pdm.idm)[:, :, 5:41:5]
+    # cruising at the limit its 15 differ here (they copy each other where the speed fractions clip: waiting, following);
+    # copies of three, the first twice, interleaved
+    props = np.concatenate([props[:, :1], props[:, [4, 0]], props[:, 1:], props[:, [9, 0]]], 1)
+    props[1::2, 3] = props[1::2, 4]  # every other frame: one distinct proposal fewer (padded in its scorer call)
+    first, inverse = distinct_rows(props.reshape(len(obs), props.shape[1], -1))
+    assert [len(u) for u in first][:4] == [15, 14, 15, 14] and inverse[0][:3].tolist() == [0, 1, 0]
+    got = score_executed_many(obs, props, layers, m.num_lanes, cfg)
+    for f, o in enumerate(obs):  # all of them, frame by frame
+        refs = np.stack([plan_to_reference(o.ego_state, p, 0.5, 4.0, cfg.dt_s) for p in props[f]])
+        states = simulate(refs, o.ego_state, cfg.dt_s)
+        lane_states = np.zeros((1, m.num_lanes), np.int8)
+        lane_states[0, o.map.lane] = o.map.tl_state
+        scene = ScoringScene(layers.smap, constant_velocity_agents(o.agents, layers.red_light_mask(lane_states)[0],
+                                                                   cfg.n_samples))
+        want = score_proposal_batch(states[None], SceneBatch.stack([scene]), cfg, v1=False)
+        for k, v in want.items():
+            np.testing.assert_allclose(got[f][k], v[0], rtol=0, atol=1e-9, err_msg=f"{k} frame {f}")  # (batch rounding)
