@@ -11,6 +11,7 @@ import argparse
 import json
 import os
 import subprocess
+import shutil
 import sys
 import tempfile
 import time
@@ -145,9 +146,10 @@ def _score_costs(log, m, expert) -> dict:
 
 def _peak_rss_child(net: str, routes: str, planner: str, seconds: float) -> float:
     code = ("import resource, sys; from cosim.session import ScenarioSpec, run_scenario; "
-            "from cosim.evaluation.report import evaluate; import tempfile; d = tempfile.mkdtemp(); "
+            "from cosim.evaluation.report import evaluate; import shutil, tempfile; d = tempfile.mkdtemp(); "
             f"m, sc, log = run_scenario(ScenarioSpec({net!r}, {routes!r}, {seconds}, 0, 30.0), {planner!r}, d); "
-            "evaluate(log, m, None); print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)")
+            "evaluate(log, m, None); shutil.rmtree(d, ignore_errors=True); "
+            "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     try:
         return int(r.stdout.strip().splitlines()[-1]) / 1024.0
@@ -271,15 +273,22 @@ def main(argv=None) -> int:
     ap.add_argument("--whole-seconds", default="10,60",
                     help="the short and long `cosim sim` durations of the whole-command figures (default 10,60)")
     a = ap.parse_args(argv)
-    # torch is imported by the momadv2 planner when its turn comes (one thread: MomADv2Planner sets it), not
-    # here: as in `cosim sim --planner expert`, the recorder's fork is cheaper in a process without it
+    # MomADv2 plans on numpy (planner.numpy_net): torch is never imported here (as in `cosim sim`, the recorder's
+    # fork is cheaper in a process without it)
+    res: dict = {"scenario": {"net": a.net, "routes": a.routes, "seconds": a.seconds, "seed": 0},
+                 "machine": {"cpus": os.cpu_count()}, "planners": {}}
+    tmp = tempfile.mkdtemp(prefix="cosim-bench-")
+    try:
+        return _bench(a, res, tmp)
+    finally:  # the rollouts, recordings and generated nets of the bench are not kept
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _bench(a: argparse.Namespace, res: dict, tmp: str) -> int:
     from cosim.errors import InputError
     from cosim.map import load_map
     from cosim.session import ScenarioSpec
 
-    res: dict = {"scenario": {"net": a.net, "routes": a.routes, "seconds": a.seconds, "seed": 0},
-                 "machine": {"cpus": os.cpu_count()}, "planners": {}}
-    tmp = tempfile.mkdtemp(prefix="cosim-bench-")
     m = load_map(a.net)
     spec = ScenarioSpec(a.net, a.routes, a.seconds, 0, 30.0)
     res["bare_libsumo"] = _bare_sumo(a.net, [a.routes], [], 0, 30.0, a.seconds)

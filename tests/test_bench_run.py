@@ -13,10 +13,13 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 def test_bench_reports_every_target_and_a_failing_planner_as_missed(tmp_path):
     out = tmp_path / "bench.json"
+    scratch = tmp_path / "tmp"
+    scratch.mkdir()
     r = subprocess.run([sys.executable, "-m", "cosim.bench", "--seconds", "6", "--planners", "pdm,idm,momadv2:ckpt=absent.pt",
                         "--no-scaling", "--repeat", "2", "--whole-seconds", "3,5", "--out", str(out)],
-                       cwd=ROOT, capture_output=True, text=True, timeout=600)
+                       cwd=ROOT, capture_output=True, text=True, timeout=600, env=dict(os.environ, TMPDIR=str(scratch)))
     assert r.returncode == 0, r.stderr[-2000:]
+    assert not any(p.name.startswith(("cosim-bench-", "tmp")) for p in scratch.iterdir())  # its rollouts are not kept
     res = json.loads(out.read_text())
     targets = res["targets"]
     assert set(targets) == {k for k, *_ in TARGET_SPECS}
