@@ -46,14 +46,19 @@ def _convert(ckpt: str) -> dict:
     return arrays
 
 
+CACHE_FORMAT = 1  # part of the cache key: a change to what _convert writes never reads an older entry
+
+
 def load_weights(ckpt: str, digest: str) -> tuple[dict, dict, dict, dict]:
     """(config dict, state dict, {temporal: state dict of its SSM-Q}, meta) of a checkpoint, numpy float32."""
-    path = os.path.join(cache_dir(), "numpy", f"{digest[:24]}.npz")
+    path = os.path.join(cache_dir(), "numpy", f"{digest[:24]}-v{CACHE_FORMAT}.npz")
     arrays = None
     if os.path.isfile(path):
         try:
             with np.load(path, allow_pickle=False) as z:
                 arrays = {k: z[k] for k in z.files}
+            if not {"config", "meta", "sd/anchors"} <= set(arrays):
+                arrays = None  # an incomplete entry (a copy cut short): converted again
         except Exception:  # noqa: BLE001 - a damaged cache entry is converted again
             arrays = None
     if arrays is None:

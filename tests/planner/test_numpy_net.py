@@ -99,6 +99,11 @@ def test_weight_cache_follows_the_checkpoint_bytes_and_survives_damage(tmp_path,
     again, _ = _plans("", 3)  # converted again, not an error
     for a, b in zip(first, again):
         np.testing.assert_array_equal(a.poses, b.poses)
+    with np.load(cached[0]) as z:  # a readable entry cut short: converted again too
+        np.savez(cached[0], config=z["config"], meta=z["meta"])
+    again, _ = _plans("", 3)
+    for a, b in zip(first, again):
+        np.testing.assert_array_equal(a.poses, b.poses)
     # another planner file (other bytes: its weights halved) gets its own entry, and plans otherwise
     import torch
 
