@@ -22,6 +22,7 @@ EGO_DIM = 5
 AGENT_DIM = 10
 POLY_ATTR = 4
 T_FUT = 12  # 6 s at 2 Hz
+EGO_SCALE = np.array([10.0, 1.0, 2.0, 0.3, 0.3], np.float32)  # ego feature / status normalisation
 DT = 0.5
 
 

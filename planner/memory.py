@@ -83,8 +83,12 @@ class PlanningMemory:
             out["hist_cmd"][0, slots] = [e.cmd for e in used]
             out["hist_present"][0, slots] = True
             out["hist_chain"][0, slots] = links
-            out["rel"][0, slots] = relative_pose(np.stack([np.asarray(e.pose, float) for e in used]), pose)
+            out["rel"][0, slots] = self._relative(np.stack([np.asarray(e.pose, float) for e in used]), pose)
         return out
+
+    def _relative(self, poses: np.ndarray, pose: np.ndarray) -> np.ndarray:
+        """(n, 3) historical world poses in the current ego frame (float32)."""
+        return relative_pose(poses, pose)
 
     def write(self, entry: MemoryEntry) -> None:
         self.entries.insert(0, entry)

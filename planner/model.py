@@ -11,11 +11,12 @@ import torch.nn as nn
 import torch.nn.functional as F
 
 from planner.features import AGENT_DIM, EGO_DIM, T_FUT
+from planner.features import EGO_SCALE as _EGO_SCALE
 from planner.fmref import FMRef, FMRefConfig, cumsum
 from planner.ssmq import SSMQ, SSMQConfig
 
 N_CMD = 3
-EGO_SCALE = torch.tensor([10.0, 1.0, 2.0, 0.3, 0.3])  # feature / status normalisation
+EGO_SCALE = torch.from_numpy(_EGO_SCALE)  # feature / status normalisation (planner.features)
 
 
 @dataclass

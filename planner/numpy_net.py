@@ -20,8 +20,8 @@ import os
 import numpy as np
 
 from planner.cache import cache_dir
+from planner.features import EGO_SCALE
 
-EGO_SCALE = np.array([10.0, 1.0, 2.0, 0.3, 0.3], np.float32)  # planner.model.EGO_SCALE
 NUMPY_TEMPORAL = ("ssm", "vssm")  # the temporal models this engine runs (the others: engine=torch)
 F32 = np.float32
 
@@ -124,6 +124,9 @@ class NumpyNetwork:
         self.anchor_disp = np.concatenate([anc[:, :1], anc[:, 1:] - anc[:, :-1]], 1)
         self.q0 = self._mlp("anchor_enc", anc.reshape(self.N, -1) / F32(cfg["pos_scale"])) + self.p["query_emb.weight"]
         self.sq, self.fm = cfg["ssmq"], cfg["fmref"]
+        self.n_ssm_layers = 0
+        while f"ssmq.encoder.layers.{self.n_ssm_layers}.norm.weight" in self.p:
+            self.n_ssm_layers += 1
         self._flow_cache: dict = {}
 
     # -- building blocks (names as in the state dict) --
@@ -329,9 +332,7 @@ class NumpyNetwork:
 
     def _temporal(self, x):
         """SelectiveSSMEncoder (selective or vanilla) on (B, L, d) tokens: its last token (B, d)."""
-        n = 0
-        while f"ssmq.encoder.layers.{n}.norm.weight" in self.p:
-            n += 1
+        n = self.n_ssm_layers
         for i in range(n):
             x = self._ssm_block(f"ssmq.encoder.layers.{i}", x, last_only=i == n - 1)
         return self._ln("ssmq.encoder.norm", x[:, -1])

@@ -197,24 +197,13 @@ class SSMQ(nn.Module):
 
 
 class PlanningMemory(_Memory):
-    """planner.memory.PlanningMemory whose `read` gives torch tensors (the torch engine, training's checks)."""
+    """planner.memory.PlanningMemory whose `read` gives torch tensors (the torch engine, training's checks), its
+    relative poses computed in torch (the torch engine's bits, as before the numpy engine)."""
 
     def read(self, chi: int, prev: int, time_s: float, pose: np.ndarray, N: int, d: int, T: int) -> dict:
         """Tensors for SSMQ at batch 1. Applies the reset rules for the current frame first."""
-        slots, used, links = self._slots(chi, prev, time_s)
-        K = self.K
-        hQ = torch.zeros(1, K, N, d)
-        hY = torch.zeros(1, K, N, T, 2)
-        hc = torch.full((1, K), -1, dtype=torch.long)
-        present = torch.zeros(1, K, dtype=torch.bool)
-        chain = torch.zeros(1, K, dtype=torch.bool)
-        rel = torch.zeros(1, K, 3)
-        if slots:  # one copy per tensor, not one per entry (the read ran ~0.35 ms a frame)
-            hQ[0, slots] = torch.stack([torch.as_tensor(e.Q_raw) for e in used])
-            hY[0, slots] = torch.stack([torch.as_tensor(e.Y_base) for e in used])
-            hc[0, slots] = torch.tensor([e.cmd for e in used])
-            present[0, slots] = True
-            chain[0, slots] = torch.tensor(links)
-            poses = torch.as_tensor(np.stack([np.asarray(e.pose, float) for e in used]), dtype=torch.float32)
-            rel[0, slots] = relative_pose(poses, torch.as_tensor(pose, dtype=torch.float32))
-        return dict(hist_Q=hQ, hist_Y=hY, hist_cmd=hc, hist_present=present, hist_chain=chain, rel=rel)
+        return {k: torch.from_numpy(v) for k, v in super().read(chi, prev, time_s, pose, N, d, T).items()}
+
+    def _relative(self, poses: np.ndarray, pose: np.ndarray) -> np.ndarray:
+        return relative_pose(torch.as_tensor(poses, dtype=torch.float32),
+                             torch.as_tensor(pose, dtype=torch.float32)).numpy()
