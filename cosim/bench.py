@@ -61,6 +61,17 @@ def _median_spread(runs: list[dict]) -> dict:
     return out
 
 
+def _compile_bytecode() -> bool:
+    """Write the project's bytecode caches before timing `cosim sim` as a user runs it: a user's Python writes
+    them on the first run and reads them after, but a machine with PYTHONDONTWRITEBYTECODE set (this
+    project's CI and sandboxes) would compile every module from source in every timed run (about 0.2 s
+    of start-up). Whether they could be written is reported."""
+    import compileall
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    return all(compileall.compile_dir(os.path.join(root, pkg), quiet=2) for pkg in ("cosim", "planner"))
+
+
 def _whole_command(net: str, routes: str, planner: str, durations: tuple[float, float], repeat: int, tmp: str) -> dict:
     """`cosim sim` as a user runs it (expert reference, scoring, recording): wall time of a short and a long
     run; the difference is what each further simulated second costs, the rest is the fixed start-up."""
@@ -345,6 +356,7 @@ def _bench(a: argparse.Namespace, res: dict, tmp: str) -> int:
                                                           a.seconds)} for _ in range(max(a.repeat, 1))])
     res["peak_rss_mb"], res["peak_rss_mb_spread"] = rss["peak_rss_mb"], rss.get("peak_rss_mb_spread")
     short, long_ = (float(x) for x in a.whole_seconds.split(","))
+    res["bytecode_compiled"] = _compile_bytecode()
     res["whole_command"] = {p: _whole_command(a.net, a.routes, p, (short, long_), max(a.repeat, 1), tmp)
                             for p in ("momadv2", "idm") if p in a.planners.split(",")}
     if not a.no_scaling:
@@ -500,6 +512,8 @@ def format_bench(res: dict) -> str:
         per = ", ".join(f"{w} workers {b[f'workers_{w}_s']:.1f} s (x{b[f'speedup_{w}']:.2f})"
                         for w in b.get("worker_counts", [1, 2])[1:])
         L.append(f"  batch of {b['runs']} runs: 1 worker {b['workers_1_s']:.1f} s, {per}; identical results: {b['identical']}")
+    if res.get("whole_command") and not res.get("bytecode_compiled", True):
+        L.append("  cosim sim: the bytecode caches could not be written; its start-up includes compiling the sources")
     for p, w in res.get("whole_command", {}).items():
         if "error" in w:
             L.append(f"  cosim sim, {p}: {w['error']}")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cosim.arrays import unique
 from cosim.geometry.collision import boxes_overlap
 from cosim.map.route import Route
 from cosim.rollout_log import RolloutLog, agent_table
@@ -23,7 +24,7 @@ def collisions(log: RolloutLog) -> dict:
     boxes, uid = agent_table(log)
     hit = boxes_overlap(ego_boxes(ego), boxes, uid >= 0)
     steps, slots = np.nonzero(hit)
-    agents = np.unique(uid[steps, slots])
+    agents = unique(uid[steps, slots])
     first = {int(a): float(log.times_s[int(steps[uid[steps, slots] == a].min())]) for a in agents}
     return {"collision_steps": int(hit.any(1).sum()), "agents_hit": len(agents), "first_contact_s": first}
 

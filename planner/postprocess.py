@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cosim.arrays import unique
 from cosim.map.polyline import Polyline
 
 
@@ -310,6 +311,6 @@ def soften_kinks(points: np.ndarray, max_turn_rad: float = 0.2, passes: int = 3)
         k = np.flatnonzero(turn > max_turn_rad) + 1
         if k.shape[0] == 0:
             break
-        idx = np.unique(np.clip(np.concatenate([k - 1, k, k + 1]), 1, len(p) - 2))
+        idx = unique(np.clip(np.concatenate([k - 1, k, k + 1]), 1, len(p) - 2))
         p[idx] = 0.25 * (p[idx - 1] + 2.0 * p[idx] + p[idx + 1])
     return p

@@ -13,6 +13,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from cosim.arrays import unique
 from cosim.scoring.layers import scoring_map
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
@@ -131,7 +132,7 @@ class RuleSelector:
             return out
         which = np.flatnonzero(slow.reshape(-1))  # (cand, waypoint) entries to test: the slow ones only
         hit = self._on_red(view, late.reshape(-1, 3)[which])
-        out[np.unique(which[hit] // t)] = True
+        out[unique(which[hit] // t)] = True
         return out
 
     def _on_red(self, view: Observation, poses: np.ndarray) -> np.ndarray:
@@ -158,7 +159,7 @@ class RuleSelector:
         mask = np.zeros(self.layers.smap.n_polygons, bool)
         mask[red] = True
         hit_pt, _ = self.layers.smap.index.query(pts.reshape(-1, 2), mask)
-        out[np.unique(hit_pt // pts.shape[1])] = True
+        out[unique(hit_pt // pts.shape[1])] = True
         return out
 
     def _consistency(self, t_s: float, poses: np.ndarray, prev) -> np.ndarray | float:

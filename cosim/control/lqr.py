@@ -311,7 +311,7 @@ class TrackingReference:
 
 def lateral_command(tr: TrackingReference, k: int, e_lat, e_psi, delta, v, accel_lqr):
     """The lateral LQR's steering-rate command at step k (arrays (B,) or floats: the same operations, in the
-    same order, so the same bits either way; cosim.control.single runs it on floats)."""
+    same order, so the same bits either way; cosim.control.simulate.track_float_steps inlines it on floats)."""
     cfg, dt = tr.cfg, tr.dt
     s1, s2, ga, gb, gc, ha, hb, hc = tr.sums
     L, (q0, q1, q2) = cfg.wheel_base_m, cfg.q_lateral

@@ -45,70 +45,97 @@ FLOAT_LOOP_MAX_BATCH = 16
 
 
 def _track_floats(tr: TrackingReference, init: np.ndarray, h: float, lqr: LQRConfig, bic: BicycleConfig) -> np.ndarray:
-    """_track's operations in _track's order, one proposal at a time on floats (np.tan on a float: libm's
-    tan rounds differently from numpy's; math.cos and math.sin round as numpy's here)."""
+    """_track's operations in _track's order, one proposal at a time on floats (track_float_steps)."""
     b, t1 = init.shape[0], tr.x.shape[0]
-    dt = tr.dt
-    stop_v, kp, gain_lon = lqr.stopping_velocity_mps, lqr.stopping_proportional_gain, tr.gain_lon
-    L, (q0, q1, q2), r_lat, beta2 = lqr.wheel_base_m, lqr.q_lateral, lqr.r_lateral, tr.beta2
-    s1, s2, ga, gb, gc, ha, hb, hc = tr.sums
-    n_h, dt2 = float(lqr.tracking_horizon), dt * dt
-    c_b0, c_b1, den_c = dt2 * dt / L, dt2 / L, q2 * beta2 * beta2 + r_lat
-    lag_a = h / (h + bic.accel_time_constant_s)
-    lag_d = h / (h + bic.steering_angle_time_constant_s)
-    wb, dmax = bic.wheel_base_m, bic.max_steering_angle_rad
-    pi, two_pi = math.pi, 2.0 * math.pi
-    cos, sin, tan = math.cos, math.sin, np.tan
+    consts = float_constants(tr, h, lqr, bic)
     cols = [a.T.tolist() for a in (tr.x, tr.y, tr.heading, tr.sin, tr.cos, tr.v_ref, tr.k0, tr.k1, tr.ka, tr.kb, tr.kc)]
     out = np.zeros((b, t1, N_STATE))  # VELOCITY_Y and ACCELERATION_Y stay 0, as the bicycle sets them
     out[:, 0] = init
+    steps = range(t1 - 1)
     for i, st in enumerate(init.tolist()):
-        rx, ry, rh, rs, rc, vref, k0, k1, ka, kb, kc = (c[i] for c in cols)
-        x, y, th, v = st[S.X], st[S.Y], st[S.HEADING], st[S.VELOCITY_X]
-        a_old, delta, omega = st[S.ACCELERATION_X], st[S.STEERING_ANGLE], st[S.ANGULAR_VELOCITY]
-        tan_d = float(tan(delta))
-        rows = []
-        for k in range(t1 - 1):
-            dx = x - rx[k]
-            dy = y - ry[k]
-            e_lat = -dx * rs[k] + dy * rc[k]
-            e_psi = (th - rh[k] + pi) % two_pi - pi
-            v_ref = vref[k]
-            accel_lqr = gain_lon * (v - v_ref)
-            if v_ref <= stop_v and v <= stop_v:
-                accel_cmd, steer_cmd = -kp * (v - v_ref), 0.0
-            else:
-                accel_cmd = accel_lqr
-                c = accel_lqr * dt
-                p2, pc, c2 = v * v, v * c, c * c
-                lin = n_h * v + s1 * c
-                dl = delta / L
-                z0 = e_lat + dt * (e_psi * lin) + dt2 * (dl * (ga * p2 + gb * pc + gc * c2) - (ka[k] * p2 + kb[k] * pc + kc[k] * c2))
-                z1 = e_psi + dt * (dl * lin - (k0[k] * v + k1[k] * c))
-                z1 = (z1 + pi) % two_pi - pi
-                beta0 = c_b0 * (ha * p2 + hb * pc + hc * c2)
-                beta1 = c_b1 * (s1 * v + s2 * c)
-                w0, w1 = q0 * beta0, q1 * beta1
-                num = w0 * z0 + w1 * z1
-                den = w0 * beta0 + w1 * beta1 + den_c
-                if q2 != 0.0:
-                    num = num + q2 * beta2 * ((delta + pi) % two_pi - pi)
-                steer_cmd = -num / den
-            accel = a_old + lag_a * (accel_cmd - a_old)
-            delta_lag = delta + lag_d * (delta + h * steer_cmd - delta)
-            steer_rate = (delta_lag - delta) / h
-            x = x + v * cos(th) * h
-            y = y + v * sin(th) * h
-            th = (th + v * tan_d / wb * h + pi) % two_pi - pi
-            v = v + accel * h
-            delta = min(max(delta + steer_rate * h, -dmax), dmax)
-            tan_d = float(tan(delta))
-            om = v * tan_d / wb
-            rows.append((x, y, th, v, 0.0, accel, 0.0, delta, steer_rate, om, (om - omega) / h))
-            a_old, omega = accel, om
+        rows = track_float_steps(consts, [c[i] for c in cols], float_state(st), steps)
         if rows:
             out[i, 1:] = rows
     return out
+
+
+def float_constants(tr: TrackingReference, h: float, lqr: LQRConfig, bic: BicycleConfig) -> tuple:
+    """The scalars track_float_steps reads, grouped as _track / lateral_command group them."""
+    dt = tr.dt
+    L, (q0, q1, q2), beta2 = lqr.wheel_base_m, lqr.q_lateral, tr.beta2
+    dt2 = dt * dt
+    return (dt, lqr.stopping_velocity_mps, lqr.stopping_proportional_gain, tr.gain_lon, L, q0, q1, q2, beta2,
+            *tr.sums, float(lqr.tracking_horizon), dt2, dt2 * dt / L, dt2 / L, q2 * beta2 * beta2 + lqr.r_lateral,
+            h, h / (h + bic.accel_time_constant_s), h / (h + bic.steering_angle_time_constant_s),
+            bic.wheel_base_m, bic.max_steering_angle_rad)
+
+
+def float_state(st) -> list:
+    """[x, y, heading, v, a, delta, omega, tan(delta)] of a state row (a list of 11 floats): what the float loop
+    carries from step to step."""
+    return [st[S.X], st[S.Y], st[S.HEADING], st[S.VELOCITY_X], st[S.ACCELERATION_X], st[S.STEERING_ANGLE],
+            st[S.ANGULAR_VELOCITY], float(np.tan(st[S.STEERING_ANGLE]))]
+
+
+def track_float_steps(consts: tuple, ref: list, fs: list, ks) -> list[tuple]:
+    """TrackingReference.control, then bicycle.propagate, for one proposal on Python floats, at the reference
+    steps ks in turn: the state rows (11 floats each, StateIndex order). ref: the proposal's 11 per-step lists
+    (x, y, heading, sin, cos, v_ref, k0, k1, ka, kb, kc); fs: float_state, advanced in place.
+
+    _track's operations in _track's order, so the same bits (tests/control/test_simulate.py, test_single.py);
+    np.tan on a float because libm's tan rounds differently from numpy's (math.cos and math.sin round as
+    numpy's here)."""
+    (dt, stop_v, kp, gain_lon, L, q0, q1, q2, beta2, s1, s2, ga, gb, gc, ha, hb, hc, n_h, dt2, c_b0, c_b1, den_c,
+     h, lag_a, lag_d, wb, dmax) = consts
+    rx, ry, rh, rs, rc, vref, k0, k1, ka, kb, kc = ref
+    x, y, th, v, a_old, delta, omega, tan_d = fs
+    pi, two_pi, ndmax = math.pi, 2.0 * math.pi, -dmax
+    cos, sin, tan = math.cos, math.sin, np.tan
+    rows = []
+    for k in ks:
+        dx = x - rx[k]
+        dy = y - ry[k]
+        e_lat = -dx * rs[k] + dy * rc[k]
+        e_psi = (th - rh[k] + pi) % two_pi - pi
+        v_ref = vref[k]
+        accel_lqr = gain_lon * (v - v_ref)
+        if v_ref <= stop_v and v <= stop_v:
+            accel_cmd, steer_cmd = -kp * (v - v_ref), 0.0
+        else:
+            accel_cmd = accel_lqr
+            c = accel_lqr * dt
+            p2, pc, c2 = v * v, v * c, c * c
+            lin = n_h * v + s1 * c
+            dl = delta / L
+            z0 = e_lat + dt * (e_psi * lin) + dt2 * (dl * (ga * p2 + gb * pc + gc * c2) - (ka[k] * p2 + kb[k] * pc + kc[k] * c2))
+            z1 = e_psi + dt * (dl * lin - (k0[k] * v + k1[k] * c))
+            z1 = (z1 + pi) % two_pi - pi
+            beta0 = c_b0 * (ha * p2 + hb * pc + hc * c2)
+            beta1 = c_b1 * (s1 * v + s2 * c)
+            w0, w1 = q0 * beta0, q1 * beta1
+            num = w0 * z0 + w1 * z1
+            den = w0 * beta0 + w1 * beta1 + den_c
+            if q2 != 0.0:
+                num = num + q2 * beta2 * ((delta + pi) % two_pi - pi)
+            steer_cmd = -num / den
+        accel = a_old + lag_a * (accel_cmd - a_old)
+        delta_lag = delta + lag_d * (delta + h * steer_cmd - delta)
+        steer_rate = (delta_lag - delta) / h
+        x = x + v * cos(th) * h
+        y = y + v * sin(th) * h
+        th = (th + v * tan_d / wb * h + pi) % two_pi - pi
+        v = v + accel * h
+        delta = delta + steer_rate * h  # np.minimum(np.maximum(., -dmax), dmax), NaN kept as there
+        if delta > dmax:
+            delta = dmax
+        elif delta < ndmax:
+            delta = ndmax
+        tan_d = float(tan(delta))
+        om = v * tan_d / wb
+        rows.append((x, y, th, v, 0.0, accel, 0.0, delta, steer_rate, om, (om - omega) / h))
+        a_old, omega = accel, om
+    fs[:] = x, y, th, v, a_old, delta, omega, tan_d
+    return rows
 
 
 def _track(tr: TrackingReference, init: np.ndarray, h: float, lqr: LQRConfig, bic: BicycleConfig) -> np.ndarray:

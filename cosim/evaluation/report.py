@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cosim.arrays import unique
 from cosim.evaluation.closedloop import ClosedLoopConfig, bench2drive, nuplan_cls, segment_comfort, speed_limit_compliance
 from cosim.evaluation.frames import expert_index, human_plans, red_mask, run_failed, score_frames
 from cosim.scoring.layers import scoring_map
@@ -41,7 +42,7 @@ def red_light_runs(log: RolloutLog, m: MapData, layers=None, red: np.ndarray | N
     pts = box_corners_and_center(c[:, 0], c[:, 1], ego[:, 2], PACIFICA.length_m, PACIFICA.width_m)  # (S, 5, 2)
     q, p = layers.smap.index.query(pts.reshape(-1, 2))
     hit = red[q // 5, p]
-    return int(len(np.unique(p[hit])))
+    return int(len(unique(p[hit])))
 
 
 def off_road_events(log: RolloutLog, layers, cfg: ScorerConfig = ScorerConfig()) -> int:

@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from cosim.arrays import unique
+
 __all__ = ["cell_margin_m", "classify_cells", "even_odd_inside", "ragged_arange", "row_bands"]
 
 
@@ -113,7 +115,7 @@ def _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, 
     ra, rb, col, e = ra[ok], rb[ok], col[ok], e[ok]
     k, row = ragged_arange(ra, rb - ra + 1)
     keys = row * n_cols + col[k]
-    return np.unique(keys * n_poly + edge_poly[e[k]])
+    return unique(keys * n_poly + edge_poly[e[k]])
 
 
 def _interior_cells(x0, y0, y1, dx, dy, edge_poly, n_poly, origin, cell_m, n_cols, n_rows):
@@ -140,7 +142,7 @@ def _interior_cells(x0, y0, y1, dx, dy, edge_poly, n_poly, origin, cell_m, n_col
     inside = (xa[k] < cx) & (cx < xb[k])
     k, col = k[inside], col[inside]
     poly, row = g[k] // n_rows, g[k] % n_rows
-    return np.unique((row * n_cols + col) * n_poly + poly)
+    return unique((row * n_cols + col) * n_poly + poly)
 
 
 def classify_cells(offsets: np.ndarray, edges: tuple, x1: np.ndarray, origin: np.ndarray, cell_m: float,

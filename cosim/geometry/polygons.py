@@ -24,6 +24,7 @@ from typing import Sequence
 
 import numpy as np
 
+from cosim.arrays import unique
 from cosim.geometry.cells import cell_margin_m, classify_cells, even_odd_inside, ragged_arange as _ragged_arange, row_bands
 
 __all__ = ["Membership", "PolygonIndex"]
@@ -382,7 +383,7 @@ class PolygonIndex:
             return empty
         rows, cols = np.meshgrid(np.arange(r_lo, r_hi + 1), np.arange(c_lo, c_hi + 1), indexing="ij")
         start, count = self._cell_slots((rows * self.n_cols + cols).ravel())
-        cand = np.unique(self.cell_polys[_ragged_arange(start, count)[1]])
+        cand = unique(self.cell_polys[_ragged_arange(start, count)[1]])
         b = self.bbox[cand]
         gx = np.maximum(np.maximum(b[:, 0] - x, x - b[:, 2]), 0.0)
         gy = np.maximum(np.maximum(b[:, 1] - y, y - b[:, 3]), 0.0)

@@ -9,6 +9,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from cosim.arrays import unique
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.ego_area import EgoArea, EgoGeometry
 from cosim.geometry.cells import ragged_arange
@@ -80,7 +81,7 @@ def traffic_light_compliance(geo: EgoGeometry, area: EgoArea, batch: SceneBatch)
     # Cheap exact hit: a corner strictly inside a red polygon (pairs from the ego-area query).
     cs, cp = area.corner_state, area.corner_poly
     inside = red[cs // n_t // per_group, cs % n_t, cp]
-    out[np.unique(cs[inside] // n_t)] = 0.0
+    out[unique(cs[inside] // n_t)] = 0.0
     # Remaining proposals: full box-vs-polygon test against the red polygons of each frame of its group.
     todo = np.flatnonzero(out > 0.0)
     if todo.shape[0] == 0:
@@ -91,7 +92,7 @@ def traffic_light_compliance(geo: EgoGeometry, area: EgoArea, batch: SceneBatch)
     owner, entry = ragged_arange((np.cumsum(count) - count)[g], count[g])
     b, t, p = todo[owner], t_idx[entry], p_idx[entry]
     hit = boxes_hit_polygons(geo.corners[b, t], geo.boxes[b, t], p, batch.map.index)
-    out[np.unique(b[hit])] = 0.0
+    out[unique(b[hit])] = 0.0
     return out
 
 

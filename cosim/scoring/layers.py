@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cosim.arrays import unique
 from cosim.geometry.polygons import PolygonIndex
 
 from cosim.map.netmap import MapData
@@ -72,7 +73,7 @@ def agents_from_frames(frames: list[AgentStates], red_light: np.ndarray, n_frame
     Frames past the end of the list hold no agents (the rollout ended).
     """
     frames = frames[:n_frames]
-    uids = np.unique(np.concatenate([f.uid for f in frames])) if frames else np.zeros(0, int)
+    uids = unique(np.concatenate([f.uid for f in frames])) if frames else np.zeros(0, int)
     N = len(uids)
     boxes = np.zeros((n_frames, N, 5))
     valid = np.zeros((n_frames, N), bool)
@@ -100,7 +101,7 @@ class RolloutAgents:
     def __init__(self, frames: list[AgentStates]):
         cat = np.concatenate
         uid = cat([f.uid for f in frames]) if frames else np.zeros(0, int)
-        self.uids = np.unique(uid)
+        self.uids = unique(uid)
         S, U = len(frames), len(self.uids)
         self.boxes = np.zeros((S, U, 5))
         self.valid = np.zeros((S, U), bool)

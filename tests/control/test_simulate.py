@@ -171,17 +171,17 @@ def test_simulate_is_bit_identical_to_stepping_the_tracker_and_the_bicycle(seed)
     np.testing.assert_array_equal(got, want)
 
 
-@pytest.mark.parametrize("seed", [0, 1])
-def test_small_batches_on_floats_are_the_numpy_loop_to_the_bit(seed):
+@pytest.mark.parametrize("seed, steer", [(0, 0.3), (1, 0.3), (2, 1.2)])
+def test_small_batches_on_floats_are_the_numpy_loop_to_the_bit(seed, steer):
     """simulate tracks up to FLOAT_LOOP_MAX_BATCH proposals one by one on floats: the numpy loop's bits, for
-    curves, offsets, steering and the stopping controller, so a plan's tracked states never depend on the
-    batch it was simulated in."""
+    curves, offsets, steering (past the steering limit of pi/3 either way where steer=1.2) and the stopping
+    controller, so a plan's tracked states never depend on the batch it was simulated in."""
     from cosim.control import fit_reference_profiles
     from cosim.control.lqr import LQRConfig, TrackingReference
     from cosim.control.bicycle import BicycleConfig
     from cosim.control.simulate import FLOAT_LOOP_MAX_BATCH, _track, _track_floats, bicycle_step_s
 
-    ref, init = _tracking_case(np.random.default_rng(10 + seed), steer=0.3)
+    ref, init = _tracking_case(np.random.default_rng(10 + seed), steer=steer)
     tr = TrackingReference(ref, fit_reference_profiles(ref, 0.1))
     args = (tr, init, bicycle_step_s(0.1), LQRConfig(), BicycleConfig())
     np.testing.assert_array_equal(_track_floats(*args), _track(*args))

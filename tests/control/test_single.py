@@ -29,7 +29,21 @@ def test_single_tracker_is_bit_identical_to_the_batched_tracker(case):
         tracker = SingleTracker(ref[0], prof)
         a = b = st.copy()
         for k in range(39):
+            if k % 9 == 8:  # a state it did not make (a nudged copy): read from the array, not its carried floats
+                a = a.copy()
+                a[:3] += rng.normal(0, 0.3, 3)
+                b = a.copy()
             acc, sr = lqr_control(a[None], ref, prof, k)
             a = propagate(a[None], acc, sr, 0.1)[0]
             b = tracker.step(b, k, 0.1)
             np.testing.assert_array_equal(b, a)
+
+
+def test_the_state_it_returns_is_read_only():
+    """The tracker carries the floats of the state it returned on to the next step, so that array must not
+    change behind it (a planner writing into its observation's ego state)."""
+    st = make_state(0.0, 0.0, 0.0, 5.0, 0.0)
+    ref = plan_to_reference(st, _plan(np.random.default_rng(3), st, 5.0, 0.01, 0.0), 0.5, 4.0, 0.1)[None]
+    out = SingleTracker(ref[0], fit_reference_profiles(ref, 0.1)).step(st, 0, 0.1)
+    with pytest.raises(ValueError):
+        out[0] = 1.0
