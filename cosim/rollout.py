@@ -160,7 +160,9 @@ class _Loop:
             dt_plan, cands = plan.dt_s, plan.candidates
             t2 = time.perf_counter()
             self.ref = plan_to_reference(self.state, poses, dt_plan, cfg.tracking_horizon_s, cfg.step_s)[None]
-            self.tracker = SingleTracker(self.ref[0], fit_reference_profiles(self.ref, cfg.step_s))  # floats per step
+            # floats, the plan's steps until the next frame in one pass
+            self.tracker = SingleTracker(self.ref[0], fit_reference_profiles(self.ref, cfg.step_s),
+                                         chunk_steps=cfg.plan_every_steps)
             self.k_in_plan = 0
             self.stage["fit"] += time.perf_counter() - t2
         self.log.frames.append(FrameRecord(self.frame_id, prev_id, step, snap.time_s, obs.command, self.progress,

@@ -20,29 +20,47 @@ from cosim.control.simulate import float_constants, float_state, track_float_ste
 
 
 class SingleTracker:
-    """One plan's reference (T+1 poses at dt_s) and its fitted profiles, tracked step by step."""
+    """One plan's reference (T+1 poses at dt_s) and its fitted profiles, tracked step by step.
+
+    chunk_steps: steps computed together when a step is asked for (the rollout's steps per plan). The states
+    along a plan depend on nothing but the plan and the state it starts from, so the next chunk_steps - 1 are
+    handed out as asked, as long as each step is asked with the state returned before it: one warm pass of the
+    loop per plan instead of one pass a step with SUMO's step in between, which leaves it cold (~40 against
+    ~16 us a step measured in `make bench`). The same bits either way (tests/control/test_single.py)."""
 
     def __init__(self, ref_poses: np.ndarray, profiles: ReferenceProfiles, lqr: LQRConfig = LQRConfig(),
-                 bicycle: BicycleConfig = BicycleConfig()):
+                 bicycle: BicycleConfig = BicycleConfig(), chunk_steps: int = 1):
         ref = np.asarray(ref_poses, dtype=np.float64).reshape(-1, 3)
         self._tr = TrackingReference(ref[None], profiles, lqr)  # the reference's share, as the batched tracker has it
         tr = self._tr
         self._ref = [a[:, 0].tolist() for a in (tr.x, tr.y, tr.heading, tr.sin, tr.cos, tr.v_ref, tr.k0, tr.k1,
                                                  tr.ka, tr.kb, tr.kc)]
+        self._k_max = ref.shape[0] - 2  # the last reference step; later steps track it again, as the rollout asks
         self.lqr, self.bic = lqr, bicycle
+        self._chunk = max(int(chunk_steps), 1)
         self._consts: dict[float, tuple] = {}  # per bicycle step
-        self._last: np.ndarray | None = None  # the state returned last, and its floats
-        self._fs: list = []
+        self._ahead: list = []  # [(k, dt_s, state), ...] computed, not yet asked for (in order)
+        self._last: np.ndarray | None = None  # the state returned last
+        self._end: np.ndarray | None = None  # the last state computed; self._fs are its floats
 
     def step(self, state: np.ndarray, k: int, dt_s: float) -> np.ndarray:
         """The state (11,) after one step of dt_s tracking reference step k (read-only: the rollout's log and
-        the planner's observation hold it as it is)."""
+        the planner's observation hold it as it is, and the states computed ahead start from it)."""
+        if self._ahead and state is self._last and self._ahead[0][:2] == (k, dt_s):
+            out = self._ahead.pop(0)[2]
+            self._last = out
+            return out
         consts = self._consts.get(dt_s)
         if consts is None:
             consts = self._consts[dt_s] = float_constants(self._tr, dt_s, self.lqr, self.bic)
-        if state is not self._last:
+        if state is not self._end:
             self._fs = float_state(np.asarray(state, dtype=np.float64).tolist())
-        out = np.array(track_float_steps(consts, self._ref, self._fs, (k,))[0])
-        out.flags.writeable = False  # the floats carried on are this array's: nobody may change it behind them
-        self._last = out
-        return out
+        ks = [min(k + j, self._k_max) if k <= self._k_max else k for j in range(self._chunk)]
+        outs = []
+        for row in track_float_steps(consts, self._ref, self._fs, ks):
+            out = np.array(row)
+            out.flags.writeable = False  # the states ahead and the floats carried on are this array's
+            outs.append(out)
+        self._ahead = [(kk, dt_s, o) for kk, o in zip(ks[1:], outs[1:])]
+        self._last, self._end = outs[0], outs[-1]
+        return outs[0]

@@ -15,8 +15,9 @@ def _plan(rng, st, v, curv, noise):
     return np.stack([xs, ys, hd], 1) + rng.normal(0, noise, (8, 3)) * [1, 1, 0.02]
 
 
+@pytest.mark.parametrize("chunk", [1, 5])
 @pytest.mark.parametrize("case", ["curves", "stopping", "standstill"])
-def test_single_tracker_is_bit_identical_to_the_batched_tracker(case):
+def test_single_tracker_is_bit_identical_to_the_batched_tracker(case, chunk):
     rng = np.random.default_rng({"curves": 0, "stopping": 1, "standstill": 2}[case])
     for _ in range(60):
         v0 = {"curves": rng.uniform(2, 15), "stopping": rng.uniform(0.1, 0.4), "standstill": 0.0}[case]
@@ -26,9 +27,12 @@ def test_single_tracker_is_bit_identical_to_the_batched_tracker(case):
         poses = _plan(rng, st, v, rng.uniform(-0.05, 0.05), 0.2 if case == "curves" else 0.0)
         ref = plan_to_reference(st, poses, 0.5, 4.0, 0.1)[None]
         prof = fit_reference_profiles(ref, 0.1)
-        tracker = SingleTracker(ref[0], prof)
+        tracker = SingleTracker(ref[0], prof, chunk_steps=chunk)
         a = b = st.copy()
-        for k in range(39):
+        # in order, but with a step skipped and one repeated (a state it made, asked at another step than the
+        # one it computed ahead), and past the reference's end (its last step again, as the rollout asks)
+        for k in list(range(0, 13)) + [14, 14, 15, 16] + list(range(16, 43)):
+            k = min(k, ref.shape[1] - 2)
             if k % 9 == 8:  # a state it did not make (a nudged copy): read from the array, not its carried floats
                 a = a.copy()
                 a[:3] += rng.normal(0, 0.3, 3)
