@@ -109,7 +109,16 @@ def _check_xml(path: str) -> None:
 
 
 def load_map(path: str) -> MapData:
-    """Read a SUMO .net.xml (or .net.xml.gz) into MapData. Raises InputError on a missing/malformed/undrivable net."""
+    """Read a SUMO .net.xml (or .net.xml.gz) into MapData. Raises InputError on a missing/malformed/undrivable net.
+
+    A net parsed before (the same bytes) is read from the cache instead (cosim.map.cache)."""
+    from cosim.map.cache import cached_map
+
+    return cached_map(path, parse_map)
+
+
+def parse_map(path: str) -> MapData:
+    """load_map without the cache: sumolib reads the net."""
     import sumolib  # sumolib is pure Python; libsumo stays confined to cosim.world
 
     _check_xml(path)
