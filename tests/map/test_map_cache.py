@@ -3,9 +3,9 @@ parsed again."""
 
 import dataclasses
 import os
-import pickle
 import shutil
 
+import numpy as np
 import pytest
 
 from cosim.errors import InputError
@@ -30,8 +30,23 @@ def _counting():
     return parse, calls
 
 
+def _equal(a, b) -> bool:
+    """Field by field, arrays by value and dtype (pickled bytes would differ with strings shared or not)."""
+    if type(a) is not type(b):
+        return False
+    if isinstance(a, np.ndarray):
+        return a.dtype == b.dtype and a.shape == b.shape and np.array_equal(a, b, equal_nan=a.dtype.kind == "f")
+    if dataclasses.is_dataclass(a):
+        return all(_equal(getattr(a, f.name), getattr(b, f.name)) for f in dataclasses.fields(a))
+    if isinstance(a, dict):
+        return a.keys() == b.keys() and all(_equal(a[k], b[k]) for k in a)
+    if isinstance(a, (tuple, list)):
+        return len(a) == len(b) and all(_equal(x, y) for x, y in zip(a, b))
+    return a == b
+
+
 def _same(a, b) -> bool:
-    return pickle.dumps(dataclasses.replace(a, path="")) == pickle.dumps(dataclasses.replace(b, path=""))
+    return _equal(dataclasses.replace(a, path=""), dataclasses.replace(b, path=""))
 
 
 def test_a_net_parsed_once_is_read_back_the_same(nets, cache, tmp_path):
