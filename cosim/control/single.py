@@ -25,8 +25,9 @@ class SingleTracker:
     chunk_steps: steps computed together when a step is asked for (the rollout's steps per plan). The states
     along a plan depend on nothing but the plan and the state it starts from, so the next chunk_steps - 1 are
     handed out as asked, as long as each step is asked with the state returned before it: one warm pass of the
-    loop per plan instead of one pass a step with SUMO's step in between, which leaves it cold (~40 against
-    ~16 us a step measured in `make bench`). The same bits either way (tests/control/test_single.py)."""
+    loop per plan instead of one pass a step with SUMO's step in between, which leaves it cold (the rollout's
+    controller 42-55 -> 26-33 us a step, measured; ~16 us for one warm step in process). The same bits either
+    way (tests/control/test_single.py)."""
 
     def __init__(self, ref_poses: np.ndarray, profiles: ReferenceProfiles, lqr: LQRConfig = LQRConfig(),
                  bicycle: BicycleConfig = BicycleConfig(), chunk_steps: int = 1):
