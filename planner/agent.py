@@ -60,7 +60,7 @@ from cosim.errors import InputError
 from cosim.map.polyline import Polyline
 from cosim.vehicle import PACIFICA
 from cosim.types import Observation, Plan
-from planner.cache import file_digest
+from cosim.cache import file_digest
 from planner.features import DT, build_features, collate
 from planner.memory import MEMORY_STRATEGIES, TEMPORAL_MODELS, MemoryEntry, PlanningMemory
 from planner.numpy_net import NUMPY_TEMPORAL, NumpyNetwork, load_weights

@@ -8,7 +8,7 @@ real and random frames); training, the diagnostics and the temporal models other
 selective) SSM stay on torch (`momadv2:engine=torch`).
 
 Weights come from the checkpoint once (that conversion imports torch) and are kept as .npz beside the
-traces (planner.cache), keyed by the checkpoint's bytes: later processes read the .npz alone.
+traces (cosim.cache), keyed by the checkpoint's bytes: later processes read the .npz alone.
 """
 
 from __future__ import annotations
@@ -19,7 +19,7 @@ import os
 
 import numpy as np
 
-from planner.cache import cache_dir
+from cosim.cache import cache_dir
 from planner.features import EGO_SCALE
 
 NUMPY_TEMPORAL = ("ssm", "vssm")  # the temporal models this engine runs (the others: engine=torch)

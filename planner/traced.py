@@ -28,7 +28,7 @@ import warnings
 import torch
 from torch import nn
 
-from planner.cache import cache_dir, file_digest  # noqa: F401 (file_digest: re-exported)
+from cosim.cache import cache_dir, file_digest  # noqa: F401 (file_digest: re-exported)
 from planner.features import AGENT_DIM, EGO_DIM, N_PTS, POLY_ATTR
 from planner.model import MomADv2Model
 

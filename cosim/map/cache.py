@@ -63,9 +63,7 @@ def cached_map(path: str, parse):
         with open(entry, "rb") as f:
             m = pickle.load(f)
         return dataclasses.replace(m, path=os.path.abspath(path))  # the same bytes, perhaps under another name
-    except FileNotFoundError:
-        pass
-    except Exception:  # noqa: BLE001 - damaged, cut short, another version's classes: parse it again
+    except Exception:  # noqa: BLE001 - none yet, damaged, cut short, another version's classes: parse it
         pass
     m = parse(path)
     try:
