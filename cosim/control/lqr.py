@@ -37,8 +37,9 @@ Implementation notes (same numbers as NAVSIM's tracker, to ~1e-13 on the states;
   the bicycle's acceleration lag and speed update) follows NAVSIM's order too, so the ego speed
   compared with the threshold is bit-identical once the fitted profile is. The lateral chain
   feeds no threshold and is only equal to rounding (~1e-15 rad/s per step).
-* Curvature fit. The design matrix is diag(v) @ L0 with the same lower-triangular L0, so the
-  normal matrix L0^T diag(v^2) L0 + Q is assembled directly and solved batched.
+* Curvature fit. The design matrix is diag(v) @ L0 with the same lower-triangular L0; in the
+  curvatures themselves (rather than NAVSIM's [kappa_0, rates]) its normal matrix is tridiagonal and
+  solved by elimination in O(n) (:func:`fit_curvature`), equal to NAVSIM's pinv to rounding.
 * Lateral LQR. The 10-step products of the sparse 3x3 step matrices are expanded in closed form:
   polynomials in (speed, acceleration) whose coefficients are horizon sums (TrackingReference).
 """
@@ -170,20 +171,73 @@ def _velocity_fit_full(diff_xy: np.ndarray, head: np.ndarray, dt_s: float, jerk_
     return np.einsum("bij, bj -> bi", gain, diff_xy.reshape(b, -1))
 
 
-@lru_cache(maxsize=32)
-def _max_index(n: int) -> np.ndarray:
-    i = np.arange(n)
-    m = np.maximum(i[:, None], i[None, :])
-    m.setflags(write=False)
-    return m
-
-
 def _integrate(initial: np.ndarray, derivatives: np.ndarray, dt_s: float) -> np.ndarray:
     """(B,), (B, n) -> (B, n+1): initial, initial + dt*d_0, ... (sequential cumulative sum)."""
     out = np.empty((initial.shape[0], derivatives.shape[1] + 1))
     out[:, 0] = 0.0
     np.cumsum(derivatives * dt_s, axis=1, out=out[:, 1:])
     return out + initial[:, None]
+
+
+# up to this many trajectories the curvature fit runs on Python floats (a few us a trajectory) rather than on
+# numpy arrays (~0.2 ms whatever the batch): the same operations in the same order, so the same bits
+_FLOAT_FIT_MAX_BATCH = 24
+
+
+def fit_curvature(velocity: np.ndarray, dtheta: np.ndarray, dt_s: float, cfg: LQRConfig = LQRConfig()) -> np.ndarray:
+    """(B, n) fitted speeds and heading increments -> (B, n) curvatures (NAVSIM's curvature fit).
+
+    NAVSIM solves for [kappa_0, kappa-rates] with the design matrix diag(v dt) L0 (L0: kappa_j = kappa_0 + dt *
+    sum_{i<j} rate_i), penalising kappa_0^2 by `initial_curvature_penalty` and every rate^2 by
+    `curvature_rate_penalty`. Written in the curvatures themselves the problem is the same (the map is
+    invertible) and its normal matrix is tridiagonal: diag(a) + w D^T D + p_0 e_0 e_0^T with a_j = v_j^2 dt^2,
+    w = penalty / dt^2, D the first difference; right-hand side v_j dtheta_j dt. Solved by elimination in O(n)
+    instead of a dense (n, n) solve; equal to rounding (tests/control/test_lqr.py, the NAVSIM vectors).
+
+    The elimination carries each pivot's excess over w (pivot_j = w [j < n-1] + s_j, s_j = a_j + w s_{j-1} / (w
+    + s_{j-1})) rather than the pivot itself: a standing plan has a ~ 0, and subtracting w^2 / pivot from 2 w
+    would cancel away the digits that carry the data (measured: 7e-9 error against 3e-17 at 2 mm/s)."""
+    b, n = velocity.shape
+    w = cfg.curvature_rate_penalty / (dt_s * dt_s)
+    a = velocity * velocity * (dt_s * dt_s)
+    a[:, 0] += cfg.initial_curvature_penalty
+    rhs = velocity * dtheta * dt_s
+    if b <= _FLOAT_FIT_MAX_BATCH:
+        return np.array([_tridiagonal_floats(x, r, w) for x, r in zip(a.tolist(), rhs.tolist())]).reshape(b, n)
+    cp = np.empty((b, n))  # w / pivot
+    dp = np.empty((b, n))
+    sj = a[:, 0]
+    m = sj + w if n > 1 else sj
+    cp[:, 0] = w / m
+    dp[:, 0] = rhs[:, 0] / m
+    for j in range(1, n):
+        sj = a[:, j] + w * sj / (w + sj)
+        m = sj + w if j < n - 1 else sj
+        cp[:, j] = w / m
+        dp[:, j] = (rhs[:, j] + w * dp[:, j - 1]) / m
+    out = np.empty((b, n))
+    out[:, -1] = dp[:, -1]
+    for j in range(n - 2, -1, -1):
+        out[:, j] = dp[:, j] + cp[:, j] * out[:, j + 1]
+    return out
+
+
+def _tridiagonal_floats(a: list, rhs: list, w: float) -> list:
+    """fit_curvature's elimination for one trajectory on floats, in its numpy loop's order."""
+    n = len(a)
+    sj = a[0]
+    m = sj + w if n > 1 else sj
+    cp, dp = [w / m], [rhs[0] / m]
+    for j in range(1, n):
+        sj = a[j] + w * sj / (w + sj)
+        m = sj + w if j < n - 1 else sj
+        cp.append(w / m)
+        dp.append((rhs[j] + w * dp[j - 1]) / m)
+    out = [0.0] * n
+    out[-1] = dp[-1]
+    for j in range(n - 2, -1, -1):
+        out[j] = dp[j] + cp[j] * out[j + 1]
+    return out
 
 
 def fit_reference_profiles(ref_poses: np.ndarray, dt_s: float, cfg: LQRConfig = LQRConfig()) -> ReferenceProfiles:
@@ -206,20 +260,9 @@ def fit_reference_profiles(ref_poses: np.ndarray, dt_s: float, cfg: LQRConfig = 
         velocity[near] = _integrate(sol[near, 0], sol[near, 1:], dt_s)
     accel = sol[:, 1:]
 
-    # (b) initial curvature + curvature-rate profile given the fitted speeds
-    dtheta = normalize_angle(diff[..., 2])
-    # L0^T diag(v^2) L0 has entry coef_c * coef_d * sum_{i >= max(c, d)} v_i^2
-    coef = np.full(n, dt_s * dt_s)
-    coef[0] = dt_s
-    tail_v2 = np.cumsum((velocity * velocity)[:, ::-1], axis=1)[:, ::-1]  # (B, T)
-    gram = tail_v2[:, _max_index(n)] * np.outer(coef, coef)
-    diag = np.full(n, cfg.curvature_rate_penalty)
-    diag[0] = cfg.initial_curvature_penalty
-    gram[:, np.arange(n), np.arange(n)] += diag
-    rhs = (velocity * dtheta) @ _integration_matrix(n, dt_s)  # (B, T) = L0^T (v * dtheta)
-    sol_k = np.linalg.solve(gram, rhs[..., None])[..., 0]
-    curv_rate = sol_k[:, 1:]
-    curvature = _integrate(sol_k[:, 0], curv_rate, dt_s)
+    # (b) curvature profile given the fitted speeds: the same least squares in the curvatures themselves
+    curvature = fit_curvature(velocity, normalize_angle(diff[..., 2]), dt_s, cfg)
+    curv_rate = np.diff(curvature, axis=1) / dt_s
     return ReferenceProfiles(velocity, accel, curvature, curv_rate, dt_s)
 
 

@@ -197,3 +197,47 @@ def test_matches_explicit_matrix_formulation(velocity_fit):
             a_e, u_e = _explicit_control(states[j], poses[j], p.velocity_mps[j], p.curvature_1pm[j], k, DT, cfg)
             assert accel[j] == pytest.approx(a_e, abs=1e-9)
             assert steer[j] == pytest.approx(u_e, abs=1e-9)
+
+
+def _lstsq_curvature(v, dtheta, dt, cfg):
+    """NAVSIM's curvature problem in its own unknowns [kappa_0, rates], as one augmented least squares (SVD):
+    rows v_j dt kappa_j = dtheta_j, then sqrt(penalty) rows for kappa_0 and every rate."""
+    m = len(v)
+    c = np.zeros((m, m))
+    for i in range(m):
+        c[i, 0] = v[i] * dt
+        c[i, 1 : i + 1] = v[i] * dt * dt
+    pen = np.sqrt(np.r_[cfg.initial_curvature_penalty, np.full(m - 1, cfg.curvature_rate_penalty)])
+    y = np.linalg.lstsq(np.vstack([c, np.diag(pen)]), np.r_[dtheta, np.zeros(m)], rcond=None)[0]
+    return y[0] + np.concatenate([[0.0], dt * np.cumsum(y[1:])])
+
+
+@pytest.mark.parametrize("speed_scale", [10.0, 1.0, 0.002])  # driving, crawling, standing with jittery headings
+def test_curvature_fit_matches_least_squares(speed_scale):
+    """The O(n) elimination solves NAVSIM's least squares to rounding, also for a standing plan whose headings
+    jitter (there a plain elimination lost ~8 digits to cancellation: 7e-9 against the exact 3e-17)."""
+    from cosim.control.lqr import fit_curvature
+
+    rng = np.random.default_rng(7)
+    cfg = LQRConfig()
+    v = speed_scale * rng.uniform(0.2, 1.0, (6, T))
+    dtheta = rng.normal(0.0, 0.02, (6, T))
+    got = fit_curvature(v, dtheta, DT, cfg)
+    for i in range(6):
+        want = _lstsq_curvature(v[i], dtheta[i], DT, cfg)
+        np.testing.assert_allclose(got[i], want, rtol=0, atol=1e-12 * max(1.0, np.abs(want).max()))
+
+
+def test_curvature_fit_float_and_array_paths_bit_identical(monkeypatch):
+    """A few trajectories are eliminated on Python floats, many on arrays: the same bits either way, so a plan
+    tracks the same whatever it is batched with."""
+    from cosim.control import lqr
+
+    rng = np.random.default_rng(3)
+    v = rng.uniform(0.0, 15.0, (5, T))
+    v[1] = 1e-3 * rng.random(T)
+    dtheta = rng.normal(0.0, 0.05, (5, T))
+    floats = lqr.fit_curvature(v, dtheta, DT)
+    monkeypatch.setattr(lqr, "_FLOAT_FIT_MAX_BATCH", 0)
+    arrays = lqr.fit_curvature(v, dtheta, DT)
+    np.testing.assert_array_equal(floats, arrays)
