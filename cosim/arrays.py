@@ -4,13 +4,19 @@
 that call from a hash table that is 3-9x slower than sorting on the 200-5,000-element index arrays the
 scorer and the planner's checks deduplicate (44 vs 15 us, 1.2 ms vs 0.14 ms), and its first call imports
 ``numpy.ma`` (35-50 ms of every process's start-up).
+
+``row_product`` is ``x @ m`` with every row's bits its own, whatever it is batched with: BLAS picks its kernel
+(gemv for one row, the packing for a transposed operand) and with it the rounding by the batch's shape, so a
+trajectory scored with others could differ in the last bits from the same trajectory scored alone. With it
+the scoring gives the same bits however a rollout's frames are cut into batches (tests/test_arrays.py,
+tests/evaluation/test_frames.py).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["unique"]
+__all__ = ["row_product", "unique"]
 
 
 def unique(a) -> np.ndarray:
@@ -22,3 +28,9 @@ def unique(a) -> np.ndarray:
     keep[0] = True
     np.not_equal(s[1:], s[:-1], out=keep[1:])
     return s[keep]
+
+
+def row_product(x: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """``x @ m`` for ``x (..., n)`` and ``m (n, k)``, each output a plain sum over n in index order (einsum):
+    independent of the other rows (~10x BLAS's time on 240 rows of 40; a few us on the scorer's batches)."""
+    return np.einsum("...j,jk->...k", x, m)

@@ -5,16 +5,18 @@ human's open-loop L2). That rollout does not depend on the planner's, so on a ma
 core it runs beside it instead of after it: the whole command is shorter by the expert's rollout. The
 child is forked before this process starts SUMO (libsumo allows one simulation per process) and gets
 its own scratch folder for the generated traffic (the same files, from the same seed), so the two
-never write the same path; its log comes back pickled, as a batch worker's does. Same seed, same
-expert: the log equals a sequential run's (tests/test_expert_reference.py).
+never write the same path; its log comes back packed as one array (cosim.log_stream.pack_log: 0.06 s against
+0.21 s for the pickled log of a minute). Same seed, same expert: the log equals a sequential run's
+(tests/test_expert_reference.py).
 
 Once the expert is done the child has a core to spare while the planner still drives, so it also scores the
-planner's rollout as it goes: `observer` ships the log's new entries every second (cosim.log_stream), and
-the child scores each block of FRAME_BLOCK frames whose 4 s windows are complete
-(cosim.evaluation.frames.score_frame_block: the EP reference planned by PDM-Closed, the expert's verdicts at
-the frames' route progress, both views). The in-process scoring cuts the same blocks, so the numbers are the
-bits it would compute; scores.json is the same either way (tests/test_expert_reference.py). The child runs
-at nice 10: the planner's process comes first where the two share a core.
+planner's rollout as it goes: `observer` ships the log's new entries every second (cosim.log_stream); the
+child plans each frame's EP reference (PDM-Closed) once the frame exists and scores the expert's verdicts at
+its route progress and both views (cosim.evaluation.frames.score_frame_block) once its 4 s window is complete.
+Any batching gives the bits the in-process scoring computes (every batched computation is row by row), so
+scores.json is the same either way (tests/test_expert_reference.py), and when the rollout ends only its last
+second is left to score: `cosim sim` junction 60 s MomADv2 waited 0.38-0.44 s for the child before, 0.08-0.20 s
+now (3 alternating pairs). The child runs at nice 10: the planner's process comes first where the two share a core.
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ import threading
 import numpy as np
 
 from cosim.errors import InputError
-from cosim.log_stream import LogStream, drain
+from cosim.log_stream import LogStream, drain, pack_log, unpack_log
 from cosim.scoring.config import ScorerConfig
 
 
@@ -64,7 +66,7 @@ def _child(spec, m, tmp: str, conn, frames_conn, parent_ends) -> None:
         from cosim.session import run_scenario
 
         _, _, log = run_scenario(spec, "expert", tmp, m)
-        msg = ("ok", log, _score_beside(m, inbox, log))
+        msg = ("ok", pack_log(log), _score_beside(m, inbox, log))
     except InputError as e:
         msg = ("input", str(e), None)
     except Exception as e:  # noqa: BLE001 - reported in the parent as one line
@@ -73,44 +75,63 @@ def _child(spec, m, tmp: str, conn, frames_conn, parent_ends) -> None:
     conn.close()
 
 
+REF_MIN_FRAMES = 4  # EP reference plans beside the rollout, planned once this many frames wait (fewer: per-call cost)
+
+
 def _score_beside(m, inbox, expert) -> dict | None:
-    """Score the streamed rollout's frames in the scoring's own blocks as their 4 s windows complete: the EP
-    reference plans, the expert's verdicts at their route progress and both views (score_frame_block); None
-    when the stream broke off."""
-    from cosim.evaluation.frames import (FRAME_BLOCK, ExpertVerdicts, concat_blocks, concat_verdicts,
-                                         frame_inputs, reference_plans, score_frame_block)
+    """Score the streamed rollout as it goes: each frame's EP reference once the frame exists (its inputs are the
+    frame's own), its expert verdicts and both views once its 4 s window is complete; None when the stream
+    broke off. Any batching gives the scoring's own bits (every batched computation is row by row, see
+    cosim.arrays.row_product), so nothing waits for a whole FRAME_BLOCK: at the end only the last second's
+    frames are left to score while the rollout's process waits."""
+    from cosim.evaluation.frames import ExpertVerdicts, concat_blocks, concat_verdicts, frame_inputs, reference_plans, score_frame_block
     from cosim.log_stream import apply_delta
     from cosim.scoring.layers import scoring_map
 
     cfg = ScorerConfig()
     log = verdicts = layers = None
     refs, parts, blocks = [], [], []
+    n_views = 0  # frames whose views are scored (a prefix of the log's frames, as the scoring's)
 
-    def score(frames: list) -> None:
-        inputs = [frame_inputs(log, f, f.step) for f in frames]
-        block_refs = reference_plans(m, log.route, log.seed, inputs, cfg)
-        refs.extend(block_refs)
-        parts.append(verdicts.at(np.array([x[-1] for x in inputs], float)))  # x[-1]: the frame's route progress
-        blocks.append(score_frame_block(log, m, layers, frames, [f.plan_poses for f in frames], block_refs, cfg))
+    def plan_refs(upto: int) -> None:
+        inputs = [frame_inputs(log, f, f.step) for f in log.frames[len(refs):upto]]
+        refs.extend(reference_plans(m, log.route, log.seed, inputs, cfg))
+
+    def score_views(frames: list) -> None:
+        nonlocal n_views
+        parts.append(verdicts.at(np.asarray(log.progress_m, float)[[f.step for f in frames]]))
+        blocks.append(score_frame_block(log, m, layers, frames, [f.plan_poses for f in frames],
+                                        refs[n_views:n_views + len(frames)], cfg))
+        n_views += len(frames)
 
     while True:
-        msg = inbox.get()
-        if msg is None:  # the rollout's process closed the stream without an end: nothing to trust
-            return None
-        if msg[0] == "data":
-            log = apply_delta(log, msg[1], msg[2])
-            if layers is None:
-                layers, verdicts = scoring_map(m, log.route), ExpertVerdicts(expert, m, log.route, cfg)
-        complete = [f for f in log.frames[len(refs):] if f.step + cfg.n_samples - 1 < len(log.ego)] if log else []
-        while len(complete) >= FRAME_BLOCK:  # whole blocks only, as the scoring cuts them
-            score(complete[:FRAME_BLOCK])
-            complete = complete[FRAME_BLOCK:]
-        if msg[0] == "end":  # the log is whole: the last, shorter block
-            if complete:
-                score(complete)
-            if log is None or len(refs) != msg[1]:
+        msgs = [inbox.get()]  # and whatever else has arrived meanwhile: one batch for all of it
+        while msgs[-1] is not None and msgs[-1][0] == "data":
+            try:
+                msgs.append(inbox.get_nowait())
+            except queue.Empty:
+                break
+        for msg in msgs:
+            if msg is None:  # the rollout's process closed the stream without an end: nothing to trust
                 return None
-            return {"references": refs, "verdicts": concat_verdicts(parts),
+            if msg[0] == "data":
+                log = apply_delta(log, msg[1], msg[2])
+        end = msg[0] == "end"
+        if log is None or end and msg[1] is None:
+            return None
+        if layers is None:
+            layers, verdicts = scoring_map(m, log.route), ExpertVerdicts(expert, m, log.route, cfg)
+        # the frames with a whole window so far (at the end: the scored ones, as the rollout's process counts them)
+        n_whole = msg[1] if end else sum(f.step + cfg.n_samples - 1 < len(log.ego) for f in log.frames)
+        if n_whole < n_views or n_whole > len(log.frames):
+            return None
+        views_due = n_whole - n_views >= (1 if end else 2)
+        if not end and len(log.frames) - len(refs) >= REF_MIN_FRAMES or views_due and len(refs) < n_whole:
+            plan_refs(n_whole if end else len(log.frames))
+        if views_due:
+            score_views(log.frames[n_views:n_whole])
+        if end:
+            return {"references": refs[:n_whole], "verdicts": concat_verdicts(parts),
                     "blocks": concat_blocks(blocks) if blocks else None}
 
 
@@ -181,7 +202,7 @@ class ExpertReference:
             raise InputError(f"the expert reference failed: {value}")
         if self._stream_ok:
             self.beside = beside
-        return value
+        return unpack_log(value)
 
     def cancel(self) -> None:
         """Stop the child unless its result was taken (the planner's rollout failed, or no scoring)."""

@@ -97,6 +97,26 @@ def apply_delta(log: RolloutLog | None, head: dict | None, d: dict) -> RolloutLo
     return log
 
 
+def pack_log(log: RolloutLog) -> tuple:
+    """A finished log as one message (the expert reference's answer): its instants packed as a stream's one delta
+    and every other field as it is. ~4x faster to pickle and unpickle than the log itself (601 instants: 0.06
+    against 0.21 s), whose per-instant small arrays are what costs."""
+    head, d = LogStream().delta(log)
+    covered = set(head) | {"times_s", "ego", "agents", "tls", "progress_m", "sumo_pose_error_m", "frames", "teleports",
+                           "sumo_collisions"}
+    rest = {f.name: getattr(log, f.name) for f in dataclasses.fields(RolloutLog) if f.name not in covered}
+    return head, d, rest
+
+
+def unpack_log(packed: tuple) -> RolloutLog:
+    """pack_log's log, field for field equal to the one packed."""
+    head, d, rest = packed
+    log = apply_delta(None, head, d)
+    for k, v in rest.items():
+        setattr(log, k, v)
+    return log
+
+
 def drain(conn, inbox) -> None:
     """A child's reading thread: unpickle every message of `conn` into `inbox` at once (None at EOF), so that
     the writing process never finds the pipe full, however far behind the child's own work is."""

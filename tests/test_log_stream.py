@@ -59,3 +59,22 @@ def test_deltas_grow_an_equal_mirror():
         mirror = apply_delta(mirror, head, d)
         _assert_same(log, mirror)
     assert sum(len(a) for a in mirror.agents) == 3 + 5 + 1 + 300 + 2
+
+
+def test_a_packed_log_unpacks_field_for_field():
+    """The expert reference's answer: every field of the log comes back, the ones a stream never ships included."""
+    import dataclasses
+    import pickle
+
+    from cosim.log_stream import pack_log, unpack_log
+
+    rng = np.random.default_rng(5)
+    log = RolloutLog(planner="expert", seed=2, network="n.net.xml", route_edges=("a",), nominal_s=12.0)
+    _grow(log, rng, [4, 0, 7, 2] * 3)
+    log.teleports, log.sumo_collisions, log.end_reason, log.error = 2, 1, "route completed", "why"
+    log.scenario, log.wall_s, log.stage_s = {"type": "cut-in"}, 1.5, {"planner": 0.25}
+    back = unpack_log(pickle.loads(pickle.dumps(pack_log(log))))
+    _assert_same(log, back)
+    simple = [f.name for f in dataclasses.fields(RolloutLog) if f.name not in ("ego", "agents", "frames")]
+    for name in simple:
+        assert getattr(back, name) == getattr(log, name), name

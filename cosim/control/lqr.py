@@ -51,6 +51,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from cosim.arrays import row_product
 from cosim.control.state import StateIndex as S
 from cosim.vehicle import PACIFICA, wrap_angle
 
@@ -252,7 +253,8 @@ def fit_reference_profiles(ref_poses: np.ndarray, dt_s: float, cfg: LQRConfig = 
 
     # (a) initial speed + acceleration profile, jerk-regularised
     s = diff[..., 0] * np.cos(head) + diff[..., 1] * np.sin(head)  # (B, T)
-    sol = s @ _velocity_fit_operator(n, dt_s, float(cfg.jerk_penalty), cfg.velocity_fit).T
+    # each trajectory's bits its own whatever it is batched with (cosim.arrays.row_product)
+    sol = row_product(s, _velocity_fit_operator(n, dt_s, float(cfg.jerk_penalty), cfg.velocity_fit).T)
     velocity = _integrate(sol[:, 0], sol[:, 1:], dt_s)  # (B, T)
     near = np.any(np.abs(velocity - cfg.stopping_velocity_mps) <= _THRESHOLD_BAND_MPS, axis=1)
     if near.any():

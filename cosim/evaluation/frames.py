@@ -179,7 +179,8 @@ def _pairwise_progress(view: dict, out: dict, j: int, cfg: ScorerConfig) -> None
     view["pdm_score_v1"] = out["multiplicative_v1"][:, j] * weighted / sum(w)
 
 
-FRAME_BLOCK = 16  # frames scored together (one PDM-Closed call for their EP reference): here and beside the rollout
+FRAME_BLOCK = 16  # frames scored together here (one PDM-Closed call for their EP reference); any batching gives the
+# same bits (every batched computation is row by row: cosim.arrays.row_product; tests/evaluation/test_rollout_scores.py)
 
 
 def frame_inputs(log: RolloutLog, frame, k: int) -> tuple:
@@ -190,10 +191,9 @@ def frame_inputs(log: RolloutLog, frame, k: int) -> tuple:
 
 
 def reference_plans(m: MapData, route, seed: int, inputs: list, cfg: ScorerConfig = ScorerConfig()) -> list:
-    """PDM-Closed's 4 s plan from each frame's inputs (:func:`frame_inputs`), FRAME_BLOCK frames per call.
-
-    Chunked so that the same frames give the same bits whether they are planned here at once or streamed
-    to the expert reference's process as the rollout goes (cosim.expert_reference): a chunk is one batch."""
+    """PDM-Closed's 4 s plan from each frame's inputs (:func:`frame_inputs`), FRAME_BLOCK frames per call (each
+    frame's plan the same bits however the frames are batched: the expert reference's process plans them as
+    the rollout streams them, cosim.expert_reference)."""
     pdm = PDMClosedPlanner(scorer=cfg, plan_steps=cfg.horizon_steps)
     pdm.reset(m, route, seed)
     builder = ObservationBuilder(m, route)
@@ -217,8 +217,8 @@ def _append_failed(view: dict, n: int) -> None:
 def score_frame_block(log: RolloutLog, m: MapData, layers, frames: list, plans: list, refs: list, cfg: ScorerConfig,
                       rebased: np.ndarray | None = None, red: np.ndarray | None = None) -> dict:
     """Both views of consecutive scored frames (each with its whole 4 s window in `log`): what score_frames
-    computes frame by frame, for FRAME_BLOCK frames at a time (the same blocks here and beside the rollout,
-    cosim.expert_reference, so the same bits).
+    computes frame by frame, for any number of frames at once (FRAME_BLOCK here; beside the rollout whatever the
+    stream brings, cosim.expert_reference: the same bits either way).
 
     plans / refs / rebased: the frames' plan poses, EP reference plans and (rebased human) plans at their own
     spacing; red: (S, P) red connectors of the whole log (None: computed for the block's instants).

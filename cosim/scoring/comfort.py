@@ -14,6 +14,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from cosim.arrays import row_product
 from cosim.control.state import StateIndex as S
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.savgol import savgol_operator
@@ -31,7 +32,7 @@ def _sg_operator(n: int, window: int, polyorder: int, deriv: int, delta: float) 
 
 def _sg(x: np.ndarray, window: int, polyorder: int, deriv: int = 0, delta: float = 1.0) -> np.ndarray:
     n = x.shape[-1]
-    return x @ _sg_operator(n, min(window, n), polyorder, deriv, float(delta) if deriv else 1.0)
+    return row_product(x, _sg_operator(n, min(window, n), polyorder, deriv, float(delta) if deriv else 1.0))
 
 
 @lru_cache(maxsize=64)
@@ -65,7 +66,7 @@ def _yaw_signals(states: np.ndarray, cfg: ScorerConfig, accel_polyorder: int) ->
     """(yaw rate, yaw acceleration) ``(B, n)`` each, rounded; windows 5 regardless of n."""
     n = states.shape[1]
     op = _yaw_operator(n, cfg.sg_yaw_window, cfg.sg_polyorder, accel_polyorder, _delta_s(n, cfg.dt_s))
-    y = np.round(_phase_unwrap(states[..., S.HEADING]) @ op, cfg.comfort_round_decimals)
+    y = np.round(row_product(_phase_unwrap(states[..., S.HEADING]), op), cfg.comfort_round_decimals)
     return y[:, :n], y[:, n:]
 
 

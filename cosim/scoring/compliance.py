@@ -9,7 +9,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from cosim.arrays import unique
+from cosim.arrays import row_product, unique
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.ego_area import EgoArea, EgoGeometry
 from cosim.geometry.cells import ragged_arange
@@ -58,7 +58,7 @@ def driving_direction_variants(geo: EgoGeometry, area: EgoArea, cfg: ScorerConfi
     step[:, 1:] = np.hypot(diff[..., 0], diff[..., 1])
     step = np.where(area.oncoming, step, 0.0)
     both = np.concatenate([np.where(area.center_in_intersection, 0.0, step), step])
-    worst = (both @ _window_matrix(step.shape[1], cfg.ddc_horizon_steps)).max(axis=1)
+    worst = row_product(both, _window_matrix(step.shape[1], cfg.ddc_horizon_steps)).max(axis=1)
     ddc = np.where(worst < cfg.ddc_compliance_m, 1.0, np.where(worst < cfg.ddc_violation_m, 0.5, 0.0))
     return ddc[:n_b], ddc[n_b:]
 

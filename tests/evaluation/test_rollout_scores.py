@@ -96,3 +96,35 @@ def test_open_loop_numbers_do_not_depend_on_the_plans_spacing(left_turn):
     for k in ("l2_1s", "l2_2s", "l2_3s", "col_1s", "col_3s", "tpc_1s", "tpc_3s"):
         assert b[k] == pytest.approx(a[k], abs=1e-6), k
 
+
+
+def test_frames_score_the_same_however_they_are_batched(left_turn):
+    """The expert reference's process scores frames in whatever batches the stream brings, the scoring itself in
+    blocks of FRAME_BLOCK: the EP reference plans and both views must be the same bits either way."""
+    from cosim.evaluation.frames import concat_blocks, frame_inputs, red_mask, reference_plans, score_frame_block
+    from cosim.scoring.config import ScorerConfig
+    from cosim.scoring.layers import scoring_map
+
+    m, _, runs = left_turn
+    log, cfg = runs["pdm"], ScorerConfig()
+    frames = [f for f in log.frames if f.step + cfg.n_samples - 1 < len(log.ego)][:20]
+    inputs = [frame_inputs(log, f, f.step) for f in frames]
+    layers = scoring_map(m, log.route)
+    red = red_mask(log, m, layers)
+
+    def scored(cuts):
+        refs, blocks = [], []
+        for i0, i1 in zip((0,) + cuts, cuts + (len(frames),)):
+            refs += reference_plans(m, log.route, log.seed, inputs[i0:i1], cfg)
+            blocks.append(score_frame_block(log, m, layers, frames[i0:i1], [f.plan_poses for f in frames[i0:i1]],
+                                            refs[i0:i1], cfg, None, red))
+        return np.array(refs), concat_blocks(blocks)
+
+    refs, whole = scored(())
+    for cuts in ((1,), (3, 4, 11), tuple(range(1, 20))):
+        r, b = scored(cuts)
+        np.testing.assert_array_equal(r, refs)
+        np.testing.assert_array_equal(b["plan_states"], whole["plan_states"])
+        for view in ("ps", "cl"):
+            for k, v in whole[view].items():
+                np.testing.assert_array_equal(b[view][k], v, err_msg=f"{cuts} {view} {k}")
