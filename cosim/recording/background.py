@@ -24,7 +24,7 @@ import threading
 
 import numpy as np
 
-from cosim.log_stream import LogStream, apply_delta
+from cosim.log_stream import LogStream, apply_delta, pack_log, unpack_log
 from cosim.recording.ring import POLL_S, ShmRing
 from cosim.rollout_log import RolloutLog
 
@@ -97,7 +97,9 @@ def _serve(conn, reply, parent_ends, ring, path: str, m, spec, planner_spec: str
                 reply.send(("closed", {"n_messages": rec.n_messages, "flush_points": rec.flush_points,
                                        "flush_s": rec.flush_s}))
                 return
-            else:  # add_expert, add_references, add_scores, add_metadata
+            elif op == "add_expert_packed":
+                rec.add_expert(unpack_log(msg[1]))
+            else:  # add_references, add_scores, add_metadata
                 getattr(rec, op)(*msg[1:])
     except BaseException as e:  # report at close(); the parent must not hang on a dead child
         try:
@@ -167,7 +169,8 @@ class BackgroundRecorder:
                                    "scenario": log.scenario}, config_path)
 
     def add_expert(self, log: RolloutLog) -> None:
-        self._send("add_expert", log)
+        # packed (cosim.log_stream.pack_log): the log of a minute pickles in ~0.1 s, in this process's time
+        self._send("add_expert_packed", pack_log(log))
 
     def add_references(self, plans) -> None:
         self._send("add_references", plans)
