@@ -93,6 +93,14 @@ def _score_beside(m, inbox, expert) -> dict | None:
     refs, parts, blocks = [], [], []
     n_views = 0  # frames whose views are scored (a prefix of the log's frames, as the scoring's)
 
+    def plannable() -> int:
+        """The log's frames early enough for a whole window within the nominal duration (a prefix): the later
+        ones are never scored, so their references are not planned."""
+        if not log.nominal_s:
+            return len(log.frames)
+        last = round(log.nominal_s / cfg.dt_s)
+        return sum(f.step + cfg.n_samples - 1 <= last for f in log.frames)
+
     def plan_refs(upto: int) -> None:
         inputs = [frame_inputs(log, f, f.step) for f in log.frames[len(refs):upto]]
         refs.extend(reference_plans(m, log.route, log.seed, inputs, cfg))
@@ -126,8 +134,9 @@ def _score_beside(m, inbox, expert) -> dict | None:
         if n_whole < n_views or n_whole > len(log.frames):
             return None
         views_due = n_whole - n_views >= (1 if end else 2)
-        if not end and len(log.frames) - len(refs) >= REF_MIN_FRAMES or views_due and len(refs) < n_whole:
-            plan_refs(n_whole if end else len(log.frames))
+        n_plan = n_whole if end else plannable()
+        if not end and n_plan - len(refs) >= REF_MIN_FRAMES or views_due and len(refs) < n_whole:
+            plan_refs(max(n_plan, n_whole))
         if views_due:
             score_views(log.frames[n_views:n_whole])
         if end:
