@@ -9,7 +9,7 @@ scorer and the planner's checks deduplicate (44 vs 15 us, 1.2 ms vs 0.14 ms), an
 (gemv for one row, the packing for a transposed operand) and with it the rounding by the batch's shape, so a
 trajectory scored with others could differ in the last bits from the same trajectory scored alone. With it
 the scoring gives the same bits however a rollout's frames are cut into batches (tests/test_arrays.py,
-tests/evaluation/test_frames.py).
+tests/evaluation/test_rollout_scores.py).
 """
 
 from __future__ import annotations

@@ -15,7 +15,7 @@ child plans each frame's EP reference (PDM-Closed) once the frame exists and sco
 its route progress and both views (cosim.evaluation.frames.score_frame_block) once its 4 s window is complete.
 Any batching gives the bits the in-process scoring computes (every batched computation is row by row), so
 scores.json is the same either way (tests/test_expert_reference.py), and when the rollout ends only its last
-second is left to score: `cosim sim` junction 60 s MomADv2 waited 0.38-0.44 s for the child before, 0.08-0.20 s
+second is left to score: `cosim sim` junction 60 s MomADv2 waited 0.39-0.44 s for the child before, 0.08-0.20 s
 now (3 alternating pairs). The child runs at nice 10: the planner's process comes first where the two share a core.
 """
 

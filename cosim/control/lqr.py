@@ -180,8 +180,9 @@ def _integrate(initial: np.ndarray, derivatives: np.ndarray, dt_s: float) -> np.
     return out + initial[:, None]
 
 
-# up to this many trajectories the curvature fit runs on Python floats (a few us a trajectory) rather than on
-# numpy arrays (~0.2 ms whatever the batch): the same operations in the same order, so the same bits
+# up to this many trajectories the curvature fit runs on Python floats (~30 us a trajectory) rather than on numpy
+# arrays (~0.7-1.4 ms whatever the batch, measured in the slow phase): the same operations in the same order, so
+# the same bits (tests/control/test_lqr.py)
 _FLOAT_FIT_MAX_BATCH = 24
 
 
