@@ -7,6 +7,7 @@ the route are static obstacles at the stop line.
 
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass
 
 import numpy as np
@@ -161,6 +162,11 @@ def idm_proposals_many(route: Route, observations: list[Observation], s_starts_m
     overlapping0 = (np.abs(ob_lat[:, 0]) < half_w + ob_hw[:, 0]) & \
                    (ob_s[:, 0] + ob_hl[:, 0] > ego_rear0) & (ob_s[:, 0] - ob_hl[:, 0] < ego_front0)  # (F, N)
     # (frame, proposal, obstacle) broadcasting: a frame's obstacles are shared by its proposals
+    if F * Q1 <= FLOAT_LOOP_MAX_PROPOSALS:  # one proposal (the IDM planner's): the loop's arithmetic on floats
+        s_hist = np.array([_idm_floats(route, float(s_starts[f]), float(v0s[f]), float(offs1[q]), float(fracs1[q]),
+                                       (ob_s[f], ob_lat[f], ob_hl[f], ob_hw[f], ob_v[f]), ~overlapping0[f], steps,
+                                       dt_s, cfg, half_w) for f in range(F) for q in range(Q1)]).T
+        return _poses(route, s_hist, np.tile(offs1, F), F, Q1)
     offs, fracs = offs1[None, :, None], fracs1[None, :]
     not_overlapping = ~overlapping0[:, None, :]  # (F, 1, N)
     v = np.repeat(v0s[:, None], Q1, axis=1)  # (F, Q1)
@@ -188,8 +194,59 @@ def idm_proposals_many(route: Route, observations: list[Observation], s_starts_m
         s = s + 0.5 * (v + v_new) * dt_s
         v = v_new
         s_hist[k + 1] = s
-    offs = np.tile(offs1, F)
-    poses = route.centerline.interpolate(s_hist.reshape(steps + 1, F * Q1).T)  # (F * Q1, T+1, 3)
+    return _poses(route, s_hist, np.tile(offs1, F), F, Q1)
+
+
+def _poses(route: Route, s_hist: np.ndarray, offs: np.ndarray, F: int, Q1: int) -> np.ndarray:
+    """(T+1, F, Q1) or (T+1, F * Q1) arc lengths -> (F, Q1, T+1, 3) poses on the centre line shifted by offs."""
+    t1 = s_hist.shape[0]
+    poses = route.centerline.interpolate(s_hist.reshape(t1, F * Q1).T)  # (F * Q1, T+1, 3)
     n = np.stack([-np.sin(poses[..., 2]), np.cos(poses[..., 2])], -1)
     poses[..., :2] += offs[:, None, None] * n
-    return poses.reshape(F, Q1, T1, 3)
+    return poses.reshape(F, Q1, t1, 3)
+
+
+# up to this many proposals the time loop runs on Python floats (~3 us a step against ~65 us of numpy calls a step
+# whatever the batch, measured): the same operations in the same order, so the same bits (tests/test_idm_floats.py)
+FLOAT_LOOP_MAX_PROPOSALS = 1
+
+
+def _idm_floats(route: Route, s: float, v: float, off: float, frac: float, obstacles: tuple, not_overlapping: np.ndarray,
+                steps: int, dt_s: float, cfg: IDMConfig, half_w: float) -> list:
+    """idm_proposals_many's time loop for one proposal on floats: its arc lengths at the steps+1 instants.
+    obstacles: its frame's (T+1, N) s, lat, half_long, half_lat, v_long; not_overlapping (N,)."""
+    ob_s, ob_lat, ob_hl, ob_hw, ob_v = obstacles
+    n_ob = ob_s.shape[1]
+    free = not_overlapping.tolist()
+    lane_s, lane_v = route.lane_s_m.tolist(), route.lane_speed_mps.tolist()
+    last_lane = len(lane_s) - 1
+    a, b = cfg.accel_max_mps2, cfg.decel_max_mps2
+    root = 2.0 * np.sqrt(a * b)  # idm_accel's grouping
+    min_gap, headway, expo, front = cfg.min_gap_m, cfg.headway_s, cfg.exponent, PACIFICA.front_length_m
+    inf, power = float("inf"), np.power  # numpy's own power, as idm_accel's array call rounds
+    gap, v_lead = inf, 0.0
+    out = [s]
+    for k in range(steps):
+        if k % cfg.lead_update_steps == 0:
+            gap, j = inf, 0
+            if n_ob:
+                sk, lat, hl, hw = ob_s[k].tolist(), ob_lat[k].tolist(), ob_hl[k].tolist(), ob_hw[k].tolist()
+                ahead = s + front
+                for i in range(n_ob):  # np.argmin: the first of the smallest gaps
+                    if free[i] and sk[i] > s and abs(lat[i] - off) < half_w + hw[i]:
+                        g = (sk[i] - hl[i]) - ahead
+                        if g < gap:
+                            gap, j = g, i
+            v_lead = max(float(ob_v[k, j]), 0.0) if gap != inf else 0.0
+        i_lane = min(max(bisect.bisect_right(lane_s, s) - 1, 0), last_lane)
+        v0 = frac * lane_v[i_lane]
+        g_m = gap if gap != inf else 1e6
+        s_star = min_gap + v * headway + v * (v - v_lead) / root
+        q = s_star / max(g_m, min_gap)
+        acc = a * (1.0 - float(power(v / max(v0, 0.1), expo)) - q * q)
+        acc = min(max(acc, -b), a)
+        v_new = max(v + acc * dt_s, 0.0)
+        s = s + 0.5 * (v + v_new) * dt_s
+        v = v_new
+        out.append(s)
+    return out
