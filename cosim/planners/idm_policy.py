@@ -1,7 +1,7 @@
 """IDM proposals along the route centre line (PDM-Closed's generator, planner-notes §5, navsim-metrics §7).
 
 Everything is batched over proposals (lateral offset × target speed) and agents; the only loop is
-over the 40 time steps of the 4 s horizon. Agents are forecast at constant velocity; red lights on
+over the 40 time steps of the 4 s horizon (for a single proposal, on Python floats: `_idm_floats`). Agents are forecast at constant velocity; red lights on
 the route are static obstacles at the stop line.
 """
 
@@ -161,12 +161,12 @@ def idm_proposals_many(route: Route, observations: list[Observation], s_starts_m
     ego_rear0 = (s_starts - PACIFICA.rear_length_m)[:, None]
     overlapping0 = (np.abs(ob_lat[:, 0]) < half_w + ob_hw[:, 0]) & \
                    (ob_s[:, 0] + ob_hl[:, 0] > ego_rear0) & (ob_s[:, 0] - ob_hl[:, 0] < ego_front0)  # (F, N)
-    # (frame, proposal, obstacle) broadcasting: a frame's obstacles are shared by its proposals
     if F * Q1 <= FLOAT_LOOP_MAX_PROPOSALS:  # one proposal (the IDM planner's): the loop's arithmetic on floats
         s_hist = np.array([_idm_floats(route, float(s_starts[f]), float(v0s[f]), float(offs1[q]), float(fracs1[q]),
                                        (ob_s[f], ob_lat[f], ob_hl[f], ob_hw[f], ob_v[f]), ~overlapping0[f], steps,
                                        dt_s, cfg, half_w) for f in range(F) for q in range(Q1)]).T
         return _poses(route, s_hist, np.tile(offs1, F), F, Q1)
+    # (frame, proposal, obstacle) broadcasting: a frame's obstacles are shared by its proposals
     offs, fracs = offs1[None, :, None], fracs1[None, :]
     not_overlapping = ~overlapping0[:, None, :]  # (F, 1, N)
     v = np.repeat(v0s[:, None], Q1, axis=1)  # (F, Q1)
@@ -206,8 +206,9 @@ def _poses(route: Route, s_hist: np.ndarray, offs: np.ndarray, F: int, Q1: int) 
     return poses.reshape(F, Q1, t1, 3)
 
 
-# up to this many proposals the time loop runs on Python floats (~3 us a step against ~65 us of numpy calls a step
-# whatever the batch, measured): the same operations in the same order, so the same bits (tests/test_idm_floats.py)
+# up to this many proposals the time loop runs on Python floats: the same operations in the same order, so the same
+# bits (tests/test_idm_floats.py). Measured on the junction replay: the IDM planner's one proposal 8.1-9.6 -> 3.0-5.4
+# ms a plan; PDM-Closed's 15 on floats would be slower (38 against 26 ms a plan: numpy's step costs per call)
 FLOAT_LOOP_MAX_PROPOSALS = 1
 
 
