@@ -135,7 +135,7 @@ def _score_beside(m, inbox, expert) -> dict | None:
             return None
         views_due = n_whole - n_views >= (1 if end else 2)
         n_plan = n_whole if end else plannable()
-        if not end and n_plan - len(refs) >= REF_MIN_FRAMES or views_due and len(refs) < n_whole:
+        if (not end and n_plan - len(refs) >= REF_MIN_FRAMES) or (views_due and len(refs) < n_whole):
             plan_refs(max(n_plan, n_whole))
         if views_due:
             score_views(log.frames[n_views:n_whole])
