@@ -42,13 +42,19 @@ def test_the_forked_expert_is_the_sequential_expert(spec, nets, tmp_path, monkey
     assert os.listdir(scratch) == []  # the child's generated traffic is removed with its folder
 
 
-def test_the_frames_scored_beside_are_the_scorings_own(spec, nets, tmp_path):
+@pytest.mark.parametrize("defer", [False, True])
+def test_the_frames_scored_beside_are_the_scorings_own(spec, nets, tmp_path, defer, monkeypatch):
     """The log streamed to the child as the rollout goes comes back scored: the EP reference plans, the
-    expert's verdicts and both views of every scored frame, bit for bit what the scoring computes itself."""
+    expert's verdicts and both views of every scored frame, bit for bit what the scoring computes itself.
+    defer: the child scores nothing before the end, so this process takes the last frames (the tail split)."""
     from cosim.evaluation.frames import _reference_plans, expert_verdicts, score_frames
 
+    import cosim.expert_reference as er
+
     m = load_map(nets["cross"])
-    beside = ExpertReference(spec, m)
+    if defer:
+        monkeypatch.setattr(er, "CHUNK", 3)  # both processes take a few chunks each (the fork inherits it)
+    beside = ExpertReference(spec, m, defer=defer)
     _, _, log = run_scenario(spec, "idm", str(tmp_path / "r"), m, observers=(beside.observer,))
     beside.finish(log)
     expert = beside.result()
@@ -56,6 +62,7 @@ def test_the_frames_scored_beside_are_the_scorings_own(spec, nets, tmp_path):
     steps = np.array([f.step for f in frames])
     done = beside.beside
     assert done is not None and len(done["references"]) == len(frames) > 10
+    assert 0 <= done["split"] <= len(frames) - (3 if defer else 0)  # [split, n): this process's share
     want = _reference_plans(log, m, frames, steps, ScorerConfig())
     for got, w in zip(done["references"], want):
         np.testing.assert_array_equal(got, w)
@@ -115,3 +122,30 @@ def test_cosim_sim_scores_the_same_beside_and_serial(spec, tmp_path, capsys):
     text = capsys.readouterr().out
     assert "expert reference (beside the rollout" in text and "expert reference " in text
     assert runs["beside"]["human_filter"] and _same(runs["beside"], runs["serial"])
+
+
+def test_the_split_hands_every_frame_to_exactly_one_process():
+    """Claims from the front (the child) and the back (this process) never overlap and leave nothing out, and
+    shrink near the meeting point so that the two finish together."""
+    import multiprocessing as mp
+
+    from cosim.expert_reference import CHUNK, MIN_CHUNK, _Split
+
+    split = _Split(mp.get_context("fork"))
+    assert split.front(40) == CHUNK  # open (the rollout goes on): whole chunks
+    n, front, back = 100, [(0, CHUNK)], []
+    while True:
+        b = split.back(n)
+        lo = front[-1][1]
+        f = split.front(n)
+        if f > lo:
+            front.append((lo, f))
+        if b is not None:
+            back.append(b)
+        if b is None and f == lo:
+            break
+    got = sorted(front + back)
+    assert got[0][0] == 0 and got[-1][1] == n and all(a[1] == b[0] for a, b in zip(got, got[1:]))
+    sizes = [b - a for a, b in got]
+    assert back[0] == (n - CHUNK, n) and min(sizes) >= 1 and sizes.count(MIN_CHUNK) >= 2
+    assert split.back(n) is None and split.front(n) == front[-1][1]
