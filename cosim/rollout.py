@@ -201,8 +201,8 @@ class _Loop:
             log.sumo_pose_error_m.append(float(np.linalg.norm(snap.ego.rear_xy_m - self.state[:2])))
         else:
             self.state = _expert_state(snap, self.state, cfg.step_s)
-        self.progress = max(self.progress, float(route.centerline.project(
-            self.state[:2], (self.progress - 5.0, self.progress + 60.0))[0]))
+        self.progress = max(self.progress, route.centerline.project_point(
+            float(self.state[0]), float(self.state[1]), (self.progress - 5.0, self.progress + 60.0))[0])
         self.history.append(self.state)
         self._record()
         t0 = time.perf_counter()

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import bisect
+import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -77,6 +80,34 @@ class Polyline:
         cross = dx[k] * ry[rows, k] - dy[k] * rx[rows, k]
         lat = np.sign(cross) * np.sqrt(dist2[rows, k])
         return s.reshape(q.shape[:-1]), lat.reshape(q.shape[:-1])
+
+    @cached_property
+    def _floats(self) -> tuple[list, list, list]:
+        return self.points[:, 0].tolist(), self.points[:, 1].tolist(), self.s_m.tolist()
+
+    def project_point(self, x: float, y: float, s_range_m: tuple[float, float] | None = None) -> tuple[float, float]:
+        """project() of one point, on floats: numpy's operations in its order (the same bits) without ~25 array
+        calls, for the per-step route progress (0.23 ms a call on arrays)."""
+        px, py, sm = self._floats
+        if s_range_m is None:
+            i0, i1 = 0, len(px) - 1
+        else:  # window(): searchsorted right / left are bisect right / left
+            i0 = max(bisect.bisect_right(sm, s_range_m[0]) - 1, 0)
+            i1 = min(max(bisect.bisect_left(sm, s_range_m[1]), i0 + 1), len(px) - 1)
+        best = None
+        for j in range(i0, i1):
+            ax, ay = px[j], py[j]
+            dx, dy = px[j + 1] - ax, py[j + 1] - ay
+            dd = max(dx * dx + dy * dy, 1e-12)
+            rx, ry = x - ax, y - ay
+            t = min(max((rx * dx + ry * dy) / dd, 0.0), 1.0)
+            ex, ey = x - (ax + t * dx), y - (ay + t * dy)
+            d2 = ex * ex + ey * ey
+            if best is None or d2 < best[0]:  # argmin: the first of equal distances
+                best = (d2, j, t, dd, dx, dy, rx, ry)
+        d2, j, t, dd, dx, dy, rx, ry = best
+        cross = dx * ry - dy * rx
+        return sm[j] + t * math.sqrt(dd), ((cross > 0) - (cross < 0)) * math.sqrt(d2)
 
     def resample(self, n: int) -> np.ndarray:
         """(n, 2) points equally spaced in arc length."""

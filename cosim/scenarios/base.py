@@ -135,7 +135,7 @@ class Script:
     watch: tuple[str, ...] = ()  # SUMO vehicles whose state the view must carry
 
     def progress_m(self, view: View) -> float:
-        return float(self.route.centerline.project(view.ego_xy_m)[0])
+        return self.route.centerline.project_point(float(view.ego_xy_m[0]), float(view.ego_xy_m[1]))[0]
 
     def event(self, view: View, what: str, **details) -> None:
         self.note(view.time_s, what, **details)
