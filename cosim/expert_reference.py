@@ -123,12 +123,11 @@ def _score_beside(m, inbox, expert, split: _Split, defer: bool = False) -> dict 
     shared with the rollout's process (`split`: this returns the frames before the meeting point, "split").
     None when the stream broke off. Any batching gives the scoring's own bits (every batched computation is row
     by row, see cosim.arrays.row_product). defer: nothing before the end (tests: the parent takes a share)."""
-    from cosim.evaluation.frames import ExpertVerdicts, concat_blocks, concat_verdicts, frame_inputs, reference_plans, score_frame_block
+    from cosim.evaluation.frames import ExpertVerdicts, ReferencePlanner, concat_blocks, concat_verdicts, frame_inputs, score_frame_block
     from cosim.log_stream import apply_delta
-    from cosim.scoring.layers import scoring_map
 
     cfg = ScorerConfig()
-    log = verdicts = layers = None
+    log = verdicts = layers = planner = None
     refs, parts, blocks = [], [], []
     n_views = 0  # frames whose views are scored (a prefix of the log's frames, as the scoring's)
 
@@ -145,7 +144,7 @@ def _score_beside(m, inbox, expert, split: _Split, defer: bool = False) -> dict 
         stop = split.front(upto) if len(refs) < upto else 0
         if stop <= len(refs):
             return False
-        refs.extend(reference_plans(m, log.route, log.seed, [frame_inputs(log, f, f.step) for f in log.frames[len(refs):stop]], cfg))
+        refs.extend(planner([frame_inputs(log, f, f.step) for f in log.frames[len(refs):stop]]))
         return True
 
     def score_views(upto: int) -> bool:
@@ -178,7 +177,8 @@ def _score_beside(m, inbox, expert, split: _Split, defer: bool = False) -> dict 
         if defer and not end:
             continue
         if layers is None:
-            layers, verdicts = scoring_map(m, log.route), ExpertVerdicts(expert, m, log.route, cfg)
+            planner, verdicts = ReferencePlanner(m, log.route, log.seed, cfg), ExpertVerdicts(expert, m, log.route, cfg)
+            layers = planner.pdm.layers  # scoring_map(m, log.route), once for both
         # the frames with a whole window so far (at the end: the scored ones, as the rollout's process counts them)
         n_whole = msg[1] if end else sum(f.step + cfg.n_samples - 1 < len(log.ego) for f in log.frames)
         if n_whole < n_views or n_whole > len(log.frames):
@@ -287,14 +287,14 @@ class ExpertReference:
     def _score_tail(self, share: tuple[int, int]) -> list:
         """This process's share of the last frames (chunks claimed from the back while the child works from the
         front): [(start, references, views block)] in frame order."""
-        from cosim.evaluation.frames import frame_inputs, reference_plans, score_frame_block
-        from cosim.scoring.layers import scoring_map
+        from cosim.evaluation.frames import ReferencePlanner, frame_inputs, score_frame_block
 
         log, m, cfg = self._log, self._m, ScorerConfig()
-        layers, out = scoring_map(m, log.route), []
+        plan, out = ReferencePlanner(m, log.route, log.seed, cfg), []
+        layers = plan.pdm.layers  # scoring_map(m, log.route)
         while share is not None:
             frames = log.frames[share[0]:share[1]]
-            refs = reference_plans(m, log.route, log.seed, [frame_inputs(log, f, f.step) for f in frames], cfg)
+            refs = plan([frame_inputs(log, f, f.step) for f in frames])
             out.append((share[0], refs, score_frame_block(log, m, layers, frames, [f.plan_poses for f in frames],
                                                           refs, cfg)))
             share = self._split.back(self._n_scored)

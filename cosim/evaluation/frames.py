@@ -190,18 +190,27 @@ def frame_inputs(log: RolloutLog, frame, k: int) -> tuple:
             np.asarray(ego[max(0, k - 19):k + 1]), log.agents[k], log.tls[k], log.progress_m[k])
 
 
-def reference_plans(m: MapData, route, seed: int, inputs: list, cfg: ScorerConfig = ScorerConfig()) -> list:
+class ReferencePlanner:
     """PDM-Closed's 4 s plan from each frame's inputs (:func:`frame_inputs`), FRAME_BLOCK frames per call (each
     frame's plan the same bits however the frames are batched: the expert reference's process plans them as
-    the rollout streams them, cosim.expert_reference)."""
-    pdm = PDMClosedPlanner(scorer=cfg, plan_steps=cfg.horizon_steps)
-    pdm.reset(m, route, seed)
-    builder = ObservationBuilder(m, route)
-    out = []
-    for i in range(0, len(inputs), FRAME_BLOCK):
-        obs = [builder.build(*x) for x in inputs[i:i + FRAME_BLOCK]]
-        out += [p.poses for p in pdm.plan_many(obs)]  # every frame's proposals tracked and mapped at once
-    return out
+    the rollout streams them, cosim.expert_reference). Built once for many calls (its scoring map: ~3 ms)."""
+
+    def __init__(self, m: MapData, route, seed: int, cfg: ScorerConfig = ScorerConfig()):
+        self.pdm = PDMClosedPlanner(scorer=cfg, plan_steps=cfg.horizon_steps)
+        self.pdm.reset(m, route, seed)
+        self.builder = ObservationBuilder(m, route)
+
+    def __call__(self, inputs: list) -> list:
+        out = []
+        for i in range(0, len(inputs), FRAME_BLOCK):
+            obs = [self.builder.build(*x) for x in inputs[i:i + FRAME_BLOCK]]
+            out += [p.poses for p in self.pdm.plan_many(obs)]  # every frame's proposals tracked and mapped at once
+        return out
+
+
+def reference_plans(m: MapData, route, seed: int, inputs: list, cfg: ScorerConfig = ScorerConfig()) -> list:
+    """ReferencePlanner's plans, for one call."""
+    return ReferencePlanner(m, route, seed, cfg)(inputs)
 
 
 def _reference_plans(log: RolloutLog, m: MapData, frames: list, steps: np.ndarray, cfg: ScorerConfig) -> list:
