@@ -211,8 +211,9 @@ def _joined(beside: dict, tail: list, n: int) -> dict | None:
 
 
 class ExpertReference:
-    """`start()` before any simulation runs in this process; `observer` among the planner rollout's observers;
-    `result()` when the expert log is needed."""
+    """Built (the child forked) before any simulation runs in this process; `observer` among the planner rollout's
+    observers; `finish(log)` when the rollout has ended; `result()` when the expert log is needed (this process
+    scores its share of the last frames meanwhile). defer: the child scores nothing before the end (tests)."""
 
     def __init__(self, spec, m, defer: bool = False):
         ctx = mp.get_context("fork")
