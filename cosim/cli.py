@@ -78,18 +78,31 @@ def _sim_parser(sub) -> None:
 
 
 def cmd_sim(a: argparse.Namespace) -> int:
-    from cosim.map import load_map
-    from cosim.planners import check_name, make_planner
-    from cosim.session import ScenarioSpec
-
     if a.seconds <= 0:
         raise InputError("--seconds must be positive")
     if a.takeover_s is not None and not a.ego_id:
         raise InputError("--takeover-s needs --ego-id")
     if a.scenario and a.ego_id:
         raise InputError("--scenario places its own ego; it cannot be combined with --ego-id")
-    check_name(a.planner)  # fail fast; the planner itself is built once the expert's process is forked
     net, routes, additional, begin = _sumo_inputs(a)
+    traffic = None
+    if not routes and os.path.isfile(net):  # generated traffic: randomTrips runs while this process imports, loads
+        from cosim.random_trips import PendingTraffic
+
+        traffic = PendingTraffic(net, a.seed, a.seconds)
+    try:
+        return _sim(a, net, routes, additional, begin, traffic)
+    finally:
+        if traffic is not None:
+            traffic.close()
+
+
+def _sim(a, net, routes, additional, begin, traffic) -> int:
+    from cosim.map import load_map
+    from cosim.planners import check_name, make_planner
+    from cosim.session import ScenarioSpec
+
+    check_name(a.planner)  # fail fast; the planner itself is built once the expert's process is forked
     m = load_map(net)
     net_name = inputs.net_name(net)
     out = a.out or os.path.join("runs", f"{net_name}-{a.planner.replace(':', '_').replace('/', '_')}-s{a.seed}-{time.strftime('%Y%m%d-%H%M%S')}")
@@ -109,20 +122,20 @@ def cmd_sim(a: argparse.Namespace) -> int:
         from cosim.expert_reference import ExpertReference, spare_core
 
         try:  # forked before the planner is built: the child needs no torch, and drives while it is imported
-            beside = ExpertReference(spec, m) if spare_core() else None
+            beside = ExpertReference(spec, m, traffic=traffic) if spare_core() else None
         except OSError:  # no process to be had (limits): the expert runs after the rollout, as with --serial
             beside = None
     try:
         planner = make_planner(a.planner)  # an unknown planner or a bad checkpoint: one line (the child is stopped)
         return _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, observers, planner,
-                                      wants_expert, beside)
+                                      wants_expert, beside, traffic)
     finally:
         if beside is not None:
             beside.cancel()
 
 
 def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, observers, planner,
-                           wants_expert, beside) -> int:
+                           wants_expert, beside, traffic) -> int:
     from cosim.evaluation.report import evaluate, format_table
     from cosim.runio import save_rollout, write_json
     from cosim.session import run_scenario
@@ -138,7 +151,8 @@ def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, obse
         observers += (beside.observer,)
     phase = {"start-up": _process_age_s()}  # imports, the map, the recorder: everything before the rollout
     t0 = time.perf_counter()
-    _, scenario, log = run_scenario(spec, planner, out, m, observers)
+    _, scenario, log = run_scenario(spec, planner, out, m, observers,
+                                    generated_in=traffic.wait if traffic is not None else None)
     phase["rollout"] = time.perf_counter() - t0
     if beside is not None and planner_controls:
         beside.finish(log)  # the rest of the log to the scoring beside the rollout
@@ -162,7 +176,8 @@ def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, obse
                 expert = beside.result()
                 phase["expert reference (beside the rollout, waited)"] = time.perf_counter() - t0
             else:
-                _, _, expert = run_scenario(spec, "expert", out, m)
+                _, _, expert = run_scenario(spec, "expert", out, m,
+                                            generated_in=traffic.wait if traffic is not None else None)
                 phase["expert reference"] = time.perf_counter() - t0
             rec.add_expert(expert)  # recording (issue #5)
         artefacts: dict = {}

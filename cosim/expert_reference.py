@@ -52,7 +52,7 @@ def spare_core() -> bool:
         return (os.cpu_count() or 1) >= 2
 
 
-def _child(spec, m, tmp: str, conn, frames_conn, parent_ends, split, defer: bool) -> None:
+def _child(spec, m, tmp: str, conn, frames_conn, parent_ends, split, defer: bool, traffic) -> None:
     for c in parent_ends:  # the fork copied them: without this the parent's death would never read as EOF
         c.close()
     try:  # the child dies with cosim sim (Ctrl-C, a kill), never outlives it
@@ -70,7 +70,11 @@ def _child(spec, m, tmp: str, conn, frames_conn, parent_ends, split, defer: bool
     try:
         from cosim.session import run_scenario
 
-        _, _, log = run_scenario(spec, "expert", tmp, m)
+        def generated_in() -> str | None:  # the rollout's process's randomTrips (None: failed; the parent says why)
+            traffic[1].wait()
+            return traffic[0] if traffic[2].value else None
+
+        _, _, log = run_scenario(spec, "expert", tmp, m, generated_in=generated_in if traffic else None)
         msg = ("ok", pack_log(log), _score_beside(m, inbox, log, split, defer))
     except InputError as e:
         msg = ("input", str(e), None)
@@ -210,14 +214,29 @@ def _joined(beside: dict, tail: list, n: int) -> dict | None:
             "blocks": concat_blocks(blocks) if blocks else None, "split": beside["split"]}
 
 
+def _announce(traffic, shared) -> None:
+    """Tell the child when the rollout's process's randomTrips is done (and whether it succeeded)."""
+    try:
+        traffic.wait()
+        shared[2].value = 1
+    except InputError:
+        pass
+    finally:
+        shared[1].set()
+
+
 class ExpertReference:
     """Built (the child forked) before any simulation runs in this process; `observer` among the planner rollout's
     observers; `finish(log)` when the rollout has ended; `result()` when the expert log is needed (this process
-    scores its share of the last frames meanwhile). defer: the child scores nothing before the end (tests)."""
+    scores its share of the last frames meanwhile). defer: the child scores nothing before the end (tests);
+    traffic: the scenario's generated traffic on its way (cosim.random_trips.PendingTraffic), copied by the child."""
 
-    def __init__(self, spec, m, defer: bool = False):
+    def __init__(self, spec, m, defer: bool = False, traffic=None):
         ctx = mp.get_context("fork")
         self._m, self._split = m, _Split(ctx)
+        shared = None
+        if traffic is not None:  # a cosim.random_trips.PendingTraffic: the child copies its files once they exist
+            shared = (traffic.dir, ctx.Event(), ctx.RawValue("b", 0))
         self._tmp = tempfile.mkdtemp(prefix="cosim-expert-")  # the child's generated traffic; removed here
         self._recv, send = ctx.Pipe(duplex=False)
         frames_r, self._frames = ctx.Pipe(duplex=False)
@@ -226,9 +245,11 @@ class ExpertReference:
         except OSError:
             pass
         self._proc = ctx.Process(target=_child, args=(spec, m, self._tmp, send, frames_r, (self._recv, self._frames),
-                                       self._split, defer),
+                                       self._split, defer, shared),
                                  name="cosim-expert", daemon=True)
         self._proc.start()
+        if shared is not None:  # started after the fork: the child gets no copy of a running thread's state
+            threading.Thread(target=_announce, args=(traffic, shared), daemon=True).start()
         send.close()
         frames_r.close()
         self._done = False

@@ -36,18 +36,19 @@ class ScenarioSpec:
 
 def run_scenario(spec: ScenarioSpec, planner_spec: str, out_dir: str, m: MapData | None = None,
                  observers=(), frame_hooks=(), ego_script=None, perturb=None,
-                 rollout_s: float | None = None) -> tuple[MapData, Scenario, RolloutLog]:
+                 rollout_s: float | None = None, generated_in=None) -> tuple[MapData, Scenario, RolloutLog]:
     """Run `planner_spec` on the scenario; generated traffic files go to out_dir.
 
     rollout_s: drive only this long (a two-stage restart); the traffic and the ego route are still
-    generated for spec.seconds, so that the restart's world is the original one."""
+    generated for spec.seconds, so that the restart's world is the original one. generated_in: where that
+    traffic is generated already (cosim.traffic.prepare_scenario)."""
     planner = make_planner(planner_spec) if isinstance(planner_spec, str) else planner_spec  # or a Planner
     m = m or load_map(spec.net)
     os.makedirs(out_dir, exist_ok=True)
     if spec.scenario and spec.ego_id:
         raise InputError("--scenario places its own ego; it cannot be combined with --ego-id")
     check_files(spec.additional, "additional")  # present and well-formed; what SUMO rejects, World names
-    scenario = prepare_scenario(m, spec.route_files, out_dir, spec.seed, spec.seconds, spec.ego_id)
+    scenario = prepare_scenario(m, spec.route_files, out_dir, spec.seed, spec.seconds, spec.ego_id, generated_in)
     scripted = None
     if spec.scenario:
         from cosim.scenarios import prepare

@@ -6,8 +6,6 @@ Uses sumolib and SUMO's randomTrips tool; never libsumo.
 from __future__ import annotations
 
 import os
-import subprocess
-import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,6 +13,7 @@ import numpy as np
 from cosim.errors import InputError
 from cosim.inputs import parse_xml
 from cosim.map.netmap import MapData
+from cosim.random_trips import copy_generated, finish, random_trips
 
 EGO_ROUTE_ID = "ego"
 
@@ -73,21 +72,8 @@ def check_in_demand(vid: str, ids: set, files) -> None:
 
 
 def generate_traffic(net_path: str, out_dir: str, seed: int, seconds: float, density_per_km_h: float = 60.0) -> str:
-    """Seeded background trips with SUMO's randomTrips; returns the trips file path."""
-    import sumo
-
-    tool = os.path.join(sumo.SUMO_HOME, "tools", "randomTrips.py")
-    out = os.path.join(out_dir, "generated.trips.xml")
-    env = dict(os.environ, SUMO_HOME=sumo.SUMO_HOME)
-    cmd = [sys.executable, tool, "-n", net_path, "-o", out, "--seed", str(seed), "-b", "0",
-           "-e", str(int(seconds + 120)), "--insertion-density", str(density_per_km_h), "--fringe-factor", "5",
-           "--min-distance", "100", "--vehicle-class", "passenger", "--validate", "--prefix", "bg",
-           "--route-file", os.path.join(out_dir, "generated.rou.xml")]  # keep duarouter's output out of the cwd
-    r = subprocess.run(cmd, capture_output=True, text=True, env=env)
-    if r.returncode != 0 or not os.path.isfile(out):
-        msg = (r.stderr or r.stdout).strip().splitlines()
-        raise InputError(f"randomTrips could not generate traffic for {net_path}: {msg[-1] if msg else 'no output'}")
-    return out
+    """Seeded background trips with SUMO's randomTrips (cosim.random_trips); returns the trips file path."""
+    return finish(random_trips(net_path, out_dir, seed, seconds, density_per_km_h), net_path, out_dir)
 
 
 def write_vtypes(out_dir: str) -> str:
@@ -131,10 +117,12 @@ def pick_ego_route(m: MapData, seed: int, target_length_m: float, tries: int = 6
 
 
 def prepare_scenario(m: MapData, routes_path: str | tuple[str, ...] | None, out_dir: str, seed: int, seconds: float,
-                     ego_id: str | None = None) -> Scenario:
+                     ego_id: str | None = None, generated_in=None) -> Scenario:
     """routes_path: one routes file, several (a SUMO config's route-files; the first <route id="ego"> wins) or None
     (generated traffic). ego_id: the ego takes over this vehicle of the demand, so its route is the world's to
-    find (the Scenario's ego_route stays empty here)."""
+    find (the Scenario's ego_route stays empty here). generated_in: a callable giving the folder where the same
+    traffic (net, seed, seconds) is generated already (it may wait for it), or None (cosim.random_trips: `cosim sim`
+    starts randomTrips before its imports); its files are copied instead of running randomTrips again."""
     files = (routes_path,) if isinstance(routes_path, str) else tuple(routes_path or ())
     ids: set | None = set() if ego_id else None
     if files:
@@ -146,7 +134,8 @@ def prepare_scenario(m: MapData, routes_path: str | tuple[str, ...] | None, out_
         elif ego is None:
             ego = pick_ego_route(m, seed, target_length_m=12.0 * seconds)
         return Scenario(files, (), ego, generated=False)
-    trips = generate_traffic(m.path, out_dir, seed, seconds)
+    src = generated_in() if generated_in is not None else None  # InputError: randomTrips failed there
+    trips = copy_generated(src, out_dir) if src else generate_traffic(m.path, out_dir, seed, seconds)
     vtypes = write_vtypes(out_dir)
     if ego_id:
         read_routes(trips, m, ids)

@@ -149,3 +149,34 @@ def test_the_split_hands_every_frame_to_exactly_one_process():
     sizes = [b - a for a, b in got]
     assert back[0] == (n - CHUNK, n) and min(sizes) >= 1 and sizes.count(MIN_CHUNK) >= 2
     assert split.back(n) is None and split.front(n) == front[-1][1]
+
+
+def test_generated_traffic_is_generated_once_and_is_randomtrips_own(nets, tmp_path, monkeypatch, capsys):
+    """Without routes, `cosim sim` starts randomTrips before its imports (cosim.random_trips) and both processes
+    copy its files: neither generates again (a generation here or in the forked child fails this test), the run
+    folder holds what randomTrips itself writes for that seed (its header naming the run folder), and the scores
+    are the serial run's."""
+    import cosim.traffic as traffic
+    from cosim.random_trips import GENERATED
+
+    ref = tmp_path / "ref"
+    ref.mkdir()
+    traffic.generate_traffic(nets["cross"], str(ref), 3, 12.0)
+
+    def no_second_generation(*a, **k):
+        raise AssertionError("traffic generated a second time")
+
+    monkeypatch.setattr(traffic, "generate_traffic", no_second_generation)
+    runs = {}
+    for mode in ("beside", "serial"):
+        out = tmp_path / mode
+        argv = ["sim", "--net", nets["cross"], "--planner", "idm", "--seconds", "12", "--warmup", "5",
+                "--seed", "3", "--no-record", "--out", str(out)] + (["--serial"] if mode == "serial" else [])
+        assert main(argv) == 0
+        runs[mode] = _scores(out / "scores.json")
+    assert "expert reference (beside the rollout" in capsys.readouterr().out
+    assert runs["beside"]["human_filter"] and _same(runs["beside"], runs["serial"])
+    for name in GENERATED:
+        got, want = (tmp_path / "beside" / name).read_text(), (ref / name).read_text()
+        assert os.path.join(str(tmp_path / "beside"), name) in got and "cosim-traffic-" not in got
+        assert got.rsplit("-->", 1)[1] == want.rsplit("-->", 1)[1]  # the same traffic after the tools' headers
