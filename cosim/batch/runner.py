@@ -10,6 +10,7 @@ results.jsonl (one line per run), runs/<scenario>/<planner>/scores.json (per-fra
 
 from __future__ import annotations
 
+import json
 import os
 import pickle
 import shutil
@@ -80,6 +81,19 @@ def _run_dir(out: str, task: Task) -> str:
 
 def _ref_path(out: str, s: ScenarioKey) -> str:
     return os.path.join(out, "cache", "reference", f"{s.id}.pkl")
+
+
+def _traffic_path(ref_path: str) -> str:
+    return ref_path[:-len(".pkl")] + ".traffic.json"
+
+
+def _load_traffic(ref_path: str) -> dict | None:
+    """The generated traffic cached beside a reference (None: none, or a cache from before it was kept)."""
+    try:
+        with open(_traffic_path(ref_path)) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return None
 
 
 def _load_reference(path: str, validate: bool = False) -> bytes | None:
@@ -283,14 +297,17 @@ class _Driver:
             # the next scenario's reference; the order changes no number
             j = next((x for x in self.ready if x.kind == "run"), None) or self.ready[0]
             self.ready.remove(j)
-            ref = None
+            ref, extra = None, {}
             if j.needs_reference:
                 ref = _load_reference(_ref_path(self.out, j.scenario))
                 if ref is None:
                     self.record(j.task, {"ok": False, "reason": "the cached expert reference of this scenario is "
                                          "missing or unreadable (rerun with --resume)"}, True, None)
                     continue
-            self.backend.submit(j.key, dict(j.payload(), scratch=self.scratch), ref, self.suite.timeout_s,
+                traffic = _load_traffic(_ref_path(self.out, j.scenario))
+                if traffic:  # its generated traffic, from the reference run: no randomTrips in this run
+                    extra["traffic"] = traffic
+            self.backend.submit(j.key, dict(j.payload(), scratch=self.scratch, **extra), ref, self.suite.timeout_s,
                                 reference_key=j.scenario.id if ref else None)
             self.running[j.key] = (j, time.monotonic())
             if j.needs_reference:
@@ -307,6 +324,9 @@ class _Driver:
         if res.get("ok") and res.get("reference") is not None:
             p = _ref_path(self.out, j.scenario)
             os.makedirs(os.path.dirname(p), exist_ok=True)
+            if res.get("traffic"):  # before the reference: a reference on disk always has its traffic beside it
+                write_json(_traffic_path(p) + ".tmp", res["traffic"])
+                os.replace(_traffic_path(p) + ".tmp", _traffic_path(p))
             with open(p + ".tmp", "wb") as f:
                 f.write(res["reference"])
             os.replace(p + ".tmp", p)

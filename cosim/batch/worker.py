@@ -19,6 +19,7 @@ import traceback
 
 from cosim.errors import InputError
 from cosim.inputs import net_name
+from cosim.random_trips import GENERATED
 
 # imported here so that a forked worker finds them loaded (the local pool preloads this module)
 from cosim.evaluation.report import evaluate  # noqa: E402
@@ -74,12 +75,35 @@ def _normalize(scores: dict, net_name: str, timing: dict) -> dict:
     return scores
 
 
+def _read_traffic(folder: str) -> dict:
+    """The generated traffic's files (cosim.random_trips.GENERATED) of a run folder, as texts."""
+    out = {}
+    for name in GENERATED:
+        with open(os.path.join(folder, name)) as f:
+            out[name] = f.read()
+    return out
+
+
+def _traffic_folder(texts: dict | None, tmp: str):
+    """prepare_scenario's generated_in for the traffic shipped with the payload (from the scenario's reference
+    run: the same net, seed and seconds, so randomTrips' own files), or None (generate it here)."""
+    if not texts or set(texts) != set(GENERATED):
+        return None
+    folder = os.path.join(tmp, "traffic")
+    os.makedirs(folder, exist_ok=True)
+    for name in GENERATED:
+        with open(os.path.join(folder, name), "w") as f:
+            f.write(texts[name])
+    return lambda: folder
+
+
 def execute(payload: dict, reference: bytes | None = None) -> dict:
     """payload: kind ('reference' | 'run'), planner, net, routes, seed, seconds, warmup_s, score (reference
     jobs: also score the expert as a planner), optional files (shipped inputs), optional scratch (a folder
-    for the run's scratch files, which the batch removes even when it had to kill the run). reference: the pickled expert
+    for the run's scratch files, which the batch removes even when it had to kill the run), optional traffic (the
+    generated traffic's files as texts, from the scenario's reference run). reference: the pickled expert
     RolloutLog of this scenario (the human), or None.
-    Returns {ok, reason, scores, reference, timing, traceback}."""
+    Returns {ok, reason, scores, reference, traffic (reference runs of generated traffic), timing, traceback}."""
     t0 = time.perf_counter()
     _single_thread()
     _close_leftover_simulation()
@@ -99,7 +123,8 @@ def execute(payload: dict, reference: bytes | None = None) -> dict:
         planner = "expert" if is_ref else payload["planner"]
         expert = pickle.loads(reference) if reference is not None and not is_ref else None
         t1 = time.perf_counter()
-        _, _, log = run_scenario(spec, planner, os.path.join(tmp, "run"), m)
+        generated_in = _traffic_folder(payload.get("traffic"), tmp)
+        _, scenario, log = run_scenario(spec, planner, os.path.join(tmp, "run"), m, generated_in=generated_in)
         t2 = time.perf_counter()
         timing["rollout_s"] = round(t2 - t1, 3)
         out["end_reason"] = log.end_reason
@@ -111,6 +136,8 @@ def execute(payload: dict, reference: bytes | None = None) -> dict:
         out["traceback"] = log.error_traceback  # a planner that raised: its traceback goes to the run's error.txt
         if is_ref:
             out["reference"] = pickle.dumps(log, protocol=pickle.HIGHEST_PROTOCOL)
+            if scenario.generated:  # the runs of this scenario copy it instead of running randomTrips again
+                out["traffic"] = _read_traffic(os.path.join(tmp, "run"))
         if not is_ref or payload.get("score"):
             scores = evaluate(log, m, expert)
             timing["scoring_s"] = round(time.perf_counter() - t2, 3)
