@@ -189,7 +189,9 @@ def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, obse
         rec.add_references(artefacts.get("reference_plans"))  # recording (issue #5): re-scoring reuses them
         if a.robust and planner_controls and not log.error:
             from cosim.evaluation.robustness import two_stage
+            t0 = time.perf_counter()
             scores["robustness"] = two_stage(spec, a.planner, log, m, out)
+            phase["two-stage restarts"] = time.perf_counter() - t0
             r = scores["robustness"]
             if r.get("epdms_two_stage") is not None:
                 print(f"two-stage (navhard-style): stage 1 {r['stage1_epdms']:.3f} x stage 2 {r['stage2_epdms']:.3f}"

@@ -79,6 +79,8 @@ class PendingTraffic:
 
 def copy_generated(src_dir: str, out_dir: str) -> str:
     """The GENERATED files of src_dir in out_dir (the paths in their header renamed): the trips file's path."""
+    if os.path.abspath(src_dir) == os.path.abspath(out_dir):
+        return os.path.join(out_dir, GENERATED[0])
     for name in GENERATED:
         with open(os.path.join(src_dir, name)) as f:
             text = f.read()

@@ -13,12 +13,14 @@ they all vanish; the reported score is stage 1 × weighted stage 2.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from cosim.evaluation.frames import score_frames
 from cosim.map.netmap import MapData
+from cosim.random_trips import GENERATED
 from cosim.rollout_log import RolloutLog
 from cosim.session import ScenarioSpec, run_scenario
 
@@ -140,10 +142,12 @@ def two_stage(spec: ScenarioSpec, planner_spec: str, log: RolloutLog, m: MapData
     # the same world (SUMO inputs, begin, a taken-over ego, a scripted scenario: it triggers again on the
     # replayed ego), reseeded only when a test asks for another seed
     s2_spec = replace(spec, seed=seed)
+    # the stage-1 run's generated traffic (same net, seed and seconds) is in out_dir already: no randomTrips again
+    have = seed == spec.seed and os.path.isfile(os.path.join(out_dir, GENERATED[0]))
     runs = []
     for lat, lon, dyaw, vf in cfg.perturbations:
         _, _, rl = run_scenario(s2_spec, planner_spec, out_dir, m, rollout_s=seconds, ego_script=ego[: k1 + 1],
-                                perturb=_perturber(lat, lon, dyaw, vf))
+                                perturb=_perturber(lat, lon, dyaw, vf), generated_in=(lambda: out_dir) if have else None)
         replay = replay_difference(log, rl, k1)  # the restarted world up to T1 against stage 1
         d = float(np.hypot(lat, lon))
         runs.append({"lateral_m": lat, "longitudinal_m": lon, "heading_rad": dyaw, "speed_factor": vf,

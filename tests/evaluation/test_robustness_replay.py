@@ -153,3 +153,26 @@ def test_restart_with_another_seed_is_not_exact(junction_stage1):
     # the ego replayed its script exactly (what the old ego-only check looked at); the traffic did not
     assert "ego state" not in x["replay_differences"] and "simulation time" not in x["replay_differences"]
     assert x["replay_first_difference"] == "agent set"
+
+
+def test_restarts_of_generated_traffic_reuse_it_and_replay_exactly(tmp_path, monkeypatch):
+    """With generated traffic the restarts take the stage-1 run's files (a second randomTrips fails this test) and
+    still replay its world exactly; another seed generates its own traffic (its world differs)."""
+    import cosim.traffic as traffic
+
+    spec = ScenarioSpec(os.path.join(ROOT, "networks/junction.net.xml"), None, seconds=12.0, seed=3, warmup_s=4.0)
+    m = load_map(spec.net)
+    d = str(tmp_path)
+    _, _, log = run_scenario(spec, "idm", d, m)
+    generate = traffic.generate_traffic
+    calls = []
+
+    def counted(*a, **k):
+        calls.append(a)
+        return generate(*a, **k)
+
+    monkeypatch.setattr(traffic, "generate_traffic", counted)
+    r = two_stage(spec, "idm", log, m, d, CFG)
+    assert calls == [] and r["replay_exact"] and all(x["replay_exact"] for x in r["restarts"]), r["restarts"]
+    other = two_stage(spec, "idm", log, m, d, CFG, restart_seed=spec.seed + 1)  # the files there are seed 3's
+    assert len(calls) == 1 and not other["replay_exact"]
