@@ -127,6 +127,8 @@ def execute(payload: dict, reference: bytes | None = None) -> dict:
         _, scenario, log = run_scenario(spec, planner, os.path.join(tmp, "run"), m, generated_in=generated_in)
         t2 = time.perf_counter()
         timing["rollout_s"] = round(t2 - t1, 3)
+        if scenario.generated:  # randomTrips ran here, or its files came from the scenario's reference run
+            timing["traffic"] = "copied" if generated_in is not None else "generated"
         out["end_reason"] = log.end_reason
         out["simulated_s"] = round(float(log.times_s[-1] - log.times_s[0]), 2) if log.times_s else 0.0
         if log.error and is_ref:
