@@ -4,8 +4,8 @@
 human's open-loop L2). That rollout does not depend on the planner's, so on a machine with a second
 core it runs beside it instead of after it: the whole command is shorter by the expert's rollout. The
 child is forked before this process starts SUMO (libsumo allows one simulation per process) and gets
-its own scratch folder for the generated traffic (the same files, from the same seed), so the two
-never write the same path; its log comes back packed as one array (cosim.log_stream.pack_log: 0.06 s against
+its own scratch folder for the generated traffic (a copy of the files of the randomTrips `cosim sim` started
+first: cosim.random_trips), so the two never write the same path; its log comes back packed as one array (cosim.log_stream.pack_log: 0.06 s against
 0.21 s for the pickled log of a minute). Same seed, same expert: the log equals a sequential run's
 (tests/test_expert_reference.py).
 
