@@ -70,11 +70,7 @@ def _child(spec, m, tmp: str, conn, frames_conn, parent_ends, split, defer: bool
     try:
         from cosim.session import run_scenario
 
-        def generated_in() -> str | None:  # the rollout's process's randomTrips (None: failed; the parent says why)
-            traffic[1].wait()
-            return traffic[0] if traffic[2].value else None
-
-        _, _, log = run_scenario(spec, "expert", tmp, m, generated_in=generated_in if traffic else None)
+        _, _, log = run_scenario(spec, "expert", tmp, m, generated_in=traffic.folder if traffic else None)
         msg = ("ok", pack_log(log), _score_beside(m, inbox, log, split, defer))
     except InputError as e:
         msg = ("input", str(e), None)
@@ -117,7 +113,7 @@ class _Split:
         with self._lock:
             hi = min(self._v[1], n)
             lo = max(self._v[0], hi - self._size(self._v[0], hi))
-            self._v[1] = min(hi, max(lo, 0))
+            self._v[1] = min(hi, lo)
             return (lo, hi) if lo < hi else None
 
 
@@ -214,15 +210,25 @@ def _joined(beside: dict, tail: list, n: int) -> dict | None:
             "blocks": concat_blocks(blocks) if blocks else None, "split": beside["split"]}
 
 
-def _announce(traffic, shared) -> None:
-    """Tell the child when the rollout's process's randomTrips is done (and whether it succeeded)."""
-    try:
-        traffic.wait()
-        shared[2].value = 1
-    except InputError:
-        pass
-    finally:
-        shared[1].set()
+class _SharedTraffic:
+    """The rollout's process's randomTrips (cosim.random_trips.PendingTraffic), as the child sees it: its folder
+    once a thread here has seen it finish (folder() waits; None if it failed: the rollout's process says why)."""
+
+    def __init__(self, ctx, pending):
+        self.dir, self._ready, self._ok = pending.dir, ctx.Event(), ctx.RawValue("b", 0)
+
+    def announce(self, pending) -> None:
+        try:
+            pending.wait()
+            self._ok.value = 1
+        except InputError:
+            pass
+        finally:
+            self._ready.set()
+
+    def folder(self) -> str | None:
+        self._ready.wait()
+        return self.dir if self._ok.value else None
 
 
 class ExpertReference:
@@ -234,9 +240,7 @@ class ExpertReference:
     def __init__(self, spec, m, defer: bool = False, traffic=None):
         ctx = mp.get_context("fork")
         self._m, self._split = m, _Split(ctx)
-        shared = None
-        if traffic is not None:  # a cosim.random_trips.PendingTraffic: the child copies its files once they exist
-            shared = (traffic.dir, ctx.Event(), ctx.RawValue("b", 0))
+        shared = _SharedTraffic(ctx, traffic) if traffic is not None else None  # the child copies its files
         self._tmp = tempfile.mkdtemp(prefix="cosim-expert-")  # the child's generated traffic; removed here
         self._recv, send = ctx.Pipe(duplex=False)
         frames_r, self._frames = ctx.Pipe(duplex=False)
@@ -249,7 +253,7 @@ class ExpertReference:
                                  name="cosim-expert", daemon=True)
         self._proc.start()
         if shared is not None:  # started after the fork: the child gets no copy of a running thread's state
-            threading.Thread(target=_announce, args=(traffic, shared), daemon=True).start()
+            threading.Thread(target=shared.announce, args=(traffic,), daemon=True).start()
         send.close()
         frames_r.close()
         self._done = False
