@@ -1,7 +1,7 @@
 """SUMO's randomTrips as a subprocess: the seeded background traffic of a net without routes.
 
 Light on purpose (no numpy, no sumolib, no `import sumo`): `cosim sim` starts it before its own imports, so the
-0.6-0.9 s of randomTrips (a Python start, sumolib, duarouter's validation) run while this process imports and loads
+0.7-1.0 s of randomTrips on the roundabout (a Python start, sumolib, duarouter's validation) run while this process imports and loads
 the map, and the expert reference's process copies the same files instead of generating them a second time.
 """
 
