@@ -184,6 +184,7 @@ class PolygonIndex:
         polygons: Sequence[np.ndarray],
         cell_m: float | None = None,
         boundary_eps_m: float = 1e-9,
+        classified: dict | None = None,
     ) -> "PolygonIndex":
         """Build the index.
 
@@ -193,6 +194,8 @@ class PolygonIndex:
             cell_m: grid cell size (m); None: AUTO_CELL_M, grown until the polygons' bounding boxes
                 cover at most MAX_BBOX_CELLS cells (the build's memory bound).
             boundary_eps_m: boundary tolerance (m), see class docstring.
+            classified: :meth:`classified` of an index built from the same polygons and arguments (kept on
+                disk, cosim.scoring.layers): the cell and band classification, the costly part, is not redone.
         """
         if cell_m is not None and not cell_m > 0:
             raise ValueError("cell_m must be > 0")
@@ -236,13 +239,20 @@ class PolygonIndex:
         n_cols = int(np.floor(extent[0] / cell_m)) + 1
         n_rows = int(np.floor(extent[1] / cell_m)) + 1
         edges = (x0, y0, y1, dx, dy, len2)
-        keys, entry_poly, full = classify_cells(offsets, edges, x1, origin, cell_m, n_cols, n_rows, boundary_eps_m)
-        cell_keys, first = np.unique(keys, return_index=True)
-        cell_offsets = np.concatenate([first, [keys.shape[0]]]).astype(np.int64)
-        edge_poly = np.repeat(np.arange(n_poly), counts)
-        b_keys, b_edges = row_bands(y0, y1, edge_poly, origin, cell_m, n_rows, cell_margin_m(boundary_eps_m, cell_m))
-        band_keys, b_first = np.unique(b_keys, return_index=True)
-        band_offsets = np.concatenate([b_first, [b_keys.shape[0]]]).astype(np.int64)
+        if classified is None:
+            keys, entry_poly, full = classify_cells(offsets, edges, x1, origin, cell_m, n_cols, n_rows, boundary_eps_m)
+            cell_keys, first = np.unique(keys, return_index=True)
+            cell_offsets = np.concatenate([first, [keys.shape[0]]]).astype(np.int64)
+            edge_poly = np.repeat(np.arange(n_poly), counts)
+            b_keys, b_edges = row_bands(y0, y1, edge_poly, origin, cell_m, n_rows, cell_margin_m(boundary_eps_m, cell_m))
+            band_keys, b_first = np.unique(b_keys, return_index=True)
+            band_offsets = np.concatenate([b_first, [b_keys.shape[0]]]).astype(np.int64)
+        else:  # the CSR arrays as classified() gave them; the sorted entry keys are their runs
+            c = {k: np.asarray(v).astype(np.int64 if k != "cell_full" else bool) for k, v in classified.items()}
+            cell_keys, cell_offsets, entry_poly, full = c["cell_keys"], c["cell_offsets"], c["cell_polys"], c["cell_full"]
+            band_keys, band_offsets, b_edges = c["band_keys"], c["band_offsets"], c["band_edges"]
+            keys = np.repeat(cell_keys, np.diff(cell_offsets))
+            b_keys = np.repeat(band_keys, np.diff(band_offsets))
 
         return cls(
             cell_m=float(cell_m),
@@ -272,6 +282,16 @@ class PolygonIndex:
             band_edges=_readonly(b_edges.astype(np.int64)),
             band_start=_readonly(_dense_starts(b_keys, n_poly * n_rows)),
         )
+
+    def classified(self) -> dict:
+        """What build(classified=) needs to skip the classification: the cell and band CSR arrays, as int32
+        where they fit (half the bytes on disk; the rest of the index is cheap to rebuild from the polygons)."""
+        out = {}
+        for k in ("cell_keys", "cell_offsets", "cell_polys", "cell_full", "band_keys", "band_offsets", "band_edges"):
+            v = getattr(self, k)
+            small = v.dtype == np.int64 and (v.size == 0 or (v.min() >= 0 and v.max() < 2 ** 31))
+            out[k] = v.astype(np.int32) if small else v
+        return out
 
     # ------------------------------------------------------------ accessors
     @property

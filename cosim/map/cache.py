@@ -75,3 +75,32 @@ def cached_map(path: str, parse):
     except OSError:
         pass
     return m
+
+
+def derived_entry(net_path: str, tag: str, sources: tuple[str, ...]) -> str | None:
+    """Where something derived from a net is kept (the scoring map's polygon classification, cosim.scoring.layers):
+    keyed by the net's bytes, the map modules (as a map entry), the `sources` that derive it and `tag`; None where
+    the cache is off or a file is unreadable."""
+    if os.environ.get("COSIM_MAP_CACHE") == "0":
+        return None
+    try:
+        h = hashlib.sha256()
+        for name in (net_path, *sources):
+            with open(name, "rb") as f:
+                h.update(f.read())
+    except OSError:
+        return None
+    h.update(_sources_digest().encode() + f"v{CACHE_FORMAT}:{tag}".encode())
+    return os.path.join(cache_dir(), "maps", f"{h.hexdigest()[:32]}.{tag}")
+
+
+def write_whole(entry: str, write) -> None:
+    """write(file object) into `entry` whole or not at all (a temporary file, renamed); nothing where it cannot."""
+    try:
+        os.makedirs(os.path.dirname(entry), exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=os.path.dirname(entry), suffix=".tmp")
+        with os.fdopen(fd, "wb") as f:
+            write(f)
+        os.replace(tmp, entry)
+    except OSError:
+        pass

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import weakref
 from dataclasses import dataclass
 
@@ -10,6 +11,7 @@ import numpy as np
 from cosim.arrays import unique
 from cosim.geometry.polygons import PolygonIndex
 
+from cosim.map.cache import derived_entry, write_whole
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
 from cosim.scoring.scene import MapLayer, ScoringAgents, ScoringMap
@@ -34,15 +36,38 @@ class SumoScoringMap:
 
 
 _INDEX: dict[int, tuple[weakref.ref, PolygonIndex]] = {}  # id(MapData) -> its polygon index (MapData is unhashable)
+# from this many scoring polygons on, a net's cell classification is kept on disk beside its parsed map
+# (cosim.map.cache): a 20 x 20 netgenerate grid (17,952 polygons) classifies in ~1.7 s in every process that
+# scores; the project's nets (a few hundred polygons) build their whole index in 13-40 ms
+DISK_INDEX_MIN_POLYGONS = 2000
+_HERE = os.path.dirname(os.path.abspath(__file__))
+_INDEX_SOURCES = tuple(os.path.join(_HERE, "..", *p) for p in (("scoring", "layers.py"), ("geometry", "polygons.py"),
+                                                              ("geometry", "cells.py"), ("arrays.py",)))
+
+
+def _build_index(m: MapData, polys: list) -> PolygonIndex:
+    """PolygonIndex.build(polys), its classification read from the disk cache for a large net (or written there)."""
+    entry = derived_entry(m.path, "polygon-cells.npz", _INDEX_SOURCES) if len(polys) >= DISK_INDEX_MIN_POLYGONS else None
+    if entry is None:
+        return PolygonIndex.build(polys)
+    try:
+        with np.load(entry) as z:
+            return PolygonIndex.build(polys, classified={k: z[k] for k in z.files})
+    except Exception:  # noqa: BLE001 - none yet, damaged, cut short: classify and keep it
+        pass
+    index = PolygonIndex.build(polys)
+    write_whole(entry, lambda f: np.savez(f, **index.classified()))
+    return index
 
 
 def _map_index(m: MapData, polys: list) -> PolygonIndex:
     """The polygon index of a map's scoring polygons, built once per MapData (each planner, the evaluation
-    and the selector ask for a scoring map of the same net; only the route masks differ)."""
+    and the selector ask for a scoring map of the same net; only the route masks differ), and for a large net
+    classified once per net (on disk)."""
     hit = _INDEX.get(id(m))
     if hit is not None and hit[0]() is m:
         return hit[1]
-    index = PolygonIndex.build(polys)
+    index = _build_index(m, polys)
     key = id(m)
     _INDEX[key] = (weakref.ref(m, lambda _ref: _INDEX.pop(key, None)), index)
     return index

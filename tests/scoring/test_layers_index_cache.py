@@ -31,3 +31,55 @@ def test_one_index_per_map_never_another_maps():
     del a, a2, ra1, ra2
     gc.collect()
     assert len(layers._INDEX) == n - 2
+
+
+def _same_index(a, b) -> None:
+    import dataclasses
+
+    import numpy as np
+
+    for f in dataclasses.fields(a):
+        x, y = getattr(a, f.name), getattr(b, f.name)
+        if isinstance(x, np.ndarray):
+            assert x.dtype == y.dtype and np.array_equal(x, y) and not y.flags.writeable, f.name
+        else:
+            assert x == y, f.name
+
+
+def test_a_large_nets_cell_classification_is_kept_on_disk(tmp_path, monkeypatch):
+    """From DISK_INDEX_MIN_POLYGONS polygons on, the cells' classification is written beside the parsed map and
+    read back in a later process instead of classified again (a classification then fails this test), giving the
+    index built from scratch, array for array; a damaged entry is classified again and rewritten."""
+    import glob
+
+    from cosim.geometry import polygons
+
+    monkeypatch.setenv("COSIM_CACHE_DIR", str(tmp_path))
+    monkeypatch.setattr(layers, "DISK_INDEX_MIN_POLYGONS", 1)  # the junction stands in for a large net
+    net = os.path.join(ROOT, "networks", "junction.net.xml")
+    m = load_map(net)
+    fresh = layers.scoring_map(m, _route(m, 0)).smap.index
+    (entry,) = glob.glob(str(tmp_path / "maps" / "*.polygon-cells.npz"))
+    classify = polygons.classify_cells
+
+    def no_classification(*a, **k):
+        raise AssertionError("classified again")
+
+    monkeypatch.setattr(polygons, "classify_cells", no_classification)
+    again = layers.scoring_map(load_map(net), _route(m, 0)).smap.index  # a new MapData: as in another process
+    assert again is not fresh
+    _same_index(fresh, again)
+    with open(entry, "r+b") as f:  # damaged: classified again, rewritten
+        f.truncate(100)
+    monkeypatch.setattr(polygons, "classify_cells", classify)
+    _same_index(fresh, layers.scoring_map(load_map(net), _route(m, 0)).smap.index)
+    monkeypatch.setattr(polygons, "classify_cells", no_classification)
+    _same_index(fresh, layers.scoring_map(load_map(net), _route(m, 0)).smap.index)
+
+
+def test_small_nets_build_their_index_without_the_disk(tmp_path, monkeypatch):
+    monkeypatch.setenv("COSIM_CACHE_DIR", str(tmp_path))
+    m = load_map(os.path.join(ROOT, "networks", "junction.net.xml"))
+    assert m.num_lanes < layers.DISK_INDEX_MIN_POLYGONS
+    layers.scoring_map(m, _route(m, 0))
+    assert not list((tmp_path / "maps").glob("*.polygon-cells.npz")) if (tmp_path / "maps").exists() else True
