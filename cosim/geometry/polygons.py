@@ -199,18 +199,24 @@ class PolygonIndex:
         """
         if cell_m is not None and not cell_m > 0:
             raise ValueError("cell_m must be > 0")
-        rings = []
-        for i, poly in enumerate(polygons):
-            v = np.asarray(poly, dtype=np.float64).reshape(-1, 2)
-            if not np.all(np.isfinite(v)):
-                raise ValueError(f"polygon {i} has non-finite coordinates")
-            if v.shape[0] >= 2 and np.array_equal(v[0], v[-1]):
-                v = v[:-1]
-            rings.append(v)
-        n_poly = len(rings)
-        counts = np.array([r.shape[0] for r in rings], dtype=np.int64)
+        # all rings at once (a per-polygon check cost ~0.3 s on a 20 x 20 grid's 17,952 polygons)
+        arrs = [np.asarray(poly, dtype=np.float64).reshape(-1, 2) for poly in polygons]
+        n_poly = len(arrs)
+        given = np.array([a.shape[0] for a in arrs], dtype=np.int64)
+        flat = np.concatenate(arrs, axis=0) if n_poly and given.sum() else np.zeros((0, 2))
+        bad = ~np.isfinite(flat).all(axis=1)
+        if bad.any():
+            first = int(np.searchsorted(np.cumsum(given), np.flatnonzero(bad)[0], side="right"))
+            raise ValueError(f"polygon {first} has non-finite coordinates")
+        ends = np.cumsum(given)
+        two = given >= 2  # a closed ring (last == first) drops its closing vertex
+        closed = np.zeros(n_poly, bool)
+        closed[two] = (flat[(ends - given)[two]] == flat[ends[two] - 1]).all(axis=1)
+        keep = np.ones(flat.shape[0], bool)
+        keep[ends[closed] - 1] = False
+        counts = given - closed
         offsets = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
-        verts = np.concatenate(rings, axis=0) if n_poly and offsets[-1] else np.zeros((0, 2))
+        verts = flat[keep] if offsets[-1] else np.zeros((0, 2))
 
         # Edge i: vertex i -> next vertex of the same ring (last wraps to the first).
         nxt = np.arange(1, verts.shape[0] + 1, dtype=np.int64)

@@ -208,6 +208,12 @@ def test_input_validation():
         PolygonIndex.build([SQUARE], cell_m=0.0)
     with pytest.raises(ValueError):
         PolygonIndex.build([np.array([[0.0, 0.0], [1.0, math.nan], [1.0, 1.0]])])
+    # the message names the polygon, also after empty and closed ones (the rings are checked all at once)
+    bad = np.array([[0.0, 0.0], [math.inf, 1.0], [1.0, 1.0]])
+    with pytest.raises(ValueError, match="polygon 3 has"):
+        PolygonIndex.build([SQUARE, np.zeros((0, 2)), np.vstack([SQUARE, SQUARE[:1]]), bad, SQUARE])
+    with pytest.raises(ValueError, match="polygon 1 has"):
+        PolygonIndex.build([SQUARE[:3], np.array([[math.nan, 0.0]])])
     with pytest.raises(ValueError):
         PolygonIndex.build([SQUARE]).query(np.zeros((1, 2)), poly_mask=np.ones(2, bool))
 
