@@ -37,8 +37,8 @@ class SumoScoringMap:
 
 _INDEX: dict[int, tuple[weakref.ref, PolygonIndex]] = {}  # id(MapData) -> its polygon index (MapData is unhashable)
 # from this many scoring polygons on, a net's cell classification is kept on disk beside its parsed map
-# (cosim.map.cache): a 20 x 20 netgenerate grid (17,952 polygons) classifies in ~1.7 s in every process that
-# scores; the project's nets (a few hundred polygons) build their whole index in 13-40 ms
+# (cosim.map.cache): a 20 x 20 netgenerate grid (17,952 polygons) builds its index in 1.1-1.3 s in every process that
+# scores, 0.17-0.21 s from the kept classification; the project's nets (a few hundred polygons) in 13-40 ms
 DISK_INDEX_MIN_POLYGONS = 2000
 _HERE = os.path.dirname(os.path.abspath(__file__))
 _INDEX_SOURCES = tuple(os.path.join(_HERE, "..", *p) for p in (("scoring", "layers.py"), ("geometry", "polygons.py"),
