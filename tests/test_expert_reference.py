@@ -49,7 +49,7 @@ def test_the_frames_scored_beside_are_the_scorings_own(spec, nets, tmp_path, def
     defer: the child scores nothing before the end, so this process takes the last frames (the tail split)."""
     from cosim.evaluation.frames import _reference_plans, expert_verdicts, score_frames
 
-    import cosim.expert_reference as er
+    import cosim.evaluation.beside as er
 
     m = load_map(nets["cross"])
     if defer:
@@ -129,9 +129,9 @@ def test_the_split_hands_every_frame_to_exactly_one_process():
     shrink near the meeting point so that the two finish together."""
     import multiprocessing as mp
 
-    from cosim.expert_reference import CHUNK, MIN_CHUNK, _Split
+    from cosim.evaluation.beside import CHUNK, MIN_CHUNK, Split
 
-    split = _Split(mp.get_context("fork"))
+    split = Split(mp.get_context("fork"))
     assert split.front(40) == CHUNK  # open (the rollout goes on): whole chunks
     n, front, back = 100, [(0, CHUNK)], []
     while True:
