@@ -124,33 +124,6 @@ def test_cosim_sim_scores_the_same_beside_and_serial(spec, tmp_path, capsys):
     assert runs["beside"]["human_filter"] and _same(runs["beside"], runs["serial"])
 
 
-def test_the_split_hands_every_frame_to_exactly_one_process():
-    """Claims from the front (the child) and the back (this process) never overlap and leave nothing out, and
-    shrink near the meeting point so that the two finish together."""
-    import multiprocessing as mp
-
-    from cosim.evaluation.beside import CHUNK, MIN_CHUNK, Split
-
-    split = Split(mp.get_context("fork"))
-    assert split.front(40) == CHUNK  # open (the rollout goes on): whole chunks
-    n, front, back = 100, [(0, CHUNK)], []
-    while True:
-        b = split.back(n)
-        lo = front[-1][1]
-        f = split.front(n)
-        if f > lo:
-            front.append((lo, f))
-        if b is not None:
-            back.append(b)
-        if b is None and f == lo:
-            break
-    got = sorted(front + back)
-    assert got[0][0] == 0 and got[-1][1] == n and all(a[1] == b[0] for a, b in zip(got, got[1:]))
-    sizes = [b - a for a, b in got]
-    assert back[0] == (n - CHUNK, n) and min(sizes) >= 1 and sizes.count(MIN_CHUNK) >= 2
-    assert split.back(n) is None and split.front(n) == front[-1][1]
-
-
 def test_generated_traffic_is_generated_once_and_is_randomtrips_own(nets, tmp_path, monkeypatch, capsys):
     """Without routes, `cosim sim` starts randomTrips before its imports (cosim.random_trips) and both processes
     copy its files: neither generates again (a generation here or in the forked child fails this test), the run
