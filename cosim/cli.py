@@ -174,7 +174,7 @@ def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, obse
             t0 = time.perf_counter()
             if beside is not None:
                 expert = beside.result()
-                phase["expert reference (beside the rollout, waited)"] = time.perf_counter() - t0
+                phase["expert reference (beside the rollout, waited; its last frames scored in both processes)"] = time.perf_counter() - t0
             else:
                 _, _, expert = run_scenario(spec, "expert", out, m,
                                             generated_in=traffic.wait if traffic is not None else None)
