@@ -89,7 +89,7 @@ def _traffic_folder(texts: dict | None, tmp: str):
     run: the same net, seed and seconds, so randomTrips' own files), or None (generate it here)."""
     if not texts or set(texts) != set(GENERATED):
         return None
-    folder = os.path.join(tmp, "traffic")
+    folder = os.path.join(tmp, "run")  # the run's own folder: prepare_scenario finds them there, nothing to copy
     os.makedirs(folder, exist_ok=True)
     for name in GENERATED:
         with open(os.path.join(folder, name), "w") as f:

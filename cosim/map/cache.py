@@ -66,14 +66,8 @@ def cached_map(path: str, parse):
     except Exception:  # noqa: BLE001 - none yet, damaged, cut short, another version's classes: parse it
         pass
     m = parse(path)
-    try:
-        os.makedirs(os.path.dirname(entry), exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=os.path.dirname(entry), suffix=".tmp")
-        with os.fdopen(fd, "wb") as f:
-            pickle.dump(m, f, protocol=pickle.HIGHEST_PROTOCOL)
-        os.replace(tmp, entry)  # whole or not at all, also with two processes writing the same net
-    except OSError:
-        pass
+    # whole or not at all, also with two processes writing the same net
+    write_whole(entry, lambda f: pickle.dump(m, f, protocol=pickle.HIGHEST_PROTOCOL))
     return m
 
 
