@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 import math
+import operator
 
 import numpy as np
 
@@ -70,11 +71,16 @@ def float_constants(tr: TrackingReference, h: float, lqr: LQRConfig, bic: Bicycl
             bic.wheel_base_m, bic.max_steering_angle_rad)
 
 
+# the float loop's share of a state row, by plain ints: IntEnum members as indices cost 3.3-5.4 against 1.5-3.7 us a call
+_FLOAT_STATE_COLUMNS = operator.itemgetter(*(int(c) for c in (
+    S.X, S.Y, S.HEADING, S.VELOCITY_X, S.ACCELERATION_X, S.STEERING_ANGLE, S.ANGULAR_VELOCITY)))
+
+
 def float_state(st) -> list:
     """[x, y, heading, v, a, delta, omega, tan(delta)] of a state row (a list of 11 floats): what the float loop
     carries from step to step."""
-    return [st[S.X], st[S.Y], st[S.HEADING], st[S.VELOCITY_X], st[S.ACCELERATION_X], st[S.STEERING_ANGLE],
-            st[S.ANGULAR_VELOCITY], float(np.tan(st[S.STEERING_ANGLE]))]
+    x, y, heading, v, a, delta, omega = _FLOAT_STATE_COLUMNS(st)
+    return [x, y, heading, v, a, delta, omega, float(np.tan(delta))]
 
 
 def track_float_steps(consts: tuple, ref: list, fs: list, ks) -> list[tuple]:
