@@ -48,6 +48,35 @@ def _bare_sumo(net: str, routes: list[str], additional: list[str], seed: int, wa
     return bare_stepping(net, routes, additional, seed, warmup_s, seconds, (lambda: np.sort(data)) if cold else None)
 
 
+def _python_loop_ns(n: int = 200_000) -> float:
+    """ns per iteration of a float loop shaped like the ego's tracker (cosim.control.simulate.track_float_steps)."""
+    x, y, v = 0.0, 0.0, 1.0
+    t0 = time.perf_counter()
+    for _ in range(n):
+        e = (x - 0.3) * 0.9 + (y - 0.1) * 0.2
+        v = v + 0.01 * (1.0 - v) - 1e-4 * e
+        x, y = x + v * 0.1, y + e * 1e-3
+    return 1e9 * (time.perf_counter() - t0) / n
+
+
+def _numpy_call_us(n: int = 50_000) -> float:
+    """us per numpy call on an 8-element array (what the small-batch numpy paths pay per operation)."""
+    a, b = np.arange(8.0), np.ones(8)
+    t0 = time.perf_counter()
+    for _ in range(n):
+        np.add(a, b)
+    return 1e6 * (time.perf_counter() - t0) / n
+
+
+def machine_speed(repeat: int = 5) -> dict:
+    """The machine's phase in two figures that do not depend on this project's code, median of `repeat`: its
+    speed drifts by several times between days here (bare libsumo 0.08-0.64 ms a step), and with it every
+    figure of the bench, so each bench records how fast the interpreter and numpy's dispatch were, at its
+    start and at its end."""
+    return {"python_loop_ns": float(np.median([_python_loop_ns() for _ in range(repeat)])),
+            "numpy_call_us": float(np.median([_numpy_call_us() for _ in range(repeat)]))}
+
+
 def _median_spread(runs: list[dict]) -> dict:
     """Per numeric figure of repeated measurements: the median, and [min, max] under `<key>_spread`."""
     out = dict(runs[-1])
@@ -300,6 +329,7 @@ def _bench(a: argparse.Namespace, res: dict, tmp: str) -> int:
     from cosim.map import load_map
     from cosim.session import ScenarioSpec
 
+    res["machine"]["speed_at_start"] = machine_speed()
     m = load_map(a.net)
     spec = ScenarioSpec(a.net, a.routes, a.seconds, 0, 30.0)
     res["bare_libsumo"] = _bare_sumo(a.net, [a.routes], [], 0, 30.0, a.seconds)
@@ -365,6 +395,7 @@ def _bench(a: argparse.Namespace, res: dict, tmp: str) -> int:
             res["batch"] = _batch_throughput(tmp, os.path.abspath("."))
         except (OSError, KeyError, ValueError) as e:
             res["batch"] = {"error": str(e)}
+    res["machine"]["speed_at_end"] = machine_speed()
     res["targets"] = _check(res)
     os.makedirs(os.path.dirname(a.out) or ".", exist_ok=True)
     with open(a.out, "w") as f:
@@ -468,6 +499,11 @@ def _check(res: dict) -> dict:
 def format_bench(res: dict) -> str:
     L = [f"bench: {res['scenario']['net']} {res['scenario']['seconds']:.0f} s; bare libsumo "
          f"{res['bare_libsumo']['step_ms']:.3f} ms/step ({res['bare_libsumo']['vehicles_at_end']} vehicles at the end)"]
+    sp = [res.get("machine", {}).get(k) for k in ("speed_at_start", "speed_at_end")]
+    if all(sp):
+        L.append("  machine's phase (start / end of the bench): a Python float loop "
+                 f"{sp[0]['python_loop_ns']:.0f} / {sp[1]['python_loop_ns']:.0f} ns an iteration, a numpy call on 8 elements "
+                 f"{sp[0]['numpy_call_us']:.2f} / {sp[1]['numpy_call_us']:.2f} us")
     L.append(f"  {'planner':<10}{'sumo':>7}{'io':>7}{'obs/fr':>8}{'plan':>8}{'ctrl':>7}{'rec':>7}{'step':>7}{'x bare':>8}{'RTF':>8}")
     for p, r in res["planners"].items():
         if "error" in r:

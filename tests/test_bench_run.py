@@ -38,3 +38,8 @@ def test_bench_reports_every_target_and_a_failing_planner_as_missed(tmp_path):
         assert targets[key]["value"] is None and targets[key]["met"] is False
     text = r.stdout
     assert text.count("MISSED") >= 3 and "cosim sim, idm" in text
+    # the machine's phase at the bench's start and end, beside the figures it moves
+    for when in ("speed_at_start", "speed_at_end"):
+        speed = res["machine"][when]
+        assert speed["python_loop_ns"] > 0 and speed["numpy_call_us"] > 0, when
+    assert "machine's phase (start / end of the bench)" in text
