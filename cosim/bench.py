@@ -197,8 +197,13 @@ def _peak_rss_child(net: str, routes: str, planner: str, seconds: float) -> floa
         return float("nan")
 
 
-def _scaling(tmp: str, sizes=(50, 200, 1000), seconds: float = 20.0) -> list[dict]:
-    """A generated grid with increasing demand: bare SUMO vs the evaluator's stepping (idm ego)."""
+# a trip across the scaling grid lasts ~195 s, so a vehicle departing every SCALING_TRIP_S / n s keeps about n on the
+# net after the warm-up (asked 20 / 100 / 300, measured 18 / 94 / 289; the earlier 600 s gave a third of that)
+SCALING_TRIP_S = 195.0
+
+
+def _scaling(tmp: str, sizes=(20, 100, 300), seconds: float = 20.0) -> list[dict]:
+    """A generated grid with about `sizes` vehicles on it: bare SUMO vs the evaluator's stepping (idm ego)."""
     import sumolib
 
     from cosim.session import ScenarioSpec, run_scenario
@@ -212,7 +217,7 @@ def _scaling(tmp: str, sizes=(50, 200, 1000), seconds: float = 20.0) -> list[dic
     out = []
     for n in sizes:
         trips = os.path.join(tmp, f"trips{n}.xml")
-        period = 600.0 / n  # roughly n vehicles present after the warm-up (≈10 min trips)
+        period = SCALING_TRIP_S / n
         subprocess.run([sys.executable, os.path.join(sumo.SUMO_HOME, "tools", "randomTrips.py"), "-n", net, "-o", trips,
                         "--seed", "0", "-b", "0", "-e", "900", "--period", f"{period:.4f}", "--fringe-factor", "1",
                         "--min-distance", "600", "--validate"], check=True, capture_output=True,
