@@ -202,8 +202,9 @@ def _peak_rss_child(net: str, routes: str, planner: str, seconds: float) -> floa
 SCALING_TRIP_S = 195.0
 
 
-def _scaling(tmp: str, sizes=(20, 100, 300), seconds: float = 20.0) -> list[dict]:
-    """A generated grid with about `sizes` vehicles on it: bare SUMO vs the evaluator's stepping (idm ego)."""
+def _scaling(tmp: str, sizes=(20, 100, 300), seconds: float = 20.0, repeat: int = 1) -> list[dict]:
+    """A generated grid with about `sizes` vehicles on it: bare SUMO vs the evaluator's stepping (idm ego), `repeat`
+    alternating pairs (medians, with the spread)."""
     import sumolib
 
     from cosim.session import ScenarioSpec, run_scenario
@@ -222,13 +223,15 @@ def _scaling(tmp: str, sizes=(20, 100, 300), seconds: float = 20.0) -> list[dict
                         "--seed", "0", "-b", "0", "-e", "900", "--period", f"{period:.4f}", "--fringe-factor", "1",
                         "--min-distance", "600", "--validate"], check=True, capture_output=True,
                        env=dict(os.environ, SUMO_HOME=sumo.SUMO_HOME))
-        bare = _bare_sumo(net, [trips], [], 0, 300.0, seconds)
         spec = ScenarioSpec(net, trips, seconds, 0, 300.0)
-        _, _, log = run_scenario(spec, "idm", tmp)
-        st = _stage_table(log)
-        out.append({"target_vehicles": n, "vehicles": bare["vehicles_at_end"], "bare_step_ms": bare["step_ms"],
-                    "evaluator_stepping_ms": st["stepping_ms"], "ratio": st["stepping_ms"] / bare["step_ms"],
-                    "agents_read_per_step": st["mean_agents"]})
+        pairs = []
+        for _ in range(max(repeat, 1)):  # bare and evaluator in turn: the ratio is taken pair by pair (the phase drifts)
+            bare = _bare_sumo(net, [trips], [], 0, 300.0, seconds)
+            st = _stage_table(run_scenario(spec, "idm", tmp)[2])
+            pairs.append({"vehicles": bare["vehicles_at_end"], "bare_step_ms": bare["step_ms"],
+                          "evaluator_stepping_ms": st["stepping_ms"], "ratio": st["stepping_ms"] / bare["step_ms"],
+                          "agents_read_per_step": st["mean_agents"]})
+        out.append({"target_vehicles": n, **_median_spread(pairs)})
     return out
 
 
@@ -395,7 +398,7 @@ def _bench(a: argparse.Namespace, res: dict, tmp: str) -> int:
     res["whole_command"] = {p: _whole_command(a.net, a.routes, p, (short, long_), max(a.repeat, 1), tmp)
                             for p in ("momadv2", "idm") if p in a.planners.split(",")}
     if not a.no_scaling:
-        res["scaling"] = _scaling(tmp)
+        res["scaling"] = _scaling(tmp, repeat=max(a.repeat, 1))
         try:
             res["batch"] = _batch_throughput(tmp, os.path.abspath("."))
         except (OSError, KeyError, ValueError) as e:
@@ -546,8 +549,10 @@ def format_bench(res: dict) -> str:
              f"{res.get('recording_first_open_s', 0):.2f} s once per process for an in-process recorder (hashing the net, the road mesh)")
     L.append(f"  peak worker memory {res['peak_rss_mb']:.0f} MB")
     for r in res.get("scaling", []):
-        L.append(f"  traffic {r['vehicles']:>5} vehicles: bare {r['bare_step_ms']:.3f} ms/step, evaluator stepping "
-                 f"{r['evaluator_stepping_ms']:.3f} ms/step ({r['ratio']:.2f}x), {r['agents_read_per_step']:.0f} agents read")
+        spr = r.get("ratio_spread")
+        L.append(f"  traffic {r['vehicles']:>5.0f} vehicles: bare {r['bare_step_ms']:.3f} ms/step, evaluator stepping "
+                 f"{r['evaluator_stepping_ms']:.3f} ms/step ({r['ratio']:.2f}x" + (f" [{spr[0]:.2f}, {spr[1]:.2f}]" if spr else "")
+                 + f"), {r['agents_read_per_step']:.0f} agents read")
     b = res.get("batch")
     if b and "speedup" in b:
         per = ", ".join(f"{w} workers {b[f'workers_{w}_s']:.1f} s (x{b[f'speedup_{w}']:.2f})"
