@@ -6,6 +6,7 @@ front-bumper centre, the scorer wants the box centre. These helpers are the only
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -56,6 +57,21 @@ def sumo_angle_to_yaw(angle_deg: np.ndarray) -> np.ndarray:
 
 def yaw_to_sumo_angle(yaw_rad: np.ndarray) -> np.ndarray:
     return np.mod(90.0 - np.degrees(yaw_rad), 360.0)
+
+
+_TWO_PI = 2.0 * math.pi
+
+
+def sumo_angle_to_yaw_float(angle_deg: float) -> float:
+    """sumo_angle_to_yaw of one float, on floats: numpy's operations in its order (radians as x * (pi / 180), the
+    remainder with the divisor's sign), so the same bits (tests/test_vehicle_floats.py) at a tenth of the cost
+    of numpy on a scalar (the world converts the ego's angle every step)."""
+    return (math.radians(90.0 - angle_deg) + math.pi) % _TWO_PI - math.pi
+
+
+def yaw_to_sumo_angle_float(yaw_rad: float) -> float:
+    """yaw_to_sumo_angle of one float, on floats (the same bits, as sumo_angle_to_yaw_float)."""
+    return (90.0 - math.degrees(yaw_rad)) % 360.0
 
 
 def wrap_angle(a: np.ndarray) -> np.ndarray:

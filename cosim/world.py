@@ -10,6 +10,7 @@ driver drives it along its route and the world only reads it back.
 from __future__ import annotations
 
 import contextlib
+import math
 import os
 import sys
 import time
@@ -20,7 +21,7 @@ import numpy as np
 
 from cosim.errors import InputError
 from cosim.types import AgentStates, agent_type_of_vclass
-from cosim.vehicle import PACIFICA, sumo_angle_to_yaw, yaw_to_sumo_angle
+from cosim.vehicle import PACIFICA, sumo_angle_to_yaw, sumo_angle_to_yaw_float, yaw_to_sumo_angle_float
 
 EGO_ID = "ego"
 EXPERT_ACCEL_MPS2 = 1.8
@@ -335,14 +336,14 @@ class World:
                 # SUMO 1.28 segfaults stepping an off-lane (moveToXY keepRoute=2) vehicle on its route's last
                 # edge (measured: arterial, generated traffic, seed 2000); end the rollout before that step
                 raise EgoLost("ego left the road network (off every lane at the end of its SUMO route)")
-            x, y, yaw, v = (float(ego_rear_state[i]) for i in range(4))
+            x, y, yaw, v = np.asarray(ego_rear_state, dtype=float)[:4].tolist()
             d = PACIFICA.front_length_m
-            fx, fy = x + d * np.cos(yaw), y + d * np.sin(yaw)  # rear_axle_to_front on floats
+            fx, fy = x + d * math.cos(yaw), y + d * math.sin(yaw)  # rear_axle_to_front on floats
             try:
                 traci.vehicle.setPreviousSpeed(self.ego_id, max(v, 0.0))
                 # lanes are searched within MATCH_RADIUS_M, not SUMO's 100 m: a lane is assigned only within about a
                 # lane width of the ego anyway (farther it is off every lane either way), at half the call's cost
-                traci.vehicle.moveToXY(self.ego_id, "", -1, float(fx), float(fy), float(yaw_to_sumo_angle(yaw)), keepRoute=2,
+                traci.vehicle.moveToXY(self.ego_id, "", -1, fx, fy, yaw_to_sumo_angle_float(yaw), keepRoute=2,
                                        matchThreshold=self.MATCH_RADIUS_M)
             except traci.TraCIException as e:
                 raise EgoLost(f"ego left the road network ({e})") from None
@@ -523,9 +524,9 @@ class World:
         props = self._props_as_agents()
         if props is not None:
             agents = AgentStates.concat(agents, props) if len(agents) else props
-        eyaw = float(sumo_angle_to_yaw(ego[tc.VAR_ANGLE]))
+        eyaw = sumo_angle_to_yaw_float(ego[tc.VAR_ANGLE])
         (fx, fy), d = ego[tc.VAR_POSITION], PACIFICA.front_length_m
-        rear = np.array([fx - d * np.cos(eyaw), fy - d * np.sin(eyaw)])  # front_to_rear_axle on floats
+        rear = np.array([fx - d * math.cos(eyaw), fy - d * math.sin(eyaw)])  # front_to_rear_axle on floats
         ego_ro = EgoReadout(rear, eyaw, ego[tc.VAR_SPEED], ego[tc.VAR_ACCELERATION],
                             ego[tc.VAR_ROAD_ID], ego[tc.VAR_LANE_ID])
         tls = tuple(traci.trafficlight.getRedYellowGreenState(t) for t in self.tls_ids)
