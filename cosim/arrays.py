@@ -10,13 +10,16 @@ scorer and the planner's checks deduplicate (44 vs 15 us, 1.2 ms vs 0.14 ms), an
 trajectory scored with others could differ in the last bits from the same trajectory scored alone. With it
 the scoring gives the same bits however a rollout's frames are cut into batches (tests/test_arrays.py,
 tests/evaluation/test_rollout_scores.py).
+
+``unwrap`` is ``np.unwrap(p, axis=-1)`` for float arrays: its operations in its order, without the generic set-up
+that made it ~60 us on a plan's 13 headings (every plan resampled for tracking unwraps its headings).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["row_product", "unique"]
+__all__ = ["row_product", "unique", "unwrap"]
 
 
 def unique(a) -> np.ndarray:
@@ -34,3 +37,23 @@ def row_product(x: np.ndarray, m: np.ndarray) -> np.ndarray:
     """``x @ m`` for ``x (..., n)`` and ``m (n, k)``, each output a plain sum over n in index order (einsum):
     independent of the other rows (~10x BLAS's time on 240 rows of 40; a few us on the scorer's batches)."""
     return np.einsum("...j,jk->...k", x, m)
+
+
+_PI, _TWO_PI = np.pi, 2 * np.pi  # np.unwrap's period (2 pi), its half and its discontinuity (pi)
+
+
+def unwrap(p: np.ndarray) -> np.ndarray:
+    """np.unwrap(p, axis=-1) of a float array (the same bits): steps larger than pi corrected by multiples of 2 pi,
+    a step of exactly +pi kept, -pi kept."""
+    p = np.asarray(p, dtype=np.float64)
+    dd = p[..., 1:] - p[..., :-1]
+    up = p.copy()
+    if (np.abs(dd) < _PI).all():  # nothing to correct (a plan's usual headings; NaN is not): np.unwrap adds zeros
+        up[..., 1:] += 0.0
+        return up
+    ddmod = np.mod(dd + _PI, _TWO_PI) - _PI
+    ddmod[(ddmod == -_PI) & (dd > 0)] = _PI
+    ph_correct = ddmod - dd
+    ph_correct[np.abs(dd) < _PI] = 0.0
+    up[..., 1:] = p[..., 1:] + ph_correct.cumsum(-1)
+    return up

@@ -1,9 +1,12 @@
-"""cosim.arrays: unique against numpy's own np.unique (the call it stands in for); row_product against x @ m."""
+"""cosim.arrays: unique and unwrap against numpy's own np.unique and np.unwrap (the calls they stand in for);
+row_product against x @ m."""
+
+import math
 
 import numpy as np
 import pytest
 
-from cosim.arrays import row_product, unique
+from cosim.arrays import row_product, unique, unwrap
 
 
 @pytest.mark.parametrize("n, high", [(0, 1), (1, 5), (2, 1), (7, 3), (300, 40), (5000, 100000)])
@@ -31,3 +34,26 @@ def test_row_product_is_the_matmul_and_each_row_its_own(n, k):
         np.testing.assert_array_equal(row_product(x[i0:i1], m), full[i0:i1])
     np.testing.assert_array_equal(row_product(x[7], m), full[7])  # a single signal (n,)
 
+
+
+def _unwrap_cases():
+    rng = np.random.default_rng(3)
+    pi = math.pi
+    yield from (rng.uniform(-4, 4, 13), rng.uniform(-20, 20, (15, 13)), np.cumsum(rng.uniform(-3.5, 3.5, (3, 4, 13)), -1),
+                np.cumsum(rng.uniform(-0.3, 0.3, (15, 13)), -1),  # no step to correct (the fast path)
+                np.array([0.0, pi, 0.0, -pi, 2 * pi, 0.0]), np.array([0.1, 0.1 + pi, 0.1, 0.1 - pi]),  # steps of exactly pi
+                np.array([-0.0, -0.0, 0.1, -0.0]), np.array([0.3, -0.0]),  # negative zeros: np.unwrap adds +0.0 after the first
+                np.array([1.0]), np.zeros((4, 0)))
+    for _ in range(500):  # sums of multiples of pi, some nudged by 1e-9: the boundary cases
+        yield np.cumsum(rng.choice([-pi, pi, 0.0, 2 * pi, -2 * pi, 0.1], 12) + rng.normal(0, 1e-9, 12) * rng.integers(0, 2, 12))
+
+
+def test_unwrap_is_numpys_bits():
+    for c in _unwrap_cases():
+        want, got = np.unwrap(c, axis=-1), unwrap(c)
+        assert got.shape == want.shape and np.array_equal(got.view(np.int64), want.view(np.int64)), c
+
+
+def test_unwrap_propagates_nan_as_numpy_does():
+    for c in (np.array([0.1, np.nan, 0.2, 0.3]), np.array([[0.1, 0.2, np.nan], [0.0, 0.1, 0.2]])):
+        assert np.array_equal(unwrap(c), np.unwrap(c, axis=-1), equal_nan=True)

@@ -11,6 +11,7 @@ import operator
 
 import numpy as np
 
+from cosim.arrays import unwrap
 from cosim.control.bicycle import BicycleConfig
 from cosim.control.lqr import LQRConfig, TrackingReference, fit_reference_profiles, lateral_command
 from cosim.control.state import N_STATE
@@ -226,7 +227,7 @@ def interpolate_poses(times_s: np.ndarray, poses: np.ndarray, query_s: np.ndarra
     lo = hi - 1
     w = ((q - times[lo]) / (times[hi] - times[lo]))[:, None]
     vals = poses.copy()
-    vals[..., 2] = np.unwrap(poses[..., 2], axis=-1)
+    vals[..., 2] = unwrap(poses[..., 2])
     out = vals[..., lo, :] * (1.0 - w) + vals[..., hi, :] * w
     out[..., 2] = wrap_angle(out[..., 2])
     return out
