@@ -48,12 +48,13 @@ def unwrap(p: np.ndarray) -> np.ndarray:
     p = np.asarray(p, dtype=np.float64)
     dd = p[..., 1:] - p[..., :-1]
     up = p.copy()
-    if (np.abs(dd) < _PI).all():  # nothing to correct (a plan's usual headings; NaN is not): np.unwrap adds zeros
+    small = np.abs(dd) < _PI  # steps np.unwrap leaves alone (NaN is not one)
+    if small.all():  # nothing to correct (a plan's usual headings): np.unwrap adds a cumsum of zeros
         up[..., 1:] += 0.0
         return up
     ddmod = np.mod(dd + _PI, _TWO_PI) - _PI
     ddmod[(ddmod == -_PI) & (dd > 0)] = _PI
     ph_correct = ddmod - dd
-    ph_correct[np.abs(dd) < _PI] = 0.0
+    ph_correct[small] = 0.0
     up[..., 1:] = p[..., 1:] + ph_correct.cumsum(-1)
     return up
