@@ -326,11 +326,12 @@ class TrackingReference:
         win = np.minimum(ks[:, None] + np.arange(n_h)[None, :], ref_idx[:, None])  # (T, n_h)
         kappa = curv_prof[:, win].transpose(2, 1, 0)  # (n_h, T, B)
         self.sums, w = lateral_sums(n_h)
-        # (5, T, B): sum_i kappa_i w_i, accumulated in index order (elementwise, so any batch gives the same bits)
-        acc = kappa[0][None] * w[:, 0, None, None]
-        for i in range(1, n_h):
-            acc = acc + kappa[i][None] * w[:, i, None, None]
-        self.k0, self.k1, self.ka, self.kb, self.kc = acc
+        # (5, T, B): sum_i kappa_i w_i, accumulated in index order: the products laid out C-contiguous, so the
+        # reduction over their outermost axis adds the rows one after the other, elementwise (kappa's own layout,
+        # a transposed view, let numpy reduce along memory and changed the bits with the batch); any batch gives
+        # the same bits (tests/control/test_simulate.py), in 2 calls instead of 2 a term
+        prods = np.multiply(kappa[:, None], w.T[:, :, None, None], order="C")
+        self.k0, self.k1, self.ka, self.kb, self.kc = np.add.reduce(prods, axis=0)
         b_lon = n_h * self.dt
         self.gain_lon = -1.0 / (b_lon * cfg.q_longitudinal * b_lon + cfg.r_longitudinal) * b_lon * cfg.q_longitudinal
         self.beta2 = n_h * self.dt

@@ -187,3 +187,31 @@ def test_small_batches_on_floats_are_the_numpy_loop_to_the_bit(seed, steer):
     np.testing.assert_array_equal(_track_floats(*args), _track(*args))
     small = simulate(ref[:FLOAT_LOOP_MAX_BATCH], init[:FLOAT_LOOP_MAX_BATCH])
     np.testing.assert_array_equal(small, simulate(ref, init)[:FLOAT_LOOP_MAX_BATCH])
+
+
+def test_the_reference_curvature_sums_are_index_ordered_and_batch_invariant():
+    """TrackingReference's five curvature sums: kappa_0 w_0 + kappa_1 w_1 + ... added in index order (NAVSIM's step
+    products summed as they come), the same bits for a proposal alone and in a batch."""
+    from cosim.control.lqr import LQRConfig, TrackingReference, fit_reference_profiles, lateral_sums
+
+    rng = np.random.default_rng(11)
+    x = np.cumsum(rng.uniform(0.5, 1.5, (24, 41)), 1)
+    y = np.cumsum(rng.normal(0, 0.3, (24, 41)), 1)
+    ref = np.stack([x, y, np.arctan2(np.gradient(y, axis=1), np.gradient(x, axis=1))], -1)
+    prof = fit_reference_profiles(ref, 0.1)
+    tr = TrackingReference(ref, prof)
+    n_h = LQRConfig().tracking_horizon
+    t = prof.curvature_1pm.shape[1]
+    _, w = lateral_sums(n_h)
+    for b in (0, 7, 23):
+        for k in (0, 17, t - 1):
+            idx = [min(k + i, min(k + n_h, t - 1)) for i in range(n_h)]
+            kap = prof.curvature_1pm[b, idx].tolist()
+            for j, got in enumerate((tr.k0, tr.k1, tr.ka, tr.kb, tr.kc)):
+                want = kap[0] * float(w[j, 0])
+                for i in range(1, n_h):
+                    want = want + kap[i] * float(w[j, i])
+                assert got[k, b] == want, (b, k, j)
+    alone = TrackingReference(ref[7:8], fit_reference_profiles(ref[7:8], 0.1))
+    for a, b in zip((alone.k0, alone.k1, alone.ka, alone.kb, alone.kc), (tr.k0, tr.k1, tr.ka, tr.kb, tr.kc)):
+        assert np.array_equal(a[:, 0], b[:, 7])
