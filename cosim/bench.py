@@ -166,7 +166,7 @@ def _score_costs(log, m, expert) -> dict:
     # the NAVSIM subscores alone: two proposals (reference, agent) per frame, scenes given
     layers = scoring_map(m, log.route)
     lights = LaneLights(m)
-    red = layers.red_light_mask(np.stack([lights.lane_states(t) for t in log.tls]))
+    red = layers.red_light_mask(lights.lane_states_many(log.tls))
     ego = np.asarray(log.ego)
     steps = fr["steps"]
     scenes = [ScoringScene(layers.smap, agents_from_frames(log.agents[k:k + 41], red[k:k + 41])) for k in steps]

@@ -39,6 +39,15 @@ class LaneLights:
         out[self._has] = vals
         return out
 
+    def lane_states_many(self, tls_seq) -> np.ndarray:
+        """(T, L) lane_states of every instant's per-TLS strings; each distinct tuple is converted once (a
+        rollout's lights change a few times a minute, so a 60 s log has a handful of distinct ones in 600)."""
+        index: dict[tuple, int] = {}
+        rows = [index.setdefault(tuple(t), len(index)) for t in tls_seq]
+        if not rows:
+            return np.zeros((0, self._m.num_lanes), np.int8)
+        return np.stack([self.lane_states(t) for t in index])[rows]
+
 
 class ObservationBuilder:
     """Per-rollout precomputation (polyline tables) + the per-frame vectorised selection."""

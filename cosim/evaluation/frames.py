@@ -101,8 +101,7 @@ def human_plans(log: RolloutLog, expert: RolloutLog, steps: np.ndarray, n_poses:
 def red_mask(log: RolloutLog, m: MapData, layers, k0: int = 0, k1: int | None = None) -> np.ndarray:
     """(S, P) red on-route connector polygons of this rollout at every instant (instants k0 .. k1 - 1 only, when
     given: the rows are per instant)."""
-    lights = LaneLights(m)
-    return layers.red_light_mask(np.stack([lights.lane_states(t) for t in log.tls[k0:k1]]))
+    return layers.red_light_mask(LaneLights(m).lane_states_many(log.tls[k0:k1]))
 
 
 class ExpertVerdicts:

@@ -117,3 +117,20 @@ def test_each_connector_reads_its_own_traffic_light(arterial):
             elif kind != PolylineKind.CONNECTOR_CENTER:
                 assert st == TLState.NONE, lid
         assert seen > 5
+
+
+def test_a_logs_lane_states_are_each_instants_own(arterial):
+    """lane_states_many (the scorer's red masks of a whole log) gives every instant its own lights, in order,
+    however often a tuple repeats and whether the log holds tuples or (a recording's) lists."""
+    m, _, root = arterial
+    strings = _light_strings(m, root)
+    a = tuple(strings[t] for t in m.tls_ids)
+    b = tuple(s[::-1] for s in a)
+    c = tuple(s.replace("G", "r") for s in a)
+    seq = [a, a, b, list(a), c, b, b, a]
+    got = LaneLights(m).lane_states_many(seq)
+    expected = np.stack([LaneLights(m).lane_states(tuple(t)) for t in seq])
+    assert got.dtype == np.int8 and got.shape == (len(seq), m.num_lanes)
+    assert len({r.tobytes() for r in expected}) == 3  # the three light sets differ on some connector
+    np.testing.assert_array_equal(got, expected)
+    assert LaneLights(m).lane_states_many([]).shape == (0, m.num_lanes)
