@@ -68,8 +68,8 @@ class RuleSelector:
         view = self._planning_view(obs)
         scores = score_executed(view, poses_world, self.layers, self.m.num_lanes, self.scorer, self.cfg.plan_dt_s,
                                 self.cfg.braking_mps2)
-        if self.cfg.red_whole_plan:
-            scores = {**scores, "tlc": scores["tlc"] * ~self._red_after_horizon(view, poses_world)}
+        late = self._late_slow(poses_world) if self.cfg.red_whole_plan else None
+        mc = end = None
         if must_comply is not None and self.cfg.stop_margin_m > 0 and np.any(must_comply):
             # the tracker lets a stopping ego roll on ~1 m after its plan stands (its speed decays, measured on the
             # arterial: 1.1 m in 5 s): a stop candidate must stand stop_margin_m short of a red connector
@@ -77,8 +77,18 @@ class RuleSelector:
             end = poses_world[mc, -1].copy()
             end[:, 0] += self.cfg.stop_margin_m * np.cos(end[:, 2])
             end[:, 1] += self.cfg.stop_margin_m * np.sin(end[:, 2])
+        # both red tests in one query: each pose's answer is its own (_on_red)
+        n_late = 0 if late is None else len(late[0])
+        queries = [q for q in ((None if late is None else late[2]), end) if q is not None and len(q)]
+        hits = self._on_red(view, np.concatenate(queries)) if queries else np.zeros(0, bool)
+        if late is not None:
+            which, t = late[:2]
+            red_late = np.zeros(len(poses_world), bool)
+            red_late[unique(which[hits[:n_late]] // t)] = True
+            scores = {**scores, "tlc": scores["tlc"] * ~red_late}
+        if mc is not None:
             tlc = scores["tlc"].copy()
-            tlc[mc] *= ~self._on_red(view, end)
+            tlc[mc] *= ~hits[n_late:]
             # the margin is a preference, not a rule: where it alone would leave no candidate passing TLC, the ranking
             # would drop TLC and drive on through the red (measured: unseen_grid, seed 2023, the ego standing within
             # 1.5 m of the line at 0.9 m/s when the light turned red, then 10 s through it)
@@ -112,28 +122,25 @@ class RuleSelector:
         mp = obs.map
         return replace(obs, map=replace(mp, tl_state=np.where(stop, TLState.RED, mp.tl_state).astype(mp.tl_state.dtype)))
 
-    def _red_after_horizon(self, view: Observation, poses_world: np.ndarray) -> np.ndarray:
-        """(N,) bool: a waypoint after the 4 s scoring horizon where the plan is slower than red_creep_mps puts
-        the ego's box on a red on-route connector (the lights as now). Why: a plan that brakes gently passes a
-        4 s TLC while it will stop beyond the stop line; re-planned every 0.5 s, the rules kept choosing such
-        plans and the ego crept into the junction on red (measured: suites/unseen.toml's grid, seed 2005: 6.5
-        m/s at yellow, 0.7 m/s^2 of braking, 37 s standing past the line, TLC 0.34), where a mode that stops in
-        time existed. Only slow waypoints: a plan still fast there is re-planned before it reaches the light
-        (flagging those too braked earlier and harder for every red ahead: default suite -0.004 EPDMS, HC)."""
+    def _late_slow(self, poses_world: np.ndarray) -> tuple[np.ndarray, int, np.ndarray]:
+        """The waypoints the red-after-horizon rule tests: (M,) their flat (candidate, waypoint) indices among the
+        (N, t) waypoints after the 4 s scoring horizon, t, and their (M, 3) poses. The rule: a waypoint after the
+        horizon where the plan is slower than red_creep_mps must not put the ego's box on a red on-route connector
+        (the lights as now; rank() asks _on_red). Why: a plan that brakes gently passes a 4 s TLC while it will stop
+        beyond the stop line; re-planned every 0.5 s, the rules kept choosing such plans and the ego crept into the
+        junction on red (measured: suites/unseen.toml's grid, seed 2005: 6.5 m/s at yellow, 0.7 m/s^2 of braking,
+        37 s standing past the line, TLC 0.34), where a mode that stops in time existed. Only slow waypoints: a plan
+        still fast there is re-planned before it reaches the light (flagging those too braked earlier and harder for
+        every red ahead: default suite -0.004 EPDMS, HC)."""
         k0 = int(round(self.scorer.horizon_steps * self.scorer.dt_s / self.cfg.plan_dt_s))
         late = poses_world[:, k0:]
         n, t = late.shape[:2]
-        out = np.zeros(n, bool)
         if t == 0:
-            return out
+            return np.zeros(0, int), 1, np.zeros((0, 3))
         step = np.linalg.norm(np.diff(poses_world[:, k0 - 1:, :2], axis=1), axis=-1)  # (N, t) m per waypoint
         slow = step < self.cfg.red_creep_mps * self.cfg.plan_dt_s
-        if not slow.any():
-            return out
         which = np.flatnonzero(slow.reshape(-1))  # (cand, waypoint) entries to test: the slow ones only
-        hit = self._on_red(view, late.reshape(-1, 3)[which])
-        out[unique(which[hit] // t)] = True
-        return out
+        return which, t, late.reshape(-1, 3)[which]
 
     def _on_red(self, view: Observation, poses: np.ndarray) -> np.ndarray:
         """(K,3) world poses -> (K,) bool: the ego's box (its corners and front and rear middles) on a red on-route

@@ -2,7 +2,7 @@
 
 from cosim.control.bicycle import BicycleConfig, propagate
 from cosim.control.lqr import LQRConfig, ReferenceProfiles, fit_reference_profiles, lqr_control
-from cosim.control.simulate import bicycle_step_s, interpolate_poses, plan_to_reference, simulate
+from cosim.control.simulate import bicycle_step_s, interpolate_poses, plan_to_reference, plans_to_reference, simulate
 from cosim.control.state import N_STATE, StateIndex, make_state, make_states
 
 __all__ = [
@@ -18,6 +18,7 @@ __all__ = [
     "make_state",
     "make_states",
     "plan_to_reference",
+    "plans_to_reference",
     "propagate",
     "simulate",
 ]

@@ -244,13 +244,29 @@ def plan_to_reference(
 
     The current ego pose is prepended at t = 0 and the sequence is resampled at
     0, dt_s, ..., horizon_s (T = horizon_s / dt_s); times past the plan's end hold its last pose.
-    Also accepts plan_poses (B, N, 3) -> (B, T+1, 3).
+    Also accepts plan_poses (B, N, 3) -> (B, T+1, 3), from one ego_state (11,) or one each (B, 11).
     """
     plan = np.asarray(plan_poses, dtype=np.float64)
     ego = np.asarray(ego_state, dtype=np.float64)
     n = plan.shape[-2]
-    start = np.broadcast_to(ego[[S.X, S.Y, S.HEADING]], plan.shape[:-2] + (1, 3))
+    start = np.broadcast_to(ego[..., None, [S.X, S.Y, S.HEADING]], plan.shape[:-2] + (1, 3))
     poses = np.concatenate([start, plan], axis=-2)
     times = dt_plan_s * np.arange(n + 1)
     n_out = int(round(horizon_s / dt_s))
     return interpolate_poses(times, poses, dt_s * np.arange(n_out + 1))
+
+
+def plans_to_reference(ego_states: np.ndarray, plans: list, dts_s: list, horizon_s: float = 4.0,
+                       dt_s: float = 0.1) -> np.ndarray:
+    """plan_to_reference of B plans, each from its own ego state (B, 11) at its own spacing, in one call per
+    (pose count, spacing) instead of one per plan: (B, T+1, 3), row b the bits of plan_to_reference(ego_states[b],
+    plans[b], dts_s[b]) (every operation is row by row; tests/control/test_simulate.py)."""
+    ego = np.asarray(ego_states, dtype=np.float64)
+    n_out = int(round(horizon_s / dt_s))
+    out = np.empty((len(plans), n_out + 1, 3))
+    groups: dict[tuple, list[int]] = {}
+    for b, (p, d) in enumerate(zip(plans, dts_s)):
+        groups.setdefault((np.shape(p), float(d)), []).append(b)
+    for (_, d), rows in groups.items():
+        out[rows] = plan_to_reference(ego[rows], np.stack([plans[b] for b in rows]), d, horizon_s, dt_s)
+    return out

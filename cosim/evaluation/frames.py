@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cosim.control import plan_to_reference, simulate
+from cosim.control import plans_to_reference, simulate
 from cosim.scoring.layers import RolloutAgents, scoring_map
 from cosim.map.netmap import MapData
 from cosim.observation import LaneLights, ObservationBuilder
@@ -245,8 +245,8 @@ def score_frame_block(log: RolloutLog, m: MapData, layers, frames: list, plans: 
     init = np.concatenate([ego[steps]] * len(groups))
     dts = [[PLAN_DT_S] * n, [PLAN_DT_S if is_expert else f.plan_dt_s for f in frames]] + \
         ([[PLAN_DT_S] * n] if rebased is not None else [])  # each plan at its own spacing
-    ref_poses = np.stack([plan_to_reference(ego[k], p, dt, horizon, cfg.dt_s)
-                          for g, gd in zip(groups, dts) for k, p, dt in zip(steps, g, gd)])
+    ref_poses = plans_to_reference(np.concatenate([ego[steps]] * len(groups)), [p for g in groups for p in g],
+                                   [dt for gd in dts for dt in gd], horizon, cfg.dt_s)
     sim = simulate(ref_poses, init, cfg.dt_s).reshape(len(groups), n, T, -1)
     table = RolloutAgents(log.agents[k0:k1])  # one scatter per instant; each window is a slice
     scenes = [ScoringScene(layers.smap, table.window(k - k0, red[k - off:k - off + T], T)) for k in steps]

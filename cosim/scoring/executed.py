@@ -68,7 +68,9 @@ def score_executed_many(observations: list, poses: np.ndarray, layers, num_lanes
     normaliser (the group's best progress) copies do not change. Identical results to scoring frame by frame."""
     F, N = poses.shape[:2]
     horizon_s = scorer.horizon_steps * scorer.dt_s
-    refs = np.stack([plan_to_reference(o.ego_state, p, plan_dt_s, horizon_s, scorer.dt_s) for o, p in zip(observations, poses)])
+    egos = np.repeat(np.stack([o.ego_state for o in observations]), N, axis=0)  # each proposal from its frame's ego
+    refs = plan_to_reference(egos, np.asarray(poses, dtype=np.float64).reshape(F * N, *poses.shape[2:]), plan_dt_s,
+                             horizon_s, scorer.dt_s).reshape(F, N, -1, 3)
     first, inverse = distinct_rows(refs.reshape(F, N, -1))
     counts = [len(u) for u in first]
     init = np.repeat(np.stack([o.ego_state for o in observations]), counts, axis=0)

@@ -3,7 +3,15 @@
 import numpy as np
 import pytest
 
-from cosim.control import StateIndex as S, interpolate_poses, make_state, make_states, plan_to_reference, simulate
+from cosim.control import (
+    StateIndex as S,
+    interpolate_poses,
+    make_state,
+    make_states,
+    plan_to_reference,
+    plans_to_reference,
+    simulate,
+)
 from cosim.vehicle import PACIFICA, wrap_angle
 
 DT = 0.1
@@ -215,3 +223,30 @@ def test_the_reference_curvature_sums_are_index_ordered_and_batch_invariant():
     alone = TrackingReference(ref[7:8], fit_reference_profiles(ref[7:8], 0.1))
     for a, b in zip((alone.k0, alone.k1, alone.ka, alone.kb, alone.kc), (tr.k0, tr.k1, tr.ka, tr.kb, tr.kc)):
         assert np.array_equal(a[:, 0], b[:, 7])
+
+
+def test_many_plans_to_references_at_once_are_each_plans_own_bits():
+    """plans_to_reference (the scorer's frames, PDM-Closed's proposals) gives every plan the bits plan_to_reference
+    gives it alone: plans of different lengths and spacings, each from its own ego state, some crossing the
+    +-pi heading seam (np.unwrap's correcting path) beside others that do not (its plain path)."""
+    rng = np.random.default_rng(7)
+    egos, plans, dts = [], [], []
+    for b in range(30):
+        n, dt = (8, 0.5) if b % 3 else (12, 0.5) if b % 2 else (40, 0.1)
+        ego = make_state(*rng.uniform(-50, 50, 2), rng.uniform(-np.pi, np.pi), rng.uniform(0, 15))
+        yaw = ego[S.HEADING] + np.cumsum(rng.normal(0, 0.4 if b % 4 == 0 else 0.02, n))
+        if b % 5 == 0:
+            yaw = np.pi - 0.05 + 0.02 * np.arange(n)  # across the seam
+        step = rng.uniform(0.0, 6.0) * dt
+        xy = ego[:2] + np.cumsum(step * np.stack([np.cos(yaw), np.sin(yaw)], 1), 0)
+        egos.append(ego)
+        plans.append(np.column_stack([xy, wrap_angle(yaw)]))
+        dts.append(dt)
+    got = plans_to_reference(np.stack(egos), plans, dts, 4.0, 0.1)
+    want = np.stack([plan_to_reference(e, p, d, 4.0, 0.1) for e, p, d in zip(egos, plans, dts)])
+    assert got.shape == (30, 41, 3)
+    assert got.tobytes() == want.tobytes()
+    # and one ego state per plan of a (B, N, 3) batch, as PDM-Closed's frames ask
+    same = [b for b in range(30) if dts[b] == 0.5 and len(plans[b]) == 8]
+    batch = plan_to_reference(np.stack([egos[b] for b in same]), np.stack([plans[b] for b in same]), 0.5, 4.0, 0.1)
+    assert batch.tobytes() == want[same].tobytes()

@@ -378,6 +378,28 @@ def test_rules_see_a_red_light_the_plan_reaches_after_the_scoring_horizon(nets):
     assert got[False][0] == 0 and list(got[False][1]) == [1.0, 1.0, 1.0]
 
 
+def test_the_red_tests_of_both_rules_are_one_query_with_each_poses_own_answer(nets):
+    """rank() asks _on_red once for the red-after-horizon waypoints and the stop candidates' margin poses together:
+    every pose's answer must be the one it gets alone, whatever poses share its query (near or far, on or off
+    red), and a stop candidate's TLC with both rules on is what the two rules give one after the other."""
+    from planner.select import RuleSelector
+
+    m, route, obs, cands = _red_scene(nets)
+    sel = RuleSelector(m, route)
+    poses = np.concatenate([cands.reshape(-1, 3), cands[:, -1] + np.array([400.0, 0.0, 0.0])])
+    alone = np.array([sel._on_red(obs, p[None])[0] for p in poses])
+    assert alone.any() and not alone.all()
+    np.testing.assert_array_equal(sel._on_red(obs, poses), alone)
+    np.testing.assert_array_equal(sel._on_red(obs, poses[::-1]), alone[::-1])
+    # both rules at once: the gentle plan (0) fails after the horizon; the standing plan (1) as a stop candidate
+    # keeps TLC (it stands 2 m short of the line, beyond the 1.5 m margin), the fast one (2) is not held back
+    rank, rule = sel.rank(obs, cands, np.full(3, 1.0 / 3.0), None, np.array([False, True, False]))
+    assert list(sel.last_scores["tlc"]) == [0.0, 1.0, 1.0]
+    end = cands[1, -1].copy()
+    end[:2] += sel.cfg.stop_margin_m * np.array([np.cos(end[2]), np.sin(end[2])])
+    assert not sel._on_red(obs, end[None])[0]
+
+
 def test_the_redplan_option_reaches_the_rules(nets):
     from planner.agent import MomADv2Planner
 
