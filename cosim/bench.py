@@ -150,10 +150,11 @@ def _stage_table(log) -> dict:
 
 
 def _score_costs(log, m, expert) -> dict:
-    from cosim.evaluation.frames import FRAME_BLOCK, score_frames
+    from cosim.evaluation.frames import FRAME_BLOCK, frame_inputs, reference_plans, score_frames
     from cosim.evaluation.report import evaluate
     from cosim.observation import LaneLights
     from cosim.scoring.layers import agents_from_frames, scoring_map
+    from cosim.scoring.config import ScorerConfig
     from cosim.scoring.scene import SceneBatch, ScoringScene
     from cosim.scoring.scorer import score_proposal_batch
 
@@ -163,6 +164,13 @@ def _score_costs(log, m, expert) -> dict:
     t0 = time.perf_counter()
     fr = score_frames(log, m, expert)
     frames_s = time.perf_counter() - t0
+    # of which PDM-Closed re-planned at every scored frame (the EP normaliser): the same frames, planned alone
+    T = ScorerConfig().n_samples
+    scored = [f for f in log.frames if f.step + T - 1 < len(log.ego)][:fr["n_scored"]]
+    inputs = [frame_inputs(log, f, int(f.step)) for f in scored]
+    t0 = time.perf_counter()
+    reference_plans(m, log.route, log.seed, inputs)
+    ref_s = time.perf_counter() - t0
     # the NAVSIM subscores alone: two proposals (reference, agent) per frame, scenes given
     layers = scoring_map(m, log.route)
     lights = LaneLights(m)
@@ -181,7 +189,8 @@ def _score_costs(log, m, expert) -> dict:
     sub_s = time.perf_counter() - t0
     n = max(len(steps), 1)
     return {"frames": int(n), "score_subscores_ms": 1000 * sub_s / n, "score_frames_ms": 1000 * frames_s / n,
-            "score_all_ms": 1000 * all_s / n, "epdms": s.get("epdms")}
+            "score_all_ms": 1000 * all_s / n, "score_reference_ms": 1000 * ref_s / max(len(scored), 1),
+            "epdms": s.get("epdms")}
 
 
 def _peak_rss_child(net: str, routes: str, planner: str, seconds: float) -> float:
@@ -532,7 +541,8 @@ def format_bench(res: dict) -> str:
     if "scoring" in res:
         s = res["scoring"]
         L.append(f"  scoring per frame: subscores {s['score_subscores_ms']:.2f} ms (16 frames a call), both views + PDM reference "
-                 f"{s['score_frames_ms']:.2f} ms, everything {s['score_all_ms']:.2f} ms ({s['frames']} frames)")
+                 f"{s['score_frames_ms']:.2f} ms (of which re-planning PDM-Closed for the EP reference "
+                 f"{s.get('score_reference_ms', float('nan')):.2f} ms), everything {s['score_all_ms']:.2f} ms ({s['frames']} frames)")
     if "momadv2_latency" in res:
         q = res["momadv2_latency"]
         L.append(f"  MomADv2 latency (1 thread): network p50 {q.get('network_p50_ms', float('nan')):.2f} ms  "

@@ -43,3 +43,5 @@ def test_bench_reports_every_target_and_a_failing_planner_as_missed(tmp_path):
         speed = res["machine"][when]
         assert speed["python_loop_ns"] > 0 and speed["numpy_call_us"] > 0, when
     assert "machine's phase (start / end of the bench)" in text
+    # where scoring's time goes: the EP reference (PDM-Closed re-planned at every frame) beside the whole
+    assert res["scoring"]["score_reference_ms"] > 0 and "for the EP reference" in text
