@@ -250,3 +250,26 @@ def test_many_plans_to_references_at_once_are_each_plans_own_bits():
     same = [b for b in range(30) if dts[b] == 0.5 and len(plans[b]) == 8]
     batch = plan_to_reference(np.stack([egos[b] for b in same]), np.stack([plans[b] for b in same]), 0.5, 4.0, 0.1)
     assert batch.tobytes() == want[same].tobytes()
+
+
+def test_standing_and_locked_steering_on_floats_are_the_numpy_loops_bits_signed_zeros_included():
+    """A standing plan (the stopping controller: no steering command) keeps its steering angle, and one steered
+    past the lock is clamped: the float loop gives the numpy loop's bits there, a steering angle of -0.0 (which
+    the standing step turns into +0.0) included (compared as bytes: equality of arrays takes -0.0 for 0.0)."""
+    from cosim.control import fit_reference_profiles
+    from cosim.control.bicycle import BicycleConfig
+    from cosim.control.lqr import LQRConfig, TrackingReference
+    from cosim.control.simulate import _track, _track_floats, bicycle_step_s
+
+    B = 6
+    ref = np.zeros((B, 41, 3))
+    ref[3:, :, 0] = 12.0 * 0.1 * np.arange(41)  # three driving on: the last two steered hard into a curve
+    ref[4:, :, 1] = 0.02 * (0.1 * np.arange(41) * 12.0) ** 2
+    init = make_states(np.zeros(B), np.zeros(B), np.zeros(B), np.array([0.0, 0.0, 0.0, 12.0, 12.0, 12.0]), np.zeros(B))
+    init[:, S.STEERING_ANGLE] = [-0.0, 0.0, 0.2, 0.0, 2.0, -2.0]  # beyond the lock (pi/3) either way
+    tr = TrackingReference(ref, fit_reference_profiles(ref, 0.1))
+    args = (tr, init, bicycle_step_s(0.1), LQRConfig(), BicycleConfig())
+    got, want = _track_floats(*args), _track(*args)
+    assert got.tobytes() == want.tobytes()
+    assert np.signbit(init[0, S.STEERING_ANGLE]) and not np.signbit(want[0, 1:, S.STEERING_ANGLE]).any()
+    assert (want[2, 1:, S.STEERING_ANGLE] == 0.2).all()  # standing: the angle kept
