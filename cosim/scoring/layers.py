@@ -14,7 +14,7 @@ from cosim.geometry.polygons import PolygonIndex
 from cosim.map.cache import derived_entry, write_whole
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
-from cosim.scoring.scene import MapLayer, ScoringAgents, ScoringMap
+from cosim.scoring.scene import AgentTracks, MapLayer, ScoringAgents, ScoringMap
 from cosim.types import AgentStates, AgentType, TLState
 
 
@@ -144,6 +144,10 @@ class RolloutAgents:
 
     def window(self, k: int, red_light: np.ndarray, n_frames: int = 41) -> ScoringAgents:
         """Instants k .. k + n_frames - 1 (past the end: no agents); red_light (T_r, P) from instant k."""
+        return self.window_tracks(k, red_light, n_frames).build()
+
+    def window_tracks(self, k: int, red_light: np.ndarray, n_frames: int = 41) -> AgentTracks:
+        """window() before its build (SceneBatch.from_tracks builds many windows at once)."""
         sl = slice(k, k + n_frames)
         cols = np.flatnonzero(self.valid[sl].any(axis=0))
         m = self.valid[sl].shape[0]
@@ -154,12 +158,19 @@ class RolloutAgents:
         red = red_light[:n_frames]
         if len(red) < n_frames:
             red = np.concatenate([red, np.zeros((n_frames - len(red), red.shape[1]), bool)])
-        return ScoringAgents.build(boxes, valid, speed, ~self.static[cols], red, ids=[str(u) for u in self.uids[cols]])
+        return AgentTracks(boxes, valid, speed, ~self.static[cols], red, [str(u) for u in self.uids[cols]])
 
 
 def constant_velocity_agents(agents: AgentStates, red_light_now: np.ndarray, n_frames: int = 41,
                              dt_s: float = 0.1, braking_mps2: float | None = None) -> ScoringAgents:
-    """PDM-Closed's planning observation: current agents moved at constant velocity; lights held.
+    """PDM-Closed's planning observation: current agents moved at constant velocity; lights held
+    (constant_velocity_tracks, built)."""
+    return constant_velocity_tracks(agents, red_light_now, n_frames, dt_s, braking_mps2).build()
+
+
+def constant_velocity_tracks(agents: AgentStates, red_light_now: np.ndarray, n_frames: int = 41,
+                             dt_s: float = 0.1, braking_mps2: float | None = None) -> AgentTracks:
+    """PDM-Closed's planning observation before its build: current agents moved at constant velocity; lights held.
 
     braking_mps2: agents decelerating harder than this (a positive rate) keep their deceleration until they stand
     (a braking lead forecast at its current speed looks 20-30 m farther away after 4 s than it will be)."""
@@ -181,5 +192,5 @@ def constant_velocity_agents(agents: AgentStates, red_light_now: np.ndarray, n_f
                 boxes[:, brake, :2] = now[None, brake, :2] + dist[..., None] * heading[None, brake]
                 speed[:, brake] = np.maximum(v[None] + a[None] * t[:, None], 0.0)
     red = np.repeat(np.asarray(red_light_now, bool)[None], n_frames, axis=0)
-    return ScoringAgents.build(boxes, np.ones((n_frames, N), bool), speed, agents.kind != AgentType.STATIC, red,
-                               ids=[str(u) for u in agents.uid])
+    return AgentTracks(boxes, np.ones((n_frames, N), bool), speed, agents.kind != AgentType.STATIC, red,
+                       [str(u) for u in agents.uid])

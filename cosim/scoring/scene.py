@@ -9,6 +9,8 @@ Mirrors what NAVSIM's metric cache hands the scorer (navsim-metrics §2.5, §2.6
   and the per-frame red-light mask over the map polygons.
 * :class:`ScoringScene`: the two together.
 * :class:`SceneBatch`: G scenes over one map side by side, scored in one call (a scene is a batch of one).
+* :class:`AgentTracks`: a scene's objects before ``ScoringAgents.build``; ``SceneBatch.from_tracks`` builds
+  many scenes' objects in one ``build`` instead of one per scene and a stack.
 
 All arrays are read-only after ``build``.
 """
@@ -24,7 +26,7 @@ import numpy as np
 from cosim.geometry.polygons import PolygonIndex
 from cosim.map.polyline import Polyline
 
-__all__ = ["MapLayer", "SceneBatch", "ScoringAgents", "ScoringMap", "ScoringScene"]
+__all__ = ["AgentTracks", "MapLayer", "SceneBatch", "ScoringAgents", "ScoringMap", "ScoringScene"]
 
 
 class MapLayer(IntEnum):
@@ -266,6 +268,22 @@ class ScoringAgents:
 
 
 @dataclass(frozen=True, eq=False)
+class AgentTracks:
+    """One scene's objects as :meth:`ScoringAgents.build` takes them: boxes (T, N, 5), valid (T, N), speed_mps
+    (T, N), is_agent (N,), red_light (T_r, P), ids (N) or None (0 .. N-1)."""
+
+    boxes: np.ndarray
+    valid: np.ndarray
+    speed_mps: np.ndarray
+    is_agent: np.ndarray
+    red_light: np.ndarray
+    ids: Sequence[str] | None = None
+
+    def build(self) -> "ScoringAgents":
+        return ScoringAgents.build(self.boxes, self.valid, self.speed_mps, self.is_agent, self.red_light, self.ids)
+
+
+@dataclass(frozen=True, eq=False)
 class ScoringScene:
     map: ScoringMap
     agents: ScoringAgents
@@ -324,6 +342,30 @@ class SceneBatch:
         counts = np.array([x.n_objects for x in ags], dtype=np.int64)
         start = np.concatenate([[0], np.cumsum(counts)])
         return cls(smap, a, _ro(red), _ro(start), _ro(np.repeat(np.arange(len(ags), dtype=np.int64), counts)))
+
+    @classmethod
+    def from_tracks(cls, smap: "ScoringMap", tracks: Sequence[AgentTracks]) -> "SceneBatch":
+        """stack() of the scenes (smap, tracks[g].build()), with every scene's objects built in one
+        ScoringAgents.build: each object's derived columns (first speed, radius, track box) are its own, and the
+        largest radius is the largest of the scenes', so the batch is the same (tests/scoring/test_scene.py)."""
+        if not tracks:
+            raise ValueError("a scene batch needs at least one scene")
+        if len(tracks) == 1:
+            return cls.stack([ScoringScene(smap, tracks[0].build())])
+        shapes = {(np.shape(t.boxes)[0], np.shape(t.red_light)) for t in tracks}
+        if len(shapes) != 1:
+            raise ValueError("the scenes of a batch must cover the same frames")
+        red = np.stack([np.asarray(t.red_light, dtype=bool) for t in tracks])
+        if red.ndim != 3 or red.shape[2] != smap.n_polygons:
+            raise ValueError(f"red_light covers {red.shape[-1]} polygons, map has {smap.n_polygons}")
+        counts = np.array([np.shape(t.is_agent)[0] for t in tracks], dtype=np.int64)
+        ids = [str(i) for t, n in zip(tracks, counts) for i in (range(n) if t.ids is None else t.ids)]
+        cat = np.concatenate
+        a = ScoringAgents.build(cat([t.boxes for t in tracks], axis=1), cat([t.valid for t in tracks], axis=1),
+                                cat([t.speed_mps for t in tracks], axis=1), cat([t.is_agent for t in tracks]),
+                                red[0], ids)
+        start = np.concatenate([[0], np.cumsum(counts)])
+        return cls(smap, a, _ro(red), _ro(start), _ro(np.repeat(np.arange(len(tracks), dtype=np.int64), counts)))
 
     @property
     def n_groups(self) -> int:

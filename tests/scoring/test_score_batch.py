@@ -112,3 +112,43 @@ def test_ego_area_in_chunks_equals_one_query():
         part = compute_ego_area(geo, smap, chunk)
         for f in ("non_drivable", "multiple_lanes", "oncoming", "center_in_intersection", "corner_state", "corner_poly"):
             np.testing.assert_array_equal(getattr(part, f), getattr(one, f), err_msg=f"{f} chunk {chunk}")
+
+
+def _tracks_of(tracks, n_polygons, red=None, ids=None):
+    from cosim.scoring.scene import AgentTracks
+
+    a = build_agents(tracks, n_polygons, red)  # its inputs, taken back out of the built scene
+    return AgentTracks(a.boxes.copy(), a.valid.copy(), a.speed_mps.copy(), a.is_agent.copy(), a.red_light.copy(), ids)
+
+
+def test_scenes_built_in_one_batch_are_the_stack_of_the_scenes_built_alone():
+    """SceneBatch.from_tracks (the rollout's frames, PDM-Closed's and the rules' planning views) builds every
+    scene's objects in one ScoringAgents.build: every array of the batch, to the byte, and the ids and largest
+    radius are those of stacking the scenes built one by one, whether a scene has every object at every instant
+    (the plain reductions) or not (objects appearing late, leaving early, a NaN box), or none at all."""
+    smap = build_map()
+    P = smap.n_polygons
+    late = np.arange(T) >= 12
+    gone = np.arange(T) < 30
+    red = np.zeros((T, P), bool)
+    red[:, 2] = True
+    nan_box = track(30.0, Y, 5.0, valid=np.arange(T) != 7)
+    tracks = [
+        _tracks_of([track(22.0, Y, 0.0), track(40.0, 1.75, 8.0, heading=np.pi, length=12.0)], P, ids=["7", "9"]),
+        _tracks_of([track(5.0, -1.75, 0.0, agent=False, valid=late), track(60.0, Y, 9.0, valid=gone)], P, red),
+        _tracks_of([], P),
+        _tracks_of([nan_box, track(-20.0, Y, 12.0, width=2.5)], P),
+    ]
+    tracks[3].boxes[7, 0, 0] = np.nan  # an invalid instant's box need not be finite
+    for sel in ([0, 1, 2, 3], [0, 3], [2, 2], [1], [3, 0, 1]):
+        got = SceneBatch.from_tracks(smap, [tracks[i] for i in sel])
+        want = SceneBatch.stack([ScoringScene(smap, tracks[i].build()) for i in sel])
+        for f in ("red_light", "obj_start", "obj_group"):
+            assert getattr(got, f).tobytes() == getattr(want, f).tobytes(), (sel, f)
+        for f in ("boxes", "valid", "speed_mps", "is_agent", "first_speed_mps", "radius_m", "track_bbox", "red_light"):
+            g, w = getattr(got.agents, f), getattr(want.agents, f)
+            assert g.shape == w.shape and g.dtype == w.dtype and g.tobytes() == w.tobytes(), (sel, f)
+        assert got.agents.ids == want.agents.ids and got.agents.max_radius_m == want.agents.max_radius_m, sel
+    assert SceneBatch.from_tracks(smap, tracks).agents.ids[:2] == ("7", "9")
+    with pytest.raises(ValueError, match="same frames"):
+        SceneBatch.from_tracks(smap, [tracks[0], _tracks_of([], P, np.zeros((T + 8, P), bool))])
