@@ -21,7 +21,7 @@ import numpy as np
 
 from cosim.errors import InputError
 from cosim.types import AgentStates, agent_type_of_vclass
-from cosim.vehicle import PACIFICA, sumo_angle_to_yaw, sumo_angle_to_yaw_float, yaw_to_sumo_angle_float
+from cosim.vehicle import PACIFICA, sumo_angle_to_yaw_float, yaw_to_sumo_angle_float
 
 EGO_ID = "ego"
 EXPERT_ACCEL_MPS2 = 1.8
@@ -557,32 +557,30 @@ class World:
         return out
 
     def _agents(self, veh: dict, per: dict) -> AgentStates:
-        n_v, n_p = len(veh), len(per)
-        n = n_v + n_p
+        n = len(veh) + len(per)
         if n == 0:
             return AgentStates.empty()
         P, A, V, ACC = tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION
-        # one conversion per step: flat (x, y, angle, speed, accel) and (uid, length, width, kind) lists, then
-        # arrays (numpy builds an array from a flat list of floats several times faster than from tuples)
+        # one pass on floats, then one array each for the per-step and the static columns: SUMO reports the front
+        # bumper centre, the box centre is half a length behind it. sumo_angle_to_yaw_float and math's cos / sin
+        # are numpy's bits (tests/test_vehicle_floats.py), so the boxes are those of the same steps on arrays
+        # (~15 numpy calls a step, which SUMO's step between two of ours leaves cold)
         dyn, st = [], []
         add_dyn, add_st = dyn.extend, st.extend
         static = self._static
+        cos, sin, rad, pi, two_pi = math.cos, math.sin, math.radians, math.pi, 2.0 * math.pi
         for rows, is_person in ((veh, False), (per, True)):
             for sid, r in rows.items():
-                add_dyn(r[P])
-                add_dyn((r[A], r[V], r.get(ACC, 0.0)))
-                add_st(static.get(sid) or self._uid(sid, is_person))
+                s = static.get(sid) or self._uid(sid, is_person)
+                x, y = r[P]
+                yaw = (rad(90.0 - r[A]) + pi) % two_pi - pi  # sumo_angle_to_yaw_float, inline
+                half = s[1] / 2
+                add_dyn((x - half * cos(yaw), y - half * sin(yaw), yaw, r[V], r.get(ACC, 0.0)))
+                add_st(s)
         dyn = np.array(dyn, float).reshape(n, 5)
         st = np.array(st, float).reshape(n, 4)
-        yaw = sumo_angle_to_yaw(dyn[:, 2])
-        length = st[:, 1]
-        # SUMO reports the front bumper centre; the box centre is half a length behind it
-        half = length / 2
-        xy = np.empty((n, 2))
-        xy[:, 0] = dyn[:, 0] - half * np.cos(yaw)
-        xy[:, 1] = dyn[:, 1] - half * np.sin(yaw)
-        return AgentStates(st[:, 0].astype(int), xy, yaw, dyn[:, 3].copy(), dyn[:, 4].copy(), length, st[:, 2],
-                           st[:, 3].astype(np.int8))
+        return AgentStates(st[:, 0].astype(int), dyn[:, :2].copy(), dyn[:, 2].copy(), dyn[:, 3].copy(),
+                           dyn[:, 4].copy(), st[:, 1], st[:, 2], st[:, 3].astype(np.int8))
 
     def agent_names(self) -> dict[int, str]:
         return {v[0]: k for k, v in self._static.items()}

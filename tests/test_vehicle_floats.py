@@ -26,3 +26,14 @@ def test_yaw_to_sumo_angle_on_floats_is_numpys_bits():
     yaws = np.concatenate([RNG.uniform(-10.0, 10.0, 50_000), np.arange(-7.0, 7.0, 1e-3), EDGE_RAD])
     got = [yaw_to_sumo_angle_float(y) for y in yaws.tolist()]
     assert np.array_equal(_bits(got), _bits(yaw_to_sumo_angle(yaws)))
+
+
+def test_maths_cos_and_sin_are_numpys_bits_on_yaws():
+    """The world turns SUMO's front bumpers into box centres and the tracker steps one ego on Python floats with
+    math.cos / math.sin; numpy's arrays must round the same (they do on this platform's libm: were it ever
+    otherwise, this fails rather than the rollouts quietly changing)."""
+    yaws = np.concatenate([RNG.uniform(-math.pi, math.pi, 200_000), np.linspace(-math.pi, math.pi, 20_001), EDGE_RAD])
+    for n in (1, 3, 8, 22, len(yaws)):  # numpy's short and long loops
+        y = yaws[:n]
+        assert np.array_equal(_bits([math.cos(v) for v in y.tolist()]), _bits(np.cos(y))), n
+        assert np.array_equal(_bits([math.sin(v) for v in y.tolist()]), _bits(np.sin(y))), n
