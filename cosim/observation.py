@@ -23,9 +23,20 @@ class LaneLights:
     def __init__(self, m: MapData):
         self._m = m
         self._has = m.lane_tls >= 0
+        self._last: tuple | None = None  # (per-TLS strings, their lane states): the lights change every few seconds
 
     def lane_states(self, tls_states: tuple[str, ...]) -> np.ndarray:
-        """(L,) TLState per lane for the given per-TLS strings."""
+        """(L,) TLState per lane for the given per-TLS strings (read-only: the last strings' array is handed out
+        again while they stay the same)."""
+        last = self._last
+        if last is not None and last[0] == tls_states:
+            return last[1]
+        out = self._lane_states(tls_states)
+        out.flags.writeable = False
+        self._last = (tuple(tls_states), out)
+        return out
+
+    def _lane_states(self, tls_states: tuple[str, ...]) -> np.ndarray:
         out = np.zeros(self._m.num_lanes, np.int8)
         if not tls_states or not self._has.any():
             return out
@@ -46,7 +57,7 @@ class LaneLights:
         rows = [index.setdefault(tuple(t), len(index)) for t in tls_seq]
         if not rows:
             return np.zeros((0, self._m.num_lanes), np.int8)
-        return np.stack([self.lane_states(t) for t in index])[rows]
+        return np.stack([self._lane_states(t) for t in index])[rows]
 
 
 class ObservationBuilder:

@@ -134,3 +134,20 @@ def test_a_logs_lane_states_are_each_instants_own(arterial):
     assert len({r.tobytes() for r in expected}) == 3  # the three light sets differ on some connector
     np.testing.assert_array_equal(got, expected)
     assert LaneLights(m).lane_states_many([]).shape == (0, m.num_lanes)
+
+
+def test_the_last_lights_lane_states_are_handed_out_again_until_the_lights_change(arterial):
+    """An observation a frame converts the lights once while they stay the same (they change every few seconds):
+    the same strings give the same read-only array, other strings their own states, and going back the first's."""
+    m, _, root = arterial
+    strings = _light_strings(m, root)
+    a = tuple(strings[t] for t in m.tls_ids)
+    b = tuple(s.replace("G", "r") for s in a)
+    lights, fresh = LaneLights(m), lambda t: LaneLights(m).lane_states(t)
+    first = lights.lane_states(a)
+    assert lights.lane_states(tuple(a)) is first and not first.flags.writeable
+    got_b = lights.lane_states(b)
+    np.testing.assert_array_equal(got_b, fresh(b))
+    assert (got_b != first).any()
+    np.testing.assert_array_equal(lights.lane_states(a), fresh(a))
+    np.testing.assert_array_equal(lights.lane_states(list(b)), fresh(b))  # a recording's lists too
