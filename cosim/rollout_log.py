@@ -56,12 +56,18 @@ class RolloutLog:
 
 def agent_table(log: RolloutLog) -> tuple[np.ndarray, np.ndarray]:
     """Pad the per-instant agents to (S+1, N, 5) boxes with a (S+1, N) validity mask and (S+1, N) uids."""
-    n = max((len(a) for a in log.agents), default=0)
+    counts = np.array([len(a) for a in log.agents], dtype=np.int64)
+    n = int(counts.max()) if len(counts) else 0
     T = len(log.agents)
     boxes = np.zeros((T, max(n, 1), 5))
     uid = np.full((T, max(n, 1)), -1, int)
-    for t, a in enumerate(log.agents):  # one vectorised copy per instant
-        if len(a):
-            boxes[t, : len(a)] = a.boxes()
-            uid[t, : len(a)] = a.uid
+    if n:  # one scatter of every instant's rows: instant t's agents fill its first counts[t] slots
+        rows = [a for a in log.agents if len(a)]
+        t = np.repeat(np.arange(T), counts)
+        j = np.arange(len(t)) - np.repeat(np.cumsum(counts) - counts, counts)
+        cat = np.concatenate
+        boxes[t, j, :2] = cat([a.xy_m for a in rows])
+        for c, name in ((2, "yaw_rad"), (3, "length_m"), (4, "width_m")):
+            boxes[t, j, c] = cat([getattr(a, name) for a in rows])
+        uid[t, j] = cat([a.uid for a in rows])
     return boxes, uid
