@@ -78,17 +78,15 @@ class RuleSelector:
             end[:, 0] += self.cfg.stop_margin_m * np.cos(end[:, 2])
             end[:, 1] += self.cfg.stop_margin_m * np.sin(end[:, 2])
         # both red tests in one query: each pose's answer is its own (_on_red)
-        n_late = 0 if late is None else len(late[0])
-        queries = [q for q in ((None if late is None else late[2]), end) if q is not None and len(q)]
-        hits = self._on_red(view, np.concatenate(queries)) if queries else np.zeros(0, bool)
+        which, t, late_poses = late if late is not None else (np.zeros(0, int), 1, np.zeros((0, 3)))
+        hits = self._on_red(view, np.concatenate([late_poses, np.zeros((0, 3)) if end is None else end]))
         if late is not None:
-            which, t = late[:2]
             red_late = np.zeros(len(poses_world), bool)
-            red_late[unique(which[hits[:n_late]] // t)] = True
+            red_late[unique(which[hits[:len(which)]] // t)] = True
             scores = {**scores, "tlc": scores["tlc"] * ~red_late}
         if mc is not None:
             tlc = scores["tlc"].copy()
-            tlc[mc] *= ~hits[n_late:]
+            tlc[mc] *= ~hits[len(which):]
             # the margin is a preference, not a rule: where it alone would leave no candidate passing TLC, the ranking
             # would drop TLC and drive on through the red (measured: unseen_grid, seed 2023, the ego standing within
             # 1.5 m of the line at 0.9 m/s when the light turned red, then 10 s through it)
@@ -134,7 +132,7 @@ class RuleSelector:
         every red ahead: default suite -0.004 EPDMS, HC)."""
         k0 = int(round(self.scorer.horizon_steps * self.scorer.dt_s / self.cfg.plan_dt_s))
         late = poses_world[:, k0:]
-        n, t = late.shape[:2]
+        t = late.shape[1]
         if t == 0:
             return np.zeros(0, int), 1, np.zeros((0, 3))
         step = np.linalg.norm(np.diff(poses_world[:, k0 - 1:, :2], axis=1), axis=-1)  # (N, t) m per waypoint

@@ -245,7 +245,7 @@ def score_frame_block(log: RolloutLog, m: MapData, layers, frames: list, plans: 
     init = np.concatenate([ego[steps]] * len(groups))
     dts = [[PLAN_DT_S] * n, [PLAN_DT_S if is_expert else f.plan_dt_s for f in frames]] + \
         ([[PLAN_DT_S] * n] if rebased is not None else [])  # each plan at its own spacing
-    ref_poses = plans_to_reference(np.concatenate([ego[steps]] * len(groups)), [p for g in groups for p in g],
+    ref_poses = plans_to_reference(init, [p for g in groups for p in g],
                                    [dt for gd in dts for dt in gd], horizon, cfg.dt_s)
     sim = simulate(ref_poses, init, cfg.dt_s).reshape(len(groups), n, T, -1)
     table = RolloutAgents(log.agents[k0:k1])  # one scatter per instant; each window is a slice

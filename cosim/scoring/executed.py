@@ -68,12 +68,13 @@ def score_executed_many(observations: list, poses: np.ndarray, layers, num_lanes
     normaliser (the group's best progress) copies do not change. Identical results to scoring frame by frame."""
     F, N = poses.shape[:2]
     horizon_s = scorer.horizon_steps * scorer.dt_s
-    egos = np.repeat(np.stack([o.ego_state for o in observations]), N, axis=0)  # each proposal from its frame's ego
-    refs = plan_to_reference(egos, np.asarray(poses, dtype=np.float64).reshape(F * N, *poses.shape[2:]), plan_dt_s,
+    egos = np.stack([o.ego_state for o in observations])
+    refs = plan_to_reference(np.repeat(egos, N, axis=0),  # each proposal from its frame's ego state
+                             np.asarray(poses, dtype=np.float64).reshape(F * N, *poses.shape[2:]), plan_dt_s,
                              horizon_s, scorer.dt_s).reshape(F, N, -1, 3)
     first, inverse = distinct_rows(refs.reshape(F, N, -1))
     counts = [len(u) for u in first]
-    init = np.repeat(np.stack([o.ego_state for o in observations]), counts, axis=0)
+    init = np.repeat(egos, counts, axis=0)
     states = simulate(np.concatenate([refs[f, u] for f, u in enumerate(first)]), init, scorer.dt_s)
     start = np.concatenate([[0], np.cumsum(counts)])
     lane_states = np.zeros((F, num_lanes), np.int8)

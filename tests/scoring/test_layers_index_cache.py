@@ -27,6 +27,7 @@ def test_one_index_per_map_never_another_maps():
     # a new load of the same file is a new map: its own index (a stale one could not be told apart)
     a2 = load_map(os.path.join(ROOT, "networks", "junction.net.xml"))
     assert layers.scoring_map(a2, _route(a2, 0)).smap.index is not ra1.smap.index
+    gc.collect()  # earlier tests' maps in reference cycles go now, not in the count below
     n = len(layers._INDEX)
     del a, a2, ra1, ra2
     gc.collect()
