@@ -39,7 +39,7 @@ def idm_accel(v: np.ndarray, v0: np.ndarray, gap_m: np.ndarray, v_lead: np.ndarr
 
 @dataclass(frozen=True)
 class Obstacles:
-    """Forecast obstacles projected on the centre line. T steps, N obstacles.
+    """Forecast obstacles projected on the centre line. T instants, N obstacles.
 
     s_m: (T, N) arc length of the centre; lat_m: (T, N) lateral offset; half_long_m / half_lat_m:
     (T, N) the box's extent along / across the path; v_long_mps: (T, N) speed along the path.
@@ -67,12 +67,16 @@ def stoppable_yellow(route: Route, obs: Observation, window: tuple[float, float]
 
 
 def forecast_obstacles(route: Route, agents: AgentStates, obs: Observation, steps: int, dt_s: float,
-                       window: tuple[float, float], yellow_stop_decel_mps2: float = 3.0) -> Obstacles:
-    """Constant-velocity agents and red route lights over `steps`+1 instants, projected on the route."""
-    t = np.arange(steps + 1) * dt_s
+                       window: tuple[float, float], yellow_stop_decel_mps2: float = 3.0,
+                       every: int = 1) -> Obstacles:
+    """Constant-velocity agents and red route lights at the steps 0, every, 2 every, ... <= `steps` (every 1: all
+    steps+1 instants), projected on the route. Each instant is computed on its own, so any `every` gives the
+    same rows for the instants it keeps."""
+    t = np.arange(0, steps + 1, every) * dt_s
+    n_t = len(t)
     xy = agents.xy_m[None] + t[:, None, None] * (agents.speed_mps[:, None] * np.stack(
         [np.cos(agents.yaw_rad), np.sin(agents.yaw_rad)], 1))[None]
-    yaw = np.broadcast_to(agents.yaw_rad, (steps + 1, len(agents)))
+    yaw = np.broadcast_to(agents.yaw_rad, (n_t, len(agents)))
     length = np.broadcast_to(agents.length_m, yaw.shape)
     width = np.broadcast_to(agents.width_m, yaw.shape)
     speed = np.broadcast_to(agents.speed_mps, yaw.shape)
@@ -85,8 +89,8 @@ def forecast_obstacles(route: Route, agents: AgentStates, obs: Observation, step
     red |= stoppable_yellow(route, obs, window, yellow_stop_decel_mps2)
     if red.any():
         stop = mp.points_m[red, 0]
-        xy = np.concatenate([xy, np.broadcast_to(stop, (steps + 1, *stop.shape))], axis=1)
-        z = np.zeros((steps + 1, len(stop)))
+        xy = np.concatenate([xy, np.broadcast_to(stop, (n_t, *stop.shape))], axis=1)
+        z = np.zeros((n_t, len(stop)))
         yaw = np.concatenate([yaw, z], 1)
         length = np.concatenate([length, z + 0.2], 1)
         width = np.concatenate([width, z + 0.2], 1)
@@ -133,6 +137,7 @@ def idm_proposals_many(route: Route, observations: list[Observation], s_starts_m
     offs1 = np.repeat(np.asarray(lateral_offsets_m, float), len(speed_fractions))
     fracs1 = np.tile(np.asarray(speed_fractions, float), len(lateral_offsets_m))
     F, Q1 = len(observations), len(offs1)
+    every = cfg.lead_update_steps
     s_starts = np.asarray(s_starts_m, float).reshape(F)
     v0s = np.array([max(float(o.ego_state[3]), 0.0) for o in observations])
     obs_list = []
@@ -141,9 +146,10 @@ def idm_proposals_many(route: Route, observations: list[Observation], s_starts_m
         horizon_m = max(v00, 15.0) * steps * dt_s + 60.0
         window = (max(s0 - 20.0, 0.0), s0 + horizon_m)
         agents = o.agents.select(_may_reach(route, o.agents, window, steps * dt_s, reach_m)) if len(o.agents) else o.agents
-        obs_list.append(forecast_obstacles(route, agents, o, steps, dt_s, window))
+        # the lead is searched at every lead_update_steps-th step only: the obstacles at those instants alone
+        obs_list.append(forecast_obstacles(route, agents, o, steps, dt_s, window, every=every))
     n_max = max(ob.s_m.shape[1] for ob in obs_list)
-    T1 = steps + 1
+    T1 = obs_list[0].s_m.shape[0]
 
     def pad(name, fill):
         out = np.full((F, T1, n_max), fill)
@@ -181,13 +187,14 @@ def idm_proposals_many(route: Route, observations: list[Observation], s_starts_m
             if n_max == 0:
                 gap, v_lead = np.full((F, Q1), np.inf), np.zeros((F, Q1))
             else:
-                s_k = ob_s[:, None, k]  # (F, 1, N)
-                in_corr = np.abs(ob_lat[:, None, k] - offs) < half_w + ob_hw[:, None, k]
+                i = k // every  # the obstacles' instant of step k
+                s_k = ob_s[:, None, i]  # (F, 1, N)
+                in_corr = np.abs(ob_lat[:, None, i] - offs) < half_w + ob_hw[:, None, i]
                 cand = in_corr & (s_k > s[..., None]) & not_overlapping
-                g = np.where(cand, (s_k - ob_hl[:, None, k]) - (s[..., None] + PACIFICA.front_length_m), np.inf)
+                g = np.where(cand, (s_k - ob_hl[:, None, i]) - (s[..., None] + PACIFICA.front_length_m), np.inf)
                 j = np.argmin(g, axis=2)  # (F, Q1)
                 gap = g[fi, qi, j]
-                v_lead = np.where(np.isfinite(gap), np.maximum(ob_v[fi, k, j], 0.0), 0.0)
+                v_lead = np.where(np.isfinite(gap), np.maximum(ob_v[fi, i, j], 0.0), 0.0)
         v0 = fracs * route.speed_limit_at(s)
         a = idm_accel(v, v0, np.where(np.isfinite(gap), gap, 1e6), v_lead, cfg)
         v_new = np.maximum(v + a * dt_s, 0.0)
@@ -215,30 +222,31 @@ FLOAT_LOOP_MAX_PROPOSALS = 1
 def _idm_floats(route: Route, s: float, v: float, off: float, frac: float, obstacles: tuple, not_overlapping: np.ndarray,
                 steps: int, dt_s: float, cfg: IDMConfig, half_w: float) -> list:
     """idm_proposals_many's time loop for one proposal on floats: its arc lengths at the steps+1 instants.
-    obstacles: its frame's (T+1, N) s, lat, half_long, half_lat, v_long; not_overlapping (N,)."""
+    obstacles: its frame's s, lat, half_long, half_lat, v_long at every lead_update_steps-th step ((T, N) each);
+    not_overlapping (N,)."""
     ob_s, ob_lat, ob_hl, ob_hw, ob_v = obstacles
     n_ob = ob_s.shape[1]
     free = not_overlapping.tolist()
     lane_s, lane_v = route.lane_s_m.tolist(), route.lane_speed_mps.tolist()
     last_lane = len(lane_s) - 1
-    a, b = cfg.accel_max_mps2, cfg.decel_max_mps2
+    a, b, every = cfg.accel_max_mps2, cfg.decel_max_mps2, cfg.lead_update_steps
     root = 2.0 * np.sqrt(a * b)  # idm_accel's grouping
     min_gap, headway, expo, front = cfg.min_gap_m, cfg.headway_s, cfg.exponent, PACIFICA.front_length_m
     inf, power = float("inf"), np.power  # numpy's own power, as idm_accel's array call rounds
     gap, v_lead = inf, 0.0
     out = [s]
     for k in range(steps):
-        if k % cfg.lead_update_steps == 0:
-            gap, j = inf, 0
+        if k % every == 0:
+            gap, j, i_ob = inf, 0, k // every
             if n_ob:
-                sk, lat, hl, hw = ob_s[k].tolist(), ob_lat[k].tolist(), ob_hl[k].tolist(), ob_hw[k].tolist()
+                sk, lat, hl, hw = ob_s[i_ob].tolist(), ob_lat[i_ob].tolist(), ob_hl[i_ob].tolist(), ob_hw[i_ob].tolist()
                 ahead = s + front
                 for i in range(n_ob):  # np.argmin: the first of the smallest gaps
                     if free[i] and sk[i] > s and abs(lat[i] - off) < half_w + hw[i]:
                         g = (sk[i] - hl[i]) - ahead
                         if g < gap:
                             gap, j = g, i
-            v_lead = max(float(ob_v[k, j]), 0.0) if gap != inf else 0.0
+            v_lead = max(float(ob_v[i_ob, j]), 0.0) if gap != inf else 0.0
         i_lane = min(max(bisect.bisect_right(lane_s, s) - 1, 0), last_lane)
         v0 = frac * lane_v[i_lane]
         g_m = gap if gap != inf else 1e6
