@@ -300,6 +300,18 @@ def lateral_sums(n_h: int) -> tuple[float, ...]:
             float((m * b).sum()), float((m * c).sum())), w
 
 
+@lru_cache(maxsize=16)
+def _horizon_windows(t: int, n_h: int) -> tuple[np.ndarray, np.ndarray]:
+    """For T reference steps and an n_h-step horizon: the look-ahead index of each step (T,) and the curvature
+    indices over each step's horizon (T, n_h), the last one repeated past the end (the same for every plan)."""
+    ks = np.arange(t)
+    ref_idx = np.minimum(ks + n_h, t - 1)
+    win = np.minimum(ks[:, None] + np.arange(n_h)[None, :], ref_idx[:, None])
+    ref_idx.setflags(write=False)
+    win.setflags(write=False)
+    return ref_idx, win
+
+
 class TrackingReference:
     """What lqr_control needs of the reference at every step k, computed once for the whole horizon (the
     per-step commands then only combine it with the state).
@@ -320,10 +332,8 @@ class TrackingReference:
         self.x, self.y, self.heading = ref[:, :, 0].T.copy(), ref[:, :, 1].T.copy(), ref[:, :, 2].T.copy()  # (T+1, B)
         self.sin, self.cos = np.sin(self.heading), np.cos(self.heading)
         # reference velocity at the look-ahead; curvature over the horizon padded with the last value
-        ks = np.arange(t)
-        ref_idx = np.minimum(ks + n_h, t - 1)
+        ref_idx, win = _horizon_windows(t, n_h)
         self.v_ref = vel_prof[:, ref_idx].T.copy()  # (T, B)
-        win = np.minimum(ks[:, None] + np.arange(n_h)[None, :], ref_idx[:, None])  # (T, n_h)
         kappa = curv_prof[:, win].transpose(2, 1, 0)  # (n_h, T, B)
         self.sums, w = lateral_sums(n_h)
         # (5, T, B): sum_i kappa_i w_i, accumulated in index order: the products laid out C-contiguous, so the

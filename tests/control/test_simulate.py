@@ -273,3 +273,31 @@ def test_standing_and_locked_steering_on_floats_are_the_numpy_loops_bits_signed_
     assert got.tobytes() == want.tobytes()
     assert np.signbit(init[0, S.STEERING_ANGLE]) and not np.signbit(want[0, 1:, S.STEERING_ANGLE]).any()
     assert (want[2, 1:, S.STEERING_ANGLE] == 0.2).all()  # standing: the angle kept
+
+
+def test_one_plans_reference_on_floats_is_the_array_paths_bits():
+    """plan_to_reference of one plan (the rollout's, on floats) against the same plan in a batch of one (the array
+    path) as bytes: headings across the seam, steps of exactly +-pi (np.unwrap keeps those), signed zeros, a single
+    pose, plans shorter and longer than the horizon, other spacings."""
+    rng = np.random.default_rng(11)
+    cases = []
+    for b in range(400):
+        n = int(rng.integers(1, 14))
+        ego = make_state(*rng.uniform(-80, 80, 2), rng.uniform(-np.pi, np.pi), rng.uniform(0, 15))
+        yaw = ego[S.HEADING] + np.cumsum(rng.normal(0, 0.6 if b % 4 == 0 else 0.05, n))
+        if b % 5 == 0:
+            yaw = np.pi - 0.05 + 0.02 * np.arange(n)  # across the seam
+        if b % 7 == 0:
+            yaw = np.where(np.arange(n) % 2, np.pi, -np.pi)  # steps of exactly 2 pi and 0
+        if b % 9 == 0:
+            yaw = np.cumsum(np.full(n, np.pi))  # steps of exactly pi
+        if b % 11 == 0:
+            yaw = np.full(n, -0.0)
+        xy = ego[:2] + np.cumsum(rng.uniform(0, 4) * np.stack([np.cos(yaw), np.sin(yaw)], 1), 0)
+        cases.append((ego, np.column_stack([xy, wrap_angle(yaw) if b % 11 else yaw]), (0.5, 0.1, 0.25)[b % 3],
+                      (4.0, 6.0, 1.0)[b % 3]))
+    for ego, plan, dt, horizon in cases:
+        one = plan_to_reference(ego, plan, dt, horizon, 0.1)
+        arr = plan_to_reference(ego[None], plan[None], dt, horizon, 0.1)[0]
+        assert one.shape == arr.shape == (int(round(horizon / 0.1)) + 1, 3)
+        assert one.tobytes() == arr.tobytes(), (plan, dt, horizon)
