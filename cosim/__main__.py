@@ -1,5 +1,3 @@
-import sys
+from cosim.cli import run
 
-from cosim.cli import main
-
-sys.exit(main())
+run()

@@ -361,5 +361,62 @@ def main(argv: list[str] | None = None) -> int:
         return 130
 
 
+def run() -> None:
+    """The `cosim` command (and `python -m cosim`): main(), then the process ends as the interpreter would end it,
+    without the teardown of every module and object that follows (~0.15 s a command, measured: the libraries'
+    own finalisers included), which writes nothing: its non-daemon threads are joined and its exit handlers run
+    first (the recorder's crash-safety close, multiprocessing's children), the standard streams flushed."""
+    sys.stdout, sys.stderr = _PipeSafe(sys.stdout), _PipeSafe(sys.stderr)
+    rc = main()
+    exit_now(rc)
+
+
+class _PipeSafe:
+    """A standard stream that outlives its reader (`cosim sim ... | head`): once the pipe is closed, what is printed
+    goes to /dev/null and the command finishes its work (scoring, the recording, its files) instead of ending on
+    a BrokenPipeError at its next print."""
+
+    def __init__(self, stream):
+        self._stream = stream
+
+    def write(self, text: str) -> int:
+        try:
+            return self._stream.write(text)
+        except BrokenPipeError:
+            self._to_devnull()
+            return len(text)
+
+    def flush(self) -> None:
+        try:
+            self._stream.flush()
+        except BrokenPipeError:
+            self._to_devnull()
+
+    def _to_devnull(self) -> None:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, self._stream.fileno())
+        os.close(devnull)
+
+    def __getattr__(self, name: str):
+        return getattr(self._stream, name)
+
+
+def exit_now(rc: int) -> None:
+    """End this process with exit status rc as Python's exit does, skipping the interpreter's teardown."""
+    import atexit
+    import threading
+
+    for t in threading.enumerate():
+        if t is not threading.main_thread() and not t.daemon:
+            t.join()
+    atexit._run_exitfuncs()
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a closed pipe (`| head`), a closed stream: nothing more can reach it
+            pass
+    os._exit(rc if isinstance(rc, int) else 1)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

@@ -108,3 +108,38 @@ def test_score_plan_cli_scores_a_json_scene_and_rejects_bad_ones(tmp_path):
     r = subprocess.run([sys.executable, "-m", "cosim", "score-plan", "--scene", str(bad)], cwd=ROOT,
                        capture_output=True, text=True)
     assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
+
+
+def test_a_closed_output_pipe_does_not_lose_the_scores(nets, tmp_path):
+    """`cosim sim ... | head -1`: once the reader has gone, the command still scores and writes its files (it used
+    to end on a BrokenPipeError at its next print, before scoring) and exits 0."""
+    out = tmp_path / "run"
+    p = subprocess.Popen([sys.executable, "-m", "cosim", "sim", "--net", nets["cross"], "--seconds", "3", "--warmup",
+                          "0", "--planner", "idm", "--out", str(out), "--quiet"], cwd=ROOT, stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)
+    assert p.stdout.readline().startswith("cosim sim:")
+    p.stdout.close()  # what `head -1` does after its line
+    err = p.stderr.read()
+    assert p.wait(timeout=120) == 0, err
+    assert "Traceback" not in err and "BrokenPipe" not in err
+    assert (out / "scores.json").exists() and (out / "rollout.mcap").exists()
+
+
+def test_the_fast_exit_joins_threads_runs_exit_handlers_and_keeps_the_status(tmp_path):
+    """cosim.cli.exit_now skips only the interpreter's teardown: a non-daemon thread still finishes, the atexit
+    handlers still run (the recorder's crash-safety close is one), buffered output is flushed, the status is kept."""
+    code = ("import atexit, sys, threading, time\n"
+            "from cosim.cli import exit_now\n"
+            f"d = {str(tmp_path)!r}\n"
+            "atexit.register(lambda: open(d + '/atexit', 'w').write('ran'))\n"
+            "def late():\n"
+            "    time.sleep(0.3)\n"
+            "    open(d + '/thread', 'w').write('done')\n"
+            "threading.Thread(target=late).start()\n"
+            "sys.stdout.write('buffered, no newline')\n"
+            "exit_now(3)\n")
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}  # stdout block-buffered, as usual
+    r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, env=env)
+    assert r.returncode == 3, r.stderr
+    assert r.stdout == "buffered, no newline"
+    assert (tmp_path / "atexit").read_text() == "ran" and (tmp_path / "thread").read_text() == "done"
