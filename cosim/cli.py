@@ -401,7 +401,7 @@ class _PipeSafe:
         return getattr(self._stream, name)
 
 
-def exit_now(rc: int) -> None:
+def exit_now(rc: int | None) -> None:
     """End this process with exit status rc as Python's exit does, skipping the interpreter's teardown."""
     import atexit
     import threading
@@ -415,7 +415,7 @@ def exit_now(rc: int) -> None:
             stream.flush()
         except (OSError, ValueError):  # a closed pipe (`| head`), a closed stream: nothing more can reach it
             pass
-    os._exit(rc if isinstance(rc, int) else 1)
+    os._exit(0 if rc is None else rc if isinstance(rc, int) else 1)  # sys.exit's reading of a status
 
 
 if __name__ == "__main__":

@@ -183,7 +183,7 @@ def idm_proposals_many(route: Route, observations: list[Observation], s_starts_m
     v_lead = np.zeros((F, Q1))
     fi, qi = np.arange(F)[:, None], np.arange(Q1)[None, :]
     for k in range(steps):
-        if k % cfg.lead_update_steps == 0:
+        if k % every == 0:
             if n_max == 0:
                 gap, v_lead = np.full((F, Q1), np.inf), np.zeros((F, Q1))
             else:
