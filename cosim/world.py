@@ -32,7 +32,8 @@ EGO_MAX_DECEL_MPS2 = 4.05  # NAVSIM comfort bound; followers keep their gap for 
 
 @contextlib.contextmanager
 def _quiet_stdout():
-    """libsumo prints a harmless pyarrow warning on import (platform-notes §2); keep the CLI clean."""
+    """libsumo prints a harmless pyarrow warning on import (platform-notes §2), SUMO its start-up notes: keep the
+    CLI clean."""
     try:
         saved = os.dup(1)
     except OSError:
@@ -50,9 +51,66 @@ def _quiet_stdout():
         os.close(saved)
 
 
+def _sumo_home() -> None:
+    """SUMO_HOME (and PROJ_LIB) as libsumo's package sets them on import, from the sumo-data / eclipse-sumo wheels."""
+    if os.environ.get("SUMO_HOME"):
+        return
+    try:
+        import sumo_data  # a namespace package: its folder is SUMO's data home
+
+        home = list(sumo_data.__path__)[0]
+    except ImportError:
+        try:
+            import sumo
+
+            home = sumo.SUMO_HOME
+        except (ImportError, AttributeError):
+            return
+    os.environ["SUMO_HOME"] = home
+    if not os.environ.get("PROJ_LIB") and not os.environ.get("PROJ_DATA"):
+        os.environ["PROJ_LIB"] = os.environ["PROJ_DATA"] = os.path.join(home, "data", "proj")
+
+
+def _import_libsumo():
+    """(libsumo's API, traci's constants) without running the libsumo package's __init__.
+
+    Why: that __init__ imports traci (and through it sumolib, urllib, ssl, email), importlib.metadata for two version
+    strings, and asks for pyarrow's version to print a warning, none of which this module uses: 0.08-0.27 s of every
+    process's start-up (alternating imports). Its API is the SWIG module libsumo.libsumo, which the __init__
+    re-exports; the wrappers it adds there (step listeners, tracing) are not used here, so start / simulationStep /
+    close are the SWIG calls they wrap. The bare package entry is taken out of sys.modules again: a later
+    `import libsumo` elsewhere runs the real __init__ on the same extension (the same simulation). Any surprise (another
+    libsumo layout): the plain import."""
+    import importlib.util
+    import types
+
+    spec = importlib.util.find_spec("libsumo")
+    tspec = importlib.util.find_spec("traci")
+    if spec is None or spec.submodule_search_locations is None or tspec is None or "libsumo" in sys.modules:
+        raise ImportError("libsumo is already imported, or not a package")
+    _sumo_home()
+    sys.modules["libsumo"] = importlib.util.module_from_spec(spec)  # the package, its __init__ not run
+    try:
+        api = importlib.import_module("libsumo.libsumo")
+    finally:
+        del sys.modules["libsumo"]
+    cspec = importlib.util.spec_from_file_location(
+        "cosim._traci_constants", os.path.join(list(tspec.submodule_search_locations)[0], "constants.py"))
+    tc = importlib.util.module_from_spec(cspec)
+    cspec.loader.exec_module(tc)  # plain constants, no imports
+    sim = api.simulation
+    return types.SimpleNamespace(
+        start=sim.start, simulationStep=sim.step, close=sim.close, TraCIException=api.TraCIException,
+        vehicle=api.vehicle, simulation=sim, person=api.person, lane=api.lane, route=api.route,
+        trafficlight=api.trafficlight), tc
+
+
 with _quiet_stdout():
-    import libsumo as traci  # noqa: E402
-    from libsumo import constants as tc  # noqa: E402
+    try:
+        traci, tc = _import_libsumo()
+    except Exception:  # noqa: BLE001 - another libsumo layout: the package as it is
+        import libsumo as traci  # noqa: E402
+        from libsumo import constants as tc  # noqa: E402
 
 PERSON_VARS = [tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED]
 
@@ -107,9 +165,8 @@ class WorldConfig:
     def sumo_args(self, additional: tuple[str, ...] | list[str]) -> list[str]:
         """SUMO's command line for this world with these additional files (the bench's bare baseline uses it
         too, so both step the same simulation)."""
-        import sumolib
-
-        args = [sumolib.checkBinary("sumo"), "-n", self.net_path, "--begin", repr(float(self.begin_s)),
+        # libsumo runs in this process: the program name is never executed (sumolib.checkBinary cost 0.1 s of imports)
+        args = ["sumo", "-n", self.net_path, "--begin", repr(float(self.begin_s)),
                 "--step-length", str(self.step_s), "--seed", str(self.seed),
                 "--time-to-teleport", "-1", "--collision.action", "warn", "--collision.check-junctions", "false",
                 "--lanechange.duration", str(self.lanechange_duration_s),

@@ -16,7 +16,8 @@ PURE = ("cosim.scoring", "cosim.evaluation", "cosim.evaluation.frames", "cosim.e
 
 def _loaded_after_import(module: str) -> set[str]:
     code = (f"import importlib, sys; importlib.import_module({module!r}); "
-            "print(','.join(m for m in ('libsumo', 'traci', 'cosim.world', 'cosim.session') if m in sys.modules))")
+            "print(','.join(sorted({m.split('.')[0] if m.split('.')[0] in ('libsumo', 'traci') else m for m in sys.modules}"
+            " & {'libsumo', 'traci', 'cosim.world', 'cosim.session'})))")
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, check=True)
     return set(filter(None, out.stdout.strip().split(",")))
 
@@ -72,7 +73,8 @@ def test_replay_rescore_runs_without_libsumo(nets, tmp_path):
     subprocess.run([sys.executable, "-m", "cosim", "sim", "--net", nets["cross"], "--planner", "idm", "--seconds", "6",
                     "--warmup", "2", "--out", str(out), "--quiet", "--no-human"], cwd=ROOT, check=True, capture_output=True)
     code = ("import sys; from cosim.cli import main; rc = main(['replay', sys.argv[1], '--rescore']); "
-            "print('LOADED', ','.join(m for m in ('libsumo', 'cosim.world') if m in sys.modules) or 'none'); sys.exit(rc)")
+            "print('LOADED', ','.join(m for m in sys.modules if m.split('.')[0] == 'libsumo' or m == 'cosim.world') or 'none'); "
+            "sys.exit(rc)")
     r = subprocess.run([sys.executable, "-c", code, str(out / "rollout.mcap")], cwd=ROOT, capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     assert "identical" in r.stdout and "LOADED none" in r.stdout
