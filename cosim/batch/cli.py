@@ -54,7 +54,7 @@ def preload_modules(specs: list[str]) -> tuple[str, ...]:
 
 
 def cmd_batch(a: argparse.Namespace) -> int:
-    from cosim.batch.report import write_report
+    from cosim.batch.report import prefetch_plotting, write_report
     from cosim.batch.runner import run_batch
     from cosim.batch.suite import load_suite
 
@@ -89,6 +89,7 @@ def cmd_batch(a: argparse.Namespace) -> int:
 
         preload = preload_modules([p.spec for p in suite.planners])
         backend = LocalBackend(a.workers or default_workers(), preload)
+    prefetch_plotting()  # the report's plotting library, imported while the runs go
     print(f"cosim batch: suite {suite.name}: {len(suite.tasks)} runs ({len(suite.scenarios)} scenarios x "
           f"{len(suite.planners)} planners), {backend.describe()}, out {out}", flush=True)
     try:

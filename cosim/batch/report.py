@@ -10,9 +10,12 @@ they are counted in their own column and table.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import math
 import os
+import sys
+import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -311,7 +314,7 @@ class Report:
         return names
 
     def plots(self, d: str) -> None:
-        import matplotlib
+        import matplotlib  # a prefetch_plotting() thread still importing it: this waits for it (the module's lock)
 
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
@@ -391,6 +394,28 @@ def _short(reason: str | None) -> str:
 
 def _file(s: str) -> str:
     return "".join(c if c.isalnum() else "_" for c in s).strip("_").lower() or "group"
+
+
+def prefetch_plotting() -> threading.Thread:
+    """Import matplotlib (the Agg backend) and pyplot in a daemon thread, while the batch's runs go on in other
+    processes and this one mostly waits: the report's plots then find them loaded instead of importing them after the
+    last run (0.6-0.9 s of every batch command). On Linux the thread runs at the lowest priority (nice is per thread
+    there): where the runs keep every core busy it takes only what they leave. A failure is left for plots() to raise."""
+    def load() -> None:
+        if sys.platform.startswith("linux"):  # elsewhere a thread id is not a pid setpriority may take
+            with contextlib.suppress(OSError, AttributeError):
+                os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), 19)
+        try:
+            import matplotlib
+
+            matplotlib.use("Agg")
+            import matplotlib.pyplot  # noqa: F401
+        except Exception:  # noqa: BLE001 - plots() imports it again and reports what is wrong
+            pass
+
+    t = threading.Thread(target=load, name="cosim-prefetch-matplotlib", daemon=True)
+    t.start()
+    return t
 
 
 def write_report(suite: Suite, out: str) -> Report:

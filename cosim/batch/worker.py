@@ -12,11 +12,11 @@ from __future__ import annotations
 import os
 import pickle
 import shutil
-import sys
 import tempfile
 import time
 import traceback
 
+from cosim.batch.threads import single_thread
 from cosim.errors import InputError
 from cosim.inputs import net_name
 from cosim.random_trips import GENERATED
@@ -26,17 +26,7 @@ from cosim.evaluation.report import evaluate  # noqa: E402
 from cosim.map import load_map  # noqa: E402
 from cosim.session import ScenarioSpec, run_scenario  # noqa: E402
 
-SINGLE_THREAD_ENV = {k: "1" for k in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS",
-                                       "NUMEXPR_NUM_THREADS", "VECLIB_MAXIMUM_THREADS")}
 VOLATILE_SUMMARY = ("wall_s", "real_time_factor")
-
-
-def _single_thread() -> None:
-    for k, v in SINGLE_THREAD_ENV.items():
-        os.environ.setdefault(k, v)
-    torch = sys.modules.get("torch")
-    if torch is not None:
-        torch.set_num_threads(1)
 
 
 def _close_leftover_simulation() -> None:
@@ -105,7 +95,7 @@ def execute(payload: dict, reference: bytes | None = None) -> dict:
     RolloutLog of this scenario (the human), or None.
     Returns {ok, reason, scores, reference, traffic (reference runs of generated traffic), timing, traceback}."""
     t0 = time.perf_counter()
-    _single_thread()
+    single_thread()
     _close_leftover_simulation()
     out = {"ok": False, "reason": None, "scores": None, "reference": None, "traceback": None,
            "timing": {"pid": os.getpid(), "host": os.uname().nodename}}

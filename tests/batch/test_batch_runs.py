@@ -129,3 +129,18 @@ routes = "generated"
     # the expert's run is the reference run; the others copy its traffic; the routes-file runs have none
     assert by == {(True, "expert"): "generated", (True, "idm"): "copied", (True, "cv"): "copied",
                   (False, "expert"): None, (False, "idm"): None, (False, "cv"): None}, by
+
+
+def test_the_batchs_own_process_never_loads_the_simulator(nets, tmp_path):
+    """It schedules and reports; the runs import SUMO and the scorer in the pool's processes (0.3-0.4 s of every batch
+    command's start-up when the batch's own process imported them too)."""
+    suite = write_suite(tmp_path, nets, ["idm"], seeds=(1,), human=False)
+    code = ("import sys; from cosim.cli import main; "
+            f"rc = main(['batch', '--suite', {suite!r}, '--out', {str(tmp_path / 'out')!r}, '--quiet', '--workers', '1']); "
+            "print('LOADED', sorted(m for m in sys.modules if m.split('.')[0] in ('libsumo', 'fcl') "
+            "or m in ('cosim.world', 'cosim.batch.worker', 'cosim.evaluation.report'))); sys.exit(rc)")
+    r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "LOADED []" in r.stdout
+    assert [x["status"] for x in records(tmp_path / "out")] == ["ok"]
+    assert os.path.isfile(tmp_path / "out" / "plots" / "scores.png")
