@@ -15,7 +15,7 @@ def _python(code: str, env: dict | None = None) -> str:
 
 
 def test_the_world_loads_libsumo_without_traci_sumolib_or_package_metadata():
-    # what libsumo's __init__ would import: ~0.1-0.25 s of every process's start-up (tests/.. docs/performance-log.md)
+    # what libsumo's __init__ would import: 0.08-0.27 s of every process's start-up (docs/performance-log.md)
     out = _python("import sys, cosim.world; print(sorted(m for m in sys.modules if m.split('.')[0] in "
                   "('traci', 'sumolib', 'libsumo') or m == 'importlib.metadata'))")
     assert out == "['libsumo._libsumo', 'libsumo.libsumo']"
@@ -36,7 +36,7 @@ w.traci.start(w.WorldConfig({nets['straight']!r}).sumo_args([]))
 for _ in range(7):
     w.traci.simulationStep()
 import libsumo
-print(type(libsumo.vehicle) is type(w.traci.vehicle), hasattr(libsumo, 'constants'), libsumo.simulation.getTime())
+print(libsumo.vehicle is w.traci.vehicle, hasattr(libsumo, 'constants'), libsumo.simulation.getTime())
 libsumo.close()
 """
     assert _python(code) == "True True 0.7"
