@@ -98,9 +98,15 @@ class Polyline:
         for j in range(i0, i1):
             ax, ay = px[j], py[j]
             dx, dy = px[j + 1] - ax, py[j + 1] - ay
-            dd = max(dx * dx + dy * dy, 1e-12)
+            dd = dx * dx + dy * dy  # max(., 1e-12), then min(max(., 0), 1), as builtin max / min decide it
+            if 1e-12 > dd:
+                dd = 1e-12
             rx, ry = x - ax, y - ay
-            t = min(max((rx * dx + ry * dy) / dd, 0.0), 1.0)
+            t = (rx * dx + ry * dy) / dd
+            if 0.0 > t:
+                t = 0.0
+            if 1.0 < t:
+                t = 1.0
             ex, ey = x - (ax + t * dx), y - (ay + t * dy)
             d2 = ex * ex + ey * ey
             if best is None or d2 < best[0]:  # argmin: the first of equal distances

@@ -230,6 +230,7 @@ def _idm_floats(route: Route, s: float, v: float, off: float, frac: float, obsta
     lane_s, lane_v = route.lane_s_m.tolist(), route.lane_speed_mps.tolist()
     last_lane = len(lane_s) - 1
     a, b, every = cfg.accel_max_mps2, cfg.decel_max_mps2, cfg.lead_update_steps
+    neg_b = -b
     root = 2.0 * np.sqrt(a * b)  # idm_accel's grouping
     min_gap, headway, expo, front = cfg.min_gap_m, cfg.headway_s, cfg.exponent, PACIFICA.front_length_m
     inf, power = float("inf"), np.power  # numpy's own power, as idm_accel's array call rounds
@@ -247,14 +248,28 @@ def _idm_floats(route: Route, s: float, v: float, off: float, frac: float, obsta
                         if g < gap:
                             gap, j = g, i
             v_lead = max(float(ob_v[i_ob, j]), 0.0) if gap != inf else 0.0
-        i_lane = min(max(bisect.bisect_right(lane_s, s) - 1, 0), last_lane)
+        # each clip as builtin min / max decide it (max(x, lo) keeps x unless lo > x), without their calls
+        i_lane = bisect.bisect_right(lane_s, s) - 1
+        if 0 > i_lane:
+            i_lane = 0
+        if last_lane < i_lane:
+            i_lane = last_lane
         v0 = frac * lane_v[i_lane]
+        if 0.1 > v0:
+            v0 = 0.1
         g_m = gap if gap != inf else 1e6
+        if min_gap > g_m:
+            g_m = min_gap
         s_star = min_gap + v * headway + v * (v - v_lead) / root
-        q = s_star / max(g_m, min_gap)
-        acc = a * (1.0 - float(power(v / max(v0, 0.1), expo)) - q * q)
-        acc = min(max(acc, -b), a)
-        v_new = max(v + acc * dt_s, 0.0)
+        q = s_star / g_m
+        acc = a * (1.0 - float(power(v / v0, expo)) - q * q)
+        if neg_b > acc:
+            acc = neg_b
+        if a < acc:
+            acc = a
+        v_new = v + acc * dt_s
+        if 0.0 > v_new:
+            v_new = 0.0
         s = s + 0.5 * (v + v_new) * dt_s
         v = v_new
         out.append(s)
