@@ -11,6 +11,13 @@ For every polygon and every grid cell its bounding box covers, the cell is one o
 The kernel :func:`even_odd_inside` is the one exact test (PNPOLY crossing parity plus the
 boundary-distance rule); :func:`row_bands` lists, per polygon and grid row, the only edges a point of
 that row can be crossed or touched by, so the test runs over a few edges instead of the whole ring.
+
+Most touched cells (a lane's side running through them) are near one edge of the polygon only. That edge
+then cuts the cell into two sides each wholly inside or wholly outside (no other boundary comes near), so
+:func:`classify_cells` decides once which side is inside (by its centre, as the interior scan found it, or by
+the exact test at a corner where the line passes by the centre: :func:`corner_sides`), and a point there
+needs only the side of that one line and the boundary rule for that edge (:func:`half_plane_inside`): the
+exact test's answer, as both are exact away from the edge and share its boundary rule at the edge.
 """
 
 from __future__ import annotations
@@ -19,7 +26,8 @@ import numpy as np
 
 from cosim.arrays import unique
 
-__all__ = ["cell_margin_m", "classify_cells", "even_odd_inside", "ragged_arange", "row_bands"]
+__all__ = ["cell_margin_m", "classify_cells", "corner_sides", "even_odd_inside", "half_plane_inside", "ragged_arange",
+           "row_bands"]
 
 
 
@@ -88,8 +96,10 @@ def row_bands(y0: np.ndarray, y1: np.ndarray, edge_poly: np.ndarray, origin: np.
     return keys[order], e[order]
 
 
-def _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, margin_m) -> np.ndarray:
-    """Codes ``key * n_poly + poly`` (unique, sorted) of the cells each edge passes within margin_m of.
+def _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, margin_m
+             ) -> tuple[np.ndarray, np.ndarray]:
+    """Codes ``key * n_poly + poly`` (unique, sorted) of the cells each edge passes within margin_m of, and per code
+    its only such edge (-1 where several are).
 
     Per edge, per grid column its x-range (grown by the margin) meets: the y-range of the edge's part
     inside that column strip, grown by the margin, gives the rows. Exact for a square margin, which
@@ -114,8 +124,14 @@ def _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, 
     ok = sx0 <= sx1  # the strip was reached only by the margin of the column range
     ra, rb, col, e = ra[ok], rb[ok], col[ok], e[ok]
     k, row = ragged_arange(ra, rb - ra + 1)
-    keys = row * n_cols + col[k]
-    return unique(keys * n_poly + edge_poly[e[k]])
+    codes = (row * n_cols + col[k]) * n_poly + edge_poly[e[k]]  # each (edge, cell) once: one column, its rows
+    order = np.argsort(codes)  # any order among a code's edges: a code of several keeps none
+    codes, edge = codes[order], e[k][order]
+    first = np.ones(codes.shape[0], bool)
+    np.not_equal(codes[1:], codes[:-1], out=first[1:])
+    start = np.flatnonzero(first)
+    n_edges = np.diff(np.append(start, codes.shape[0]))
+    return codes[start], np.where(n_edges == 1, edge[start], -1)
 
 
 def _interior_cells(x0, y0, y1, dx, dy, edge_poly, n_poly, origin, cell_m, n_cols, n_rows):
@@ -146,24 +162,80 @@ def _interior_cells(x0, y0, y1, dx, dy, edge_poly, n_poly, origin, cell_m, n_col
 
 
 def classify_cells(offsets: np.ndarray, edges: tuple, x1: np.ndarray, origin: np.ndarray, cell_m: float,
-                   n_cols: int, n_rows: int, eps_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Registered (cell key, polygon, full) entries ``(M,)`` each, sorted by key then polygon.
+                   n_cols: int, n_rows: int, eps_m: float
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Registered (cell key, polygon, full, edge, side) entries ``(M,)`` each, sorted by key then polygon. edge: the
+    only edge of the polygon that comes near a touched cell (-1 for a full cell or where several do); side: int8,
+    +1 where the cell's inside is left of that edge's line (the cross product of the edge and the point, from the
+    edge's start, is positive), -1 right, 0 undecided (:func:`corner_sides` decides those: the line passes within
+    the margin of the cell's centre) or no such edge.
 
     offsets ``(P+1,)``; edges as in :func:`even_odd_inside` and the edge ends' x1."""
-    x0, y0, y1, dx, dy, _ = edges
+    x0, y0, y1, dx, dy, len2 = edges
     counts = np.diff(offsets)
     n_poly = counts.shape[0]
     empty = np.zeros(0, np.int64)
     if x0.shape[0] == 0:
-        return empty, empty, np.zeros(0, bool)
+        return empty, empty, np.zeros(0, bool), empty, np.zeros(0, np.int8)
     edge_poly = np.repeat(np.arange(n_poly), counts)
     margin = cell_margin_m(eps_m, cell_m)
-    touched = _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, margin)
+    touched, edge = _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, margin)
     interior = _interior_cells(x0, y0, y1, dx, dy, edge_poly, n_poly, origin, cell_m, n_cols, n_rows)
+    # a one-edge cell's side: that of its centre, inside or not as the interior scan found it, where the centre is
+    # clear of the edge's line (then only that line separates it from any other point of the cell)
+    side = np.zeros(touched.shape[0], np.int8)
+    one = np.flatnonzero(edge >= 0)
+    if one.shape[0] and interior.shape[0]:
+        e, key = edge[one], touched[one] // n_poly
+        cx = origin[0] + (key % n_cols + 0.5) * cell_m  # _interior_cells' centres
+        cy = origin[1] + (key // n_cols + 0.5) * cell_m
+        cross = (cx - x0[e]) * dy[e] - (cy - y0[e]) * dx[e]
+        clear = cross * cross > margin * margin * len2[e]
+        pos = np.minimum(np.searchsorted(interior, touched[one]), interior.shape[0] - 1)
+        sgn = np.sign(cross).astype(np.int8)
+        side[one] = np.where(clear, np.where(interior[pos] == touched[one], sgn, -sgn), 0)
     # full: the centre is inside and no edge comes near the cell (then nothing separates its points)
     full_codes = np.setdiff1d(interior, touched, assume_unique=True)
     codes = np.concatenate([touched, full_codes])
     full = np.concatenate([np.zeros(touched.shape[0], bool), np.ones(full_codes.shape[0], bool)])
+    edge = np.concatenate([edge, np.full(full_codes.shape[0], -1, edge.dtype)])
+    side = np.concatenate([side, np.zeros(full_codes.shape[0], np.int8)])
     order = np.argsort(codes, kind="stable")
-    codes, full = codes[order], full[order]
-    return codes // n_poly, codes % n_poly, full
+    codes, full, edge, side = codes[order], full[order], edge[order], side[order]
+    return codes // n_poly, codes % n_poly, full, edge, side
+
+
+def corner_sides(keys: np.ndarray, polys: np.ndarray, edge: np.ndarray, index_edges: tuple, band: tuple,
+                 origin: np.ndarray, cell_m: float, n_cols: int, n_rows: int, eps_m: float) -> np.ndarray:
+    """``(K,)`` int8 side (as classify_cells') of one-edge entries (cell key, polygon, edge) by the exact test at
+    the cell's corner farthest from the edge's line (0 for a zero-length edge).
+
+    index_edges = (x0, y0, y1, dx, dy, len2) of every edge; band = (lookup, band_edges): lookup maps
+    ``poly * n_rows + row`` keys to CSR (start, count) into band_edges."""
+    x0, y0, _, dx, dy, _ = index_edges
+    row, col = keys // n_cols, keys % n_cols
+    cx = origin[0] + (col[:, None] + np.array([0, 1, 1, 0])) * cell_m  # the cell's corners (K, 4)
+    cy = origin[1] + (row[:, None] + np.array([0, 0, 1, 1])) * cell_m
+    cross = (cx - x0[edge, None]) * dy[edge, None] - (cy - y0[edge, None]) * dx[edge, None]
+    j = np.argmax(np.abs(cross), axis=1)  # far from the edge, and from every other edge (none comes near)
+    k = np.arange(keys.shape[0])
+    lookup, band_edges = band
+    # the corner lies on its cell's row band (a band reaches past its row by the margin)
+    start, count = lookup(polys * n_rows + row)
+    inside = even_odd_inside(cx[k, j], cy[k, j], start, count, band_edges, index_edges, eps_m)
+    sgn = np.sign(cross[k, j]).astype(np.int8)
+    return np.where(inside, sgn, -sgn).astype(np.int8)
+
+
+def half_plane_inside(px: np.ndarray, py: np.ndarray, e: np.ndarray, side: np.ndarray, edges: tuple,
+                      eps_m: float) -> np.ndarray:
+    """``(K,)`` points in cells near one edge ``e`` of their polygon -> ``(K,)`` bool: on the inside ``side`` (+1 /
+    -1, :func:`classify_cells`) of the edge's line and farther than ``eps_m`` from the edge, by
+    :func:`even_odd_inside`'s distance expression (its boundary rule, to the bit)."""
+    x0_all, y0_all, _, dx_all, dy_all, len2_all = edges
+    x0, y0, dx, dy, len2 = x0_all[e], y0_all[e], dx_all[e], dy_all[e], len2_all[e]
+    rel_x, rel_y = px - x0, py - y0
+    t = np.minimum(np.maximum((rel_x * dx + rel_y * dy) / len2, 0.0), 1.0)  # len2 > 0 where side != 0
+    ex, ey = rel_x - t * dx, rel_y - t * dy
+    on_edge = ex * ex + ey * ey <= eps_m * eps_m
+    return ((rel_x * dy - rel_y * dx) * side > 0.0) & ~on_edge

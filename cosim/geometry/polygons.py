@@ -4,9 +4,10 @@ The scorer's per-timestep ego-area flags (navsim-metrics §3) need, for every eg
 *which* map polygons contain it (drivable-area union, multiple lanes, on-route lanes). The index
 registers each polygon in the cells of a uniform ``cell_m`` grid that it fills or whose
 neighbourhood its boundary crosses (sparse: only occupied cells are stored; see
-:mod:`cosim.geometry.cells`). A point in a filled cell is inside without a test; only the pairs
-whose cell the boundary crosses run the even-odd crossing-number test, vectorised over all
-(candidate pair × edge) rows at once.
+:mod:`cosim.geometry.cells`). A point in a filled cell is inside without a test; a point in a cell
+that one edge of the polygon crosses is inside by the side of that edge's line decided when the index
+was built (and the boundary rule for that edge); only the pairs whose cell several edges come near run
+the even-odd crossing-number test, vectorised over all (candidate pair × edge) rows at once.
 
 Semantics match ``shapely`` ``contains`` (as used by NAVSIM's ``shapely.vectorized.contains``):
 a point is reported only if it is *strictly* inside; a point within ``boundary_eps_m`` of any edge
@@ -25,7 +26,8 @@ from typing import Sequence
 import numpy as np
 
 from cosim.arrays import unique
-from cosim.geometry.cells import cell_margin_m, classify_cells, even_odd_inside, ragged_arange as _ragged_arange, row_bands
+from cosim.geometry.cells import (cell_margin_m, classify_cells, corner_sides, even_odd_inside, half_plane_inside,
+                                  ragged_arange as _ragged_arange, row_bands)
 
 __all__ = ["Membership", "PolygonIndex"]
 
@@ -140,6 +142,8 @@ class PolygonIndex:
         cell_offsets: ``(C+1,)`` CSR offsets into ``cell_polys``.
         cell_polys: ``(M,)`` int64 polygon ids per cell, ascending within a cell.
         cell_full: ``(M,)`` bool: the polygon fills that cell (every point strictly inside).
+        cell_edge, cell_side: ``(M,)`` the polygon's only edge near that cell and the side of its line that is
+            inside (+1 left, -1 right), or 0 where the exact test decides (cosim.geometry.cells.classify_cells).
         bbox_x0, bbox_y0, bbox_x1, bbox_y1: ``(P,)`` the bbox columns (a 1-d gather is cheaper).
         cell_start: ``(n_rows * n_cols + 1,)`` CSR offsets of every cell of the grid into
             ``cell_polys`` when the grid has at most DENSE_CELLS cells (else empty: a sorted search).
@@ -167,6 +171,8 @@ class PolygonIndex:
     cell_offsets: np.ndarray
     cell_polys: np.ndarray
     cell_full: np.ndarray
+    cell_edge: np.ndarray
+    cell_side: np.ndarray
     bbox_x0: np.ndarray
     bbox_y0: np.ndarray
     bbox_x1: np.ndarray
@@ -246,19 +252,30 @@ class PolygonIndex:
         n_rows = int(np.floor(extent[1] / cell_m)) + 1
         edges = (x0, y0, y1, dx, dy, len2)
         if classified is None:
-            keys, entry_poly, full = classify_cells(offsets, edges, x1, origin, cell_m, n_cols, n_rows, boundary_eps_m)
+            keys, entry_poly, full, entry_edge, side = classify_cells(offsets, edges, x1, origin, cell_m, n_cols,
+                                                                      n_rows, boundary_eps_m)
             cell_keys, first = np.unique(keys, return_index=True)
             cell_offsets = np.concatenate([first, [keys.shape[0]]]).astype(np.int64)
             edge_poly = np.repeat(np.arange(n_poly), counts)
             b_keys, b_edges = row_bands(y0, y1, edge_poly, origin, cell_m, n_rows, cell_margin_m(boundary_eps_m, cell_m))
             band_keys, b_first = np.unique(b_keys, return_index=True)
             band_offsets = np.concatenate([b_first, [b_keys.shape[0]]]).astype(np.int64)
+            band_start = _dense_starts(b_keys, n_poly * n_rows)
+            todo = np.flatnonzero((entry_edge >= 0) & (side == 0))  # the line passes by the cell's centre
+            if todo.shape[0]:
+                side[todo] = corner_sides(keys[todo], entry_poly[todo], entry_edge[todo], edges,
+                                          (lambda k: _csr_slots(band_start, band_keys, band_offsets, k), b_edges),
+                                          origin, cell_m, n_cols, n_rows, boundary_eps_m)
+            entry_edge = np.where(side != 0, entry_edge, 0)
         else:  # the CSR arrays as classified() gave them; the sorted entry keys are their runs
-            c = {k: np.asarray(v).astype(np.int64 if k != "cell_full" else bool) for k, v in classified.items()}
+            kinds = {"cell_full": bool, "cell_side": np.int8}
+            c = {k: np.asarray(v).astype(kinds.get(k, np.int64)) for k, v in classified.items()}
             cell_keys, cell_offsets, entry_poly, full = c["cell_keys"], c["cell_offsets"], c["cell_polys"], c["cell_full"]
+            entry_edge, side = c["cell_edge"], c["cell_side"]
             band_keys, band_offsets, b_edges = c["band_keys"], c["band_offsets"], c["band_edges"]
             keys = np.repeat(cell_keys, np.diff(cell_offsets))
             b_keys = np.repeat(band_keys, np.diff(band_offsets))
+            band_start = _dense_starts(b_keys, n_poly * n_rows)
 
         return cls(
             cell_m=float(cell_m),
@@ -280,20 +297,23 @@ class PolygonIndex:
             cell_offsets=_readonly(cell_offsets),
             cell_polys=_readonly(entry_poly.astype(np.int64)),
             cell_full=_readonly(full),
+            cell_edge=_readonly(entry_edge.astype(np.int64)),
+            cell_side=_readonly(side.astype(np.int8)),
             bbox_x0=_readonly(bbox[:, 0]), bbox_y0=_readonly(bbox[:, 1]),
             bbox_x1=_readonly(bbox[:, 2]), bbox_y1=_readonly(bbox[:, 3]),
             cell_start=_readonly(_dense_starts(keys, n_cols * n_rows)),
             band_keys=_readonly(band_keys.astype(np.int64)),
             band_offsets=_readonly(band_offsets),
             band_edges=_readonly(b_edges.astype(np.int64)),
-            band_start=_readonly(_dense_starts(b_keys, n_poly * n_rows)),
+            band_start=_readonly(band_start),
         )
 
     def classified(self) -> dict:
         """What build(classified=) needs to skip the classification: the cell and band CSR arrays, as int32
         where they fit (half the bytes on disk; the rest of the index is cheap to rebuild from the polygons)."""
         out = {}
-        for k in ("cell_keys", "cell_offsets", "cell_polys", "cell_full", "band_keys", "band_offsets", "band_edges"):
+        for k in ("cell_keys", "cell_offsets", "cell_polys", "cell_full", "cell_edge", "cell_side", "band_keys",
+                  "band_offsets", "band_edges"):
             v = getattr(self, k)
             small = v.dtype == np.int64 and (v.size == 0 or (v.min() >= 0 and v.max() < 2 ** 31))
             out[k] = v.astype(np.int32) if small else v
@@ -318,11 +338,12 @@ class PolygonIndex:
 
     def _candidates(self, pts: np.ndarray, poly_mask: np.ndarray | None
                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """``(Q, 2)`` -> candidate pairs ``(pt (K,), poly (K,), full (K,))``: every polygon registered in
-        the point's cell (filling it, or with its bbox strictly containing the point), by point then polygon."""
+        """``(Q, 2)`` -> candidate pairs ``(pt (K,), poly (K,), slot (K,))``: every polygon registered in the point's
+        cell (filling it, or with its bbox strictly containing the point), by point then polygon; slot: the
+        registered entry (cell_full, cell_edge, cell_side)."""
         empty = np.zeros(0, dtype=np.int64)
         if self.cell_keys.shape[0] == 0 or pts.shape[0] == 0:
-            return empty, empty, np.zeros(0, bool)
+            return empty, empty, empty
         with np.errstate(invalid="ignore"):
             col = np.floor((pts[:, 0] - self.origin[0]) / self.cell_m)
             row = np.floor((pts[:, 1] - self.origin[1]) / self.cell_m)
@@ -339,19 +360,39 @@ class PolygonIndex:
                        & (py > self.bbox_y0[cand_poly]) & (py < self.bbox_y1[cand_poly]))
         if poly_mask is not None:
             keep &= poly_mask[cand_poly]
-        return cand_pt[keep], cand_poly[keep], full[keep]
+        return cand_pt[keep], cand_poly[keep], slots[keep]
+
+    def _edges(self) -> tuple:
+        return self.edge_x0, self.edge_y0, self.edge_y1, self.edge_dx, self.edge_dy, self.edge_len2
 
     def _strictly_inside(self, pts: np.ndarray, cand_pt: np.ndarray, cand_poly: np.ndarray) -> np.ndarray:
         """Exact even-odd test for candidate pairs ``(K,)`` -> ``(K,)`` bool, all pairs × edges at once; only
         the edges of the polygon's band for the point's grid row (the same answer as the whole ring)."""
-        edges = (self.edge_x0, self.edge_y0, self.edge_y1, self.edge_dx, self.edge_dy, self.edge_len2)
         px, py = pts[cand_pt, 0], pts[cand_pt, 1]
+        return self._band_inside(px, py, cand_poly)
+
+    def _band_inside(self, px: np.ndarray, py: np.ndarray, cand_poly: np.ndarray) -> np.ndarray:
         row = np.floor((py - self.origin[1]) / self.cell_m)
         ok = (row >= 0) & (row < self.n_rows)  # a point off the grid is inside nothing
         key = cand_poly * self.n_rows + np.where(ok, row, 0).astype(np.int64)
         start, count = _csr_slots(self.band_start, self.band_keys, self.band_offsets, key)
         count = np.where(ok, count, 0)
-        return even_odd_inside(px, py, start, count, self.band_edges, edges, self.boundary_eps_m)
+        return even_odd_inside(px, py, start, count, self.band_edges, self._edges(), self.boundary_eps_m)
+
+    def _touched_inside(self, pts: np.ndarray, cand_pt: np.ndarray, cand_poly: np.ndarray, slot: np.ndarray
+                        ) -> np.ndarray:
+        """:meth:`_strictly_inside` of pairs in touched cells: by the side of the cell's only near edge where it
+        has one (nearly every pair on a road map), else by the band's exact test."""
+        px, py = pts[cand_pt, 0], pts[cand_pt, 1]
+        side = self.cell_side[slot]
+        quick = side != 0
+        if quick.all():
+            return half_plane_inside(px, py, self.cell_edge[slot], side, self._edges(), self.boundary_eps_m)
+        out = np.empty(cand_pt.shape[0], bool)
+        q, rest = np.flatnonzero(quick), np.flatnonzero(~quick)
+        out[q] = half_plane_inside(px[q], py[q], self.cell_edge[slot[q]], side[q], self._edges(), self.boundary_eps_m)
+        out[rest] = self._band_inside(px[rest], py[rest], cand_poly[rest])
+        return out
 
     def query(self, points: np.ndarray, poly_mask: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """All (point, polygon) pairs with the point strictly inside the polygon.
@@ -369,11 +410,11 @@ class PolygonIndex:
             poly_mask = np.asarray(poly_mask, dtype=bool)
             if poly_mask.shape != (self.n_polygons,):
                 raise ValueError(f"poly_mask must have shape ({self.n_polygons},), got {poly_mask.shape}")
-        cand_pt, cand_poly, inside = self._candidates(pts, poly_mask)
+        cand_pt, cand_poly, slot = self._candidates(pts, poly_mask)
+        inside = self.cell_full[slot]
         test = np.flatnonzero(~inside)
         if test.shape[0]:
-            inside = inside.copy()
-            inside[test] = self._strictly_inside(pts, cand_pt[test], cand_poly[test])
+            inside[test] = self._touched_inside(pts, cand_pt[test], cand_poly[test], slot[test])
         return cand_pt[inside], cand_poly[inside]
 
     def membership(self, points: np.ndarray, poly_mask: np.ndarray | None = None) -> Membership:

@@ -266,6 +266,38 @@ def test_filled_cell_next_to_an_edge_keeps_the_boundary_rule():
     assert idx.cell_full.sum() == 8 * 8  # the cells not next to the boundary
 
 
+def test_touched_cells_near_one_edge_answer_by_its_side_like_the_exact_test():
+    # The hypotenuse passes within 1e-11 m of the 1 m grid's corners (k, 10 - k): every cell it crosses has
+    # corners on it, whose exact test says outside (the boundary rule) whichever side is inside, so a cell's
+    # inside side must be sampled where the edge is not. Points all over the triangle and within millimetres
+    # of the hypotenuse, on both sides.
+    tri = np.array([[0.0, 0.0], [10.0, 0.0], [0.0, 10.0 + 1e-11]])
+    idx = PolygonIndex.build([tri], cell_m=1.0)
+    assert (idx.cell_side != 0).sum() > 10  # the one-edge cells are answered by their side
+    rng = np.random.default_rng(5)
+    s = rng.uniform(0, 10, 3000)
+    diag = np.c_[s, 10 - s] + rng.normal(0, 1e-3, (3000, 2))
+    pts = np.vstack([rng.uniform(-1, 11, (3000, 2)), diag])
+    ref = [reference_contains(tri.tolist(), x, y) for x, y in pts.tolist()]
+    assert 1000 < sum(ref) < len(ref) - 1000
+    assert idx.contains_any(pts).tolist() == ref
+
+
+@pytest.mark.parametrize("scale", [1.3, 3.0])
+def test_a_cell_centre_on_an_edge_does_not_decide_the_cells_side(scale):
+    # The hypotenuse runs through the centres of the cells it crosses (cell = scale / 10, coordinates that binary
+    # fractions do not hold): the centre's side of its line is rounding, so those cells are decided elsewhere.
+    tri = np.array([[0.0, 0.0], [scale, 0.0], [0.0, scale]]) + 0.123
+    idx = PolygonIndex.build([tri], cell_m=scale / 10)
+    rng = np.random.default_rng(1)
+    s = rng.uniform(0, scale, 4000)
+    diag = np.c_[s, scale - s] + 0.123 + rng.normal(0, scale * 1e-3, (4000, 2))
+    pts = np.vstack([diag, rng.uniform(0, scale, (2000, 2)) + 0.123])
+    ref = [reference_contains(tri.tolist(), x, y) for x, y in pts.tolist()]
+    assert 1000 < sum(ref) < len(ref) - 1000
+    assert idx.contains_any(pts).tolist() == ref
+
+
 def test_auto_cell_size_bounds_the_build():
     import cosim.geometry.polygons as mod
 
