@@ -144,7 +144,6 @@ class PolygonIndex:
         cell_full: ``(M,)`` bool: the polygon fills that cell (every point strictly inside).
         cell_edge, cell_side: ``(M,)`` the polygon's only edge near that cell and the side of its line that is
             inside (+1 left, -1 right), or 0 where the exact test decides (cosim.geometry.cells.classify_cells).
-        bbox_x0, bbox_y0, bbox_x1, bbox_y1: ``(P,)`` the bbox columns (a 1-d gather is cheaper).
         cell_start: ``(n_rows * n_cols + 1,)`` CSR offsets of every cell of the grid into
             ``cell_polys`` when the grid has at most DENSE_CELLS cells (else empty: a sorted search).
         band_keys, band_offsets, band_edges: CSR of the edges of polygon p that a point in grid row r
@@ -173,10 +172,6 @@ class PolygonIndex:
     cell_full: np.ndarray
     cell_edge: np.ndarray
     cell_side: np.ndarray
-    bbox_x0: np.ndarray
-    bbox_y0: np.ndarray
-    bbox_x1: np.ndarray
-    bbox_y1: np.ndarray
     cell_start: np.ndarray
     band_keys: np.ndarray
     band_offsets: np.ndarray
@@ -299,8 +294,6 @@ class PolygonIndex:
             cell_full=_readonly(full),
             cell_edge=_readonly(entry_edge.astype(np.int64)),
             cell_side=_readonly(side.astype(np.int8)),
-            bbox_x0=_readonly(bbox[:, 0]), bbox_y0=_readonly(bbox[:, 1]),
-            bbox_x1=_readonly(bbox[:, 2]), bbox_y1=_readonly(bbox[:, 3]),
             cell_start=_readonly(_dense_starts(keys, n_cols * n_rows)),
             band_keys=_readonly(band_keys.astype(np.int64)),
             band_offsets=_readonly(band_offsets),
@@ -339,8 +332,8 @@ class PolygonIndex:
     def _candidates(self, pts: np.ndarray, poly_mask: np.ndarray | None
                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(Q, 2)`` -> candidate pairs ``(pt (K,), poly (K,), slot (K,))``: every polygon registered in the point's
-        cell (filling it, or with its bbox strictly containing the point), by point then polygon; slot: the
-        registered entry (cell_full, cell_edge, cell_side)."""
+        cell, by point then polygon; slot: the registered entry (cell_full, cell_edge, cell_side). No bounding-box
+        filter: nearly every pair it would drop is one a one-edge cell's side answers in fewer operations."""
         empty = np.zeros(0, dtype=np.int64)
         if self.cell_keys.shape[0] == 0 or pts.shape[0] == 0:
             return empty, empty, empty
@@ -348,19 +341,21 @@ class PolygonIndex:
             col = np.floor((pts[:, 0] - self.origin[0]) / self.cell_m)
             row = np.floor((pts[:, 1] - self.origin[1]) / self.cell_m)
             ok = (col >= 0) & (col < self.n_cols) & (row >= 0) & (row < self.n_rows)  # NaN -> False
-        q_ok = np.flatnonzero(ok)
-        keys = row[q_ok].astype(np.int64) * self.n_cols + col[q_ok].astype(np.int64)
-        start, count = self._cell_slots(keys)
-        owner, slots = _ragged_arange(start, count)
-        cand_pt = q_ok[owner]
+        if ok.all():
+            keys = row.astype(np.int64) * self.n_cols + col.astype(np.int64)
+            start, count = self._cell_slots(keys)
+            cand_pt, slots = _ragged_arange(start, count)
+        else:
+            q_ok = np.flatnonzero(ok)
+            keys = row[q_ok].astype(np.int64) * self.n_cols + col[q_ok].astype(np.int64)
+            start, count = self._cell_slots(keys)
+            owner, slots = _ragged_arange(start, count)
+            cand_pt = q_ok[owner]
         cand_poly = self.cell_polys[slots]
-        full = self.cell_full[slots]
-        px, py = pts[cand_pt, 0], pts[cand_pt, 1]
-        keep = full | ((px > self.bbox_x0[cand_poly]) & (px < self.bbox_x1[cand_poly])
-                       & (py > self.bbox_y0[cand_poly]) & (py < self.bbox_y1[cand_poly]))
         if poly_mask is not None:
-            keep &= poly_mask[cand_poly]
-        return cand_pt[keep], cand_poly[keep], slots[keep]
+            keep = poly_mask[cand_poly]
+            return cand_pt[keep], cand_poly[keep], slots[keep]
+        return cand_pt, cand_poly, slots
 
     def _edges(self) -> tuple:
         return self.edge_x0, self.edge_y0, self.edge_y1, self.edge_dx, self.edge_dy, self.edge_len2
