@@ -178,8 +178,10 @@ def _pairwise_progress(view: dict, out: dict, j: int, cfg: ScorerConfig) -> None
     view["pdm_score_v1"] = out["multiplicative_v1"][:, j] * weighted / sum(w)
 
 
-FRAME_BLOCK = 16  # frames scored together here (one PDM-Closed call for their EP reference); any batching gives the
-# same bits (every batched computation is row by row: cosim.arrays.row_product; tests/evaluation/test_rollout_scores.py)
+FRAME_BLOCK = 64  # frames scored together here (one PDM-Closed call for their EP reference); any batching gives the
+# same bits (every batched computation is row by row: cosim.arrays.row_product; tests/evaluation/test_rollout_scores.py).
+# The tracker's ~100 numpy calls a step cost the same for 240 proposals as for 960: a 60 s junction rollout's scoring,
+# in process, 3.9 ms a frame in blocks of 16, 3.6 in 32, 3.3 in 64 and 128 (min of 4 rounds)
 
 
 def frame_inputs(log: RolloutLog, frame, k: int) -> tuple:
