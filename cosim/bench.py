@@ -188,7 +188,8 @@ def _score_costs(log, m, expert) -> dict:
         score_proposal_batch(st, batch, histories=h)
     sub_s = time.perf_counter() - t0
     n = max(len(steps), 1)
-    return {"frames": int(n), "score_subscores_ms": 1000 * sub_s / n, "score_frames_ms": 1000 * frames_s / n,
+    return {"frames": int(n), "frames_per_call": FRAME_BLOCK, "score_subscores_ms": 1000 * sub_s / n,
+            "score_frames_ms": 1000 * frames_s / n,
             "score_all_ms": 1000 * all_s / n, "score_reference_ms": 1000 * ref_s / max(len(scored), 1),
             "epdms": s.get("epdms")}
 
@@ -540,7 +541,7 @@ def format_bench(res: dict) -> str:
                  + ", ".join(f"{p} {v:.3f} ms" for p, v in fits.items()))
     if "scoring" in res:
         s = res["scoring"]
-        L.append(f"  scoring per frame: subscores {s['score_subscores_ms']:.2f} ms (16 frames a call), both views + PDM reference "
+        L.append(f"  scoring per frame: subscores {s['score_subscores_ms']:.2f} ms ({s.get('frames_per_call', 16):g} frames a call), both views + PDM reference "
                  f"{s['score_frames_ms']:.2f} ms (of which re-planning PDM-Closed for the EP reference "
                  f"{s.get('score_reference_ms', float('nan')):.2f} ms), everything {s['score_all_ms']:.2f} ms ({s['frames']} frames)")
     if "momadv2_latency" in res:
