@@ -363,7 +363,7 @@ class PolygonIndex:
     def _strictly_inside(self, pts: np.ndarray, cand_pt: np.ndarray, cand_poly: np.ndarray) -> np.ndarray:
         """Exact even-odd test for candidate pairs ``(K,)`` -> ``(K,)`` bool, all pairs × edges at once; only
         the edges of the polygon's band for the point's grid row (the same answer as the whole ring)."""
-        px, py = pts[cand_pt, 0], pts[cand_pt, 1]
+        px, py = pts[:, 0][cand_pt], pts[:, 1][cand_pt]
         return self._band_inside(px, py, cand_poly)
 
     def _band_inside(self, px: np.ndarray, py: np.ndarray, cand_poly: np.ndarray) -> np.ndarray:
@@ -378,7 +378,7 @@ class PolygonIndex:
                         ) -> np.ndarray:
         """:meth:`_strictly_inside` of pairs in touched cells: by the side of the cell's only near edge where it
         has one (nearly every pair on a road map), else by the band's exact test."""
-        px, py = pts[cand_pt, 0], pts[cand_pt, 1]
+        px, py = pts[:, 0][cand_pt], pts[:, 1][cand_pt]  # a column view gathers faster than pts[idx, 0]
         side = self.cell_side[slot]
         quick = side != 0
         if quick.all():
