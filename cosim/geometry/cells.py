@@ -185,15 +185,18 @@ def classify_cells(offsets: np.ndarray, edges: tuple, x1: np.ndarray, origin: np
     # clear of the edge's line (then only that line separates it from any other point of the cell)
     side = np.zeros(touched.shape[0], np.int8)
     one = np.flatnonzero(edge >= 0)
-    if one.shape[0] and interior.shape[0]:
+    if one.shape[0]:
         e, key = edge[one], touched[one] // n_poly
         cx = origin[0] + (key % n_cols + 0.5) * cell_m  # _interior_cells' centres
         cy = origin[1] + (key // n_cols + 0.5) * cell_m
         cross = (cx - x0[e]) * dy[e] - (cy - y0[e]) * dx[e]
         clear = cross * cross > margin * margin * len2[e]
-        pos = np.minimum(np.searchsorted(interior, touched[one]), interior.shape[0] - 1)
+        centre_in = np.zeros(one.shape[0], bool)
+        if interior.shape[0]:
+            pos = np.minimum(np.searchsorted(interior, touched[one]), interior.shape[0] - 1)
+            centre_in = interior[pos] == touched[one]
         sgn = np.sign(cross).astype(np.int8)
-        side[one] = np.where(clear, np.where(interior[pos] == touched[one], sgn, -sgn), 0)
+        side[one] = np.where(clear, np.where(centre_in, sgn, -sgn), 0)
     # full: the centre is inside and no edge comes near the cell (then nothing separates its points)
     full_codes = np.setdiff1d(interior, touched, assume_unique=True)
     codes = np.concatenate([touched, full_codes])
