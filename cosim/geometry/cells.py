@@ -67,11 +67,7 @@ def even_odd_inside(px: np.ndarray, py: np.ndarray, starts: np.ndarray, counts: 
     with np.errstate(divide="ignore", invalid="ignore"):
         # the classic PNPOLY expression; dy != 0 wherever straddle is True
         crossing = straddle & (qx < dx * rel_y / dy + x0)
-        len2 = len2_all[e]
-        t = np.minimum(np.maximum((rel_x * dx + rel_y * dy) / len2, 0.0), 1.0)
-        t[len2 == 0.0] = 0.0
-    ex, ey = rel_x - t * dx, rel_y - t * dy
-    on_edge = ex * ex + ey * ey <= eps_m * eps_m
+    on_edge = _on_edge(rel_x, rel_y, dx, dy, len2_all[e], eps_m)
     first = np.cumsum(n_e) - n_e
     out[some] = np.bitwise_xor.reduceat(crossing, first) & ~np.logical_or.reduceat(on_edge, first)
     return out
@@ -233,12 +229,19 @@ def corner_sides(keys: np.ndarray, polys: np.ndarray, edge: np.ndarray, index_ed
 def half_plane_inside(px: np.ndarray, py: np.ndarray, e: np.ndarray, side: np.ndarray, edges: tuple,
                       eps_m: float) -> np.ndarray:
     """``(K,)`` points in cells near one edge ``e`` of their polygon -> ``(K,)`` bool: on the inside ``side`` (+1 /
-    -1, :func:`classify_cells`) of the edge's line and farther than ``eps_m`` from the edge, by
-    :func:`even_odd_inside`'s distance expression (its boundary rule, to the bit)."""
+    -1, :func:`classify_cells`) of the edge's line and farther than ``eps_m`` from the edge (:func:`even_odd_inside`'s
+    boundary rule, the same function)."""
     x0_all, y0_all, _, dx_all, dy_all, len2_all = edges
-    x0, y0, dx, dy, len2 = x0_all[e], y0_all[e], dx_all[e], dy_all[e], len2_all[e]
+    x0, y0, dx, dy = x0_all[e], y0_all[e], dx_all[e], dy_all[e]
     rel_x, rel_y = px - x0, py - y0
-    t = np.minimum(np.maximum((rel_x * dx + rel_y * dy) / len2, 0.0), 1.0)  # len2 > 0 where side != 0
+    return ((rel_x * dy - rel_y * dx) * side > 0.0) & ~_on_edge(rel_x, rel_y, dx, dy, len2_all[e], eps_m)
+
+
+def _on_edge(rel_x, rel_y, dx, dy, len2, eps_m: float) -> np.ndarray:
+    """The boundary rule: the point (rel_x, rel_y from the edge's start) within eps_m of the edge (dx, dy; len2 its
+    squared length, 0 for a point)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.minimum(np.maximum((rel_x * dx + rel_y * dy) / len2, 0.0), 1.0)
+        t[len2 == 0.0] = 0.0
     ex, ey = rel_x - t * dx, rel_y - t * dy
-    on_edge = ex * ex + ey * ey <= eps_m * eps_m
-    return ((rel_x * dy - rel_y * dx) * side > 0.0) & ~on_edge
+    return ex * ex + ey * ey <= eps_m * eps_m
