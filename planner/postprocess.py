@@ -70,8 +70,7 @@ def extend_along(paths: np.ndarray, center: Polyline | None, length_m: float = 2
         return paths
     s_e, lat = center.project(paths[:, -1])
     d = step_m * np.arange(1, int(length_m / step_m) + 1)
-    poses = center.interpolate(s_e[:, None] + d[None])  # (M,E,3), clamped at the centre line's end
-    nrm = np.stack([-np.sin(poses[..., 2]), np.cos(poses[..., 2])], -1)
+    poses, nrm = center.interpolate_with_normals(s_e[:, None] + d[None])  # (M,E,3), clamped at the centre line's end
     ext = poses[..., :2] + lat[:, None, None] * nrm
     return np.concatenate([paths, ext], 1)
 
@@ -211,8 +210,7 @@ def detour_paths(center: Polyline, offsets_m, speed_mps: float, n_steps: int, dt
     d = v * dt_s * np.arange(1, n_steps + 1)
     u = np.minimum(d / max(min_shift_m, shift_s * v), 1.0)
     w = u * u * (3.0 - 2.0 * u)
-    poses = center.interpolate(s_ego + d)
-    nrm = np.stack([-np.sin(poses[:, 2]), np.cos(poses[:, 2])], -1)
+    poses, nrm = center.interpolate_with_normals(s_ego + d)
     lat = l0 + (np.asarray(offsets_m, float)[:, None] - l0) * w[None]
     return poses[None, :, :2] + lat[..., None] * nrm[None]
 
@@ -294,8 +292,7 @@ def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig =
     k_ramp = min(max(int(round(cfg.ramp_s / cfg.dt_s)) - 1, 0), T - 1)
     span = np.maximum(np.maximum(prog[:, k_ramp:k_ramp + 1], abs(l0) / cfg.max_slope), 1e-9)
     w = np.minimum(1.0, prog / span)
-    poses = center.interpolate(s_q)
-    nrm = np.stack([-np.sin(poses[..., 2]), np.cos(poses[..., 2])], -1)
+    poses, nrm = center.interpolate_with_normals(s_q)
     snapped = poses[..., :2] + (l0 * (1.0 - w))[..., None] * nrm
     on = np.abs(lat_q) <= cfg.max_dist_m
     if off_road is not None and not on.all():

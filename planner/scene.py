@@ -24,7 +24,7 @@ def braking_lead_stand_m(route: Route | None, obs: Observation) -> float | None:
         return None
     s0 = obs.route_progress_m
     s, lat = route.centerline.project(a.xy_m, s_range_m=(s0, s0 + 120.0))
-    along = np.cos(a.yaw_rad - route.centerline.interpolate(s)[:, 2])  # heading along the route
+    along = np.cos(a.yaw_rad - route.centerline.heading_at(s))  # heading along the route
     ahead = (s > s0) & (np.abs(lat) < LEAD_LATERAL_M) & (along > 0.5)
     if not ahead.any():
         return None

@@ -36,17 +36,39 @@ class Polyline:
     def length_m(self) -> float:
         return float(self.s_m[-1])
 
-    def interpolate(self, s_m: np.ndarray) -> np.ndarray:
-        """(...,) arc lengths -> (..., 3) poses (x, y, heading); clamped to the ends."""
+    @cached_property
+    def _segments(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Per segment (N-1,): its vector (N-1, 2), its length (at least 1e-9), its heading and its left normal
+        (N-1, 2): what interpolate would otherwise compute again for every arc length it is given."""
+        seg = self.points[1:] - self.points[:-1]
+        heading = np.arctan2(seg[:, 1], seg[:, 0])
+        return seg, np.maximum(self.s_m[1:] - self.s_m[:-1], 1e-9), heading, np.stack([-np.sin(heading), np.cos(heading)], 1)
+
+    def _segment_at(self, s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(...,) arc lengths -> (clamped arc lengths, their segment (...,))."""
         # minimum/maximum rather than np.clip: the same values, a fraction of the per-call cost
         s = np.minimum(np.maximum(np.asarray(s_m, dtype=float), 0.0), self.length_m)
-        i = np.minimum(np.maximum(np.searchsorted(self.s_m, s, side="right") - 1, 0), len(self.s_m) - 2)
-        seg = self.points[i + 1] - self.points[i]
-        seg_len = np.maximum(self.s_m[i + 1] - self.s_m[i], 1e-9)
-        t = ((s - self.s_m[i]) / seg_len)[..., None]
-        xy = self.points[i] + t * seg
-        heading = np.arctan2(seg[..., 1], seg[..., 0])
-        return np.concatenate([xy, heading[..., None]], axis=-1)
+        return s, np.minimum(np.maximum(np.searchsorted(self.s_m, s, side="right") - 1, 0), len(self.s_m) - 2)
+
+    def interpolate(self, s_m: np.ndarray) -> np.ndarray:
+        """(...,) arc lengths -> (..., 3) poses (x, y, heading); clamped to the ends."""
+        s, i = self._segment_at(s_m)
+        seg, seg_len, heading, _ = self._segments
+        t = ((s - self.s_m[i]) / seg_len[i])[..., None]
+        xy = self.points[i] + t * seg[i]
+        return np.concatenate([xy, heading[i][..., None]], axis=-1)
+
+    def interpolate_with_normals(self, s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """interpolate, and the left normals (-sin, cos of the heading) (..., 2) at those arc lengths."""
+        s, i = self._segment_at(s_m)
+        seg, seg_len, heading, normal = self._segments
+        t = ((s - self.s_m[i]) / seg_len[i])[..., None]
+        xy = self.points[i] + t * seg[i]
+        return np.concatenate([xy, heading[i][..., None]], axis=-1), normal[i]
+
+    def heading_at(self, s_m: np.ndarray) -> np.ndarray:
+        """interpolate(s_m)[..., 2] without the positions."""
+        return self._segments[2][self._segment_at(s_m)[1]]
 
     def window(self, s_range_m: tuple[float, float]) -> tuple[int, int]:
         """(i0, i1): the vertices ``points[i0:i1 + 1]`` of the segments overlapping that arc-length window."""

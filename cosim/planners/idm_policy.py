@@ -96,7 +96,7 @@ def forecast_obstacles(route: Route, agents: AgentStates, obs: Observation, step
         width = np.concatenate([width, z + 0.2], 1)
         speed = np.concatenate([speed, z], 1)
     s, lat = route.centerline.project(xy, s_range_m=window)
-    heading = route.centerline.interpolate(s)[..., 2]
+    heading = route.centerline.heading_at(s)
     d = yaw - heading
     c, sn = np.abs(np.cos(d)), np.abs(np.sin(d))
     return Obstacles(s, lat, 0.5 * (length * c + width * sn), 0.5 * (length * sn + width * c), speed * np.cos(d))
@@ -207,8 +207,7 @@ def idm_proposals_many(route: Route, observations: list[Observation], s_starts_m
 def _poses(route: Route, s_hist: np.ndarray, offs: np.ndarray, F: int, Q1: int) -> np.ndarray:
     """(T+1, F, Q1) or (T+1, F * Q1) arc lengths -> (F, Q1, T+1, 3) poses on the centre line shifted by offs."""
     t1 = s_hist.shape[0]
-    poses = route.centerline.interpolate(s_hist.reshape(t1, F * Q1).T)  # (F * Q1, T+1, 3)
-    n = np.stack([-np.sin(poses[..., 2]), np.cos(poses[..., 2])], -1)
+    poses, n = route.centerline.interpolate_with_normals(s_hist.reshape(t1, F * Q1).T)  # (F * Q1, T+1, 3)
     poses[..., :2] += offs[:, None, None] * n
     return poses.reshape(F, Q1, t1, 3)
 

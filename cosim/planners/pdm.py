@@ -80,7 +80,6 @@ class PDMClosedPlanner:
         tc = np.minimum(t, t_stop)
         ds = v0 * tc - 0.5 * EMERGENCY_DECEL_MPS2 * tc ** 2
         s0, lat = self.route.centerline.project(obs.ego_state[:2])
-        poses = self.route.centerline.interpolate(s0 + ds)
-        nrm = np.stack([-np.sin(poses[:, 2]), np.cos(poses[:, 2])], 1)
+        poses, nrm = self.route.centerline.interpolate_with_normals(s0 + ds)
         poses[:, :2] += lat * nrm  # brake in place laterally, no swerve
         return poses

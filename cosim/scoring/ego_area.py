@@ -118,13 +118,19 @@ def compute_ego_area(geo: EgoGeometry, smap: ScoringMap, chunk_states: int | Non
     sel = smap.lane_mask[c_poly]
     multiple = np.zeros(n_state, dtype=bool)
     if sel.any():
-        key = c_state[sel] * smap.n_polygons + c_poly[sel]
-        uniq, counts = np.unique(key, return_counts=True)
-        u_state = uniq // smap.n_polygons
-        n_lanes = np.bincount(u_state, minlength=n_state)
-        full = np.zeros(n_state, dtype=bool)
-        full[u_state[counts == 4]] = True
-        multiple = (n_lanes > 1) & ~full
+        # more than one lane where the state's lowest and highest lane ids differ (the pairs come by state); only
+        # those states need the corners counted per lane (a sort, on a few per cent of the pairs)
+        l_state, l_poly = c_state[sel], c_poly[sel]
+        first = np.flatnonzero(np.concatenate([[True], l_state[1:] != l_state[:-1]]))
+        mixed = np.zeros(n_state, dtype=bool)
+        mixed[l_state[first[np.minimum.reduceat(l_poly, first) != np.maximum.reduceat(l_poly, first)]]] = True
+        sub = mixed[l_state]
+        if sub.any():
+            key = l_state[sub] * smap.n_polygons + l_poly[sub]
+            uniq, counts = np.unique(key, return_counts=True)
+            full = np.zeros(n_state, dtype=bool)
+            full[uniq[counts == 4] // smap.n_polygons] = True
+            multiple = mixed & ~full
 
     # Centre: ONCOMING (no on-route lane) and intersections (DDC v2.1+, LK).
     centre = ~corner

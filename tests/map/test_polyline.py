@@ -27,3 +27,29 @@ def test_project_point_is_project_bit_for_bit():
         assert (float(want[0]), float(want[1])) == got, (xy, window)
         n += got[1] == 0.0
     assert n > 100  # points on the line itself (lateral offset exactly 0) were among them
+
+
+def test_interpolate_from_the_segment_tables_is_the_direct_arithmetic():
+    """interpolate, interpolate_with_normals and heading_at read per-segment tables (vector, length, heading,
+    normal) computed once: the same bits as the segment's arithmetic done at each arc length, at vertices, at and
+    past both ends, and over a segment shorter than 1e-6 m that from_points keeps apart from its neighbours."""
+    rng = np.random.default_rng(1)
+    t = np.linspace(0, 2 * np.pi, 30)
+    line = Polyline.from_points(np.vstack([np.stack([t * 7.0, 9.0 * np.sin(t)], 1), [[44.0, -0.5], [44.0, -0.5 + 2e-6]]]))
+    s = np.concatenate([rng.uniform(-5, line.length_m + 5, 500), line.s_m, [0.0, line.length_m, -1.0, 1e9]])
+    s = s.reshape(2, -1, 2)  # any leading shape
+
+    sc = np.minimum(np.maximum(s, 0.0), line.length_m)
+    i = np.minimum(np.maximum(np.searchsorted(line.s_m, sc, side="right") - 1, 0), len(line.s_m) - 2)
+    seg = line.points[i + 1] - line.points[i]
+    frac = (sc - line.s_m[i]) / np.maximum(line.s_m[i + 1] - line.s_m[i], 1e-9)
+    xy = line.points[i] + frac[..., None] * seg
+    heading = np.arctan2(seg[..., 1], seg[..., 0])
+
+    poses = line.interpolate(s)
+    assert poses.shape == s.shape + (3,)
+    assert poses[..., :2].tobytes() == xy.tobytes() and poses[..., 2].tobytes() == heading.tobytes()
+    poses2, normals = line.interpolate_with_normals(s)
+    assert poses2.tobytes() == poses.tobytes()
+    assert normals.tobytes() == np.stack([-np.sin(heading), np.cos(heading)], -1).tobytes()
+    assert line.heading_at(s).tobytes() == heading.tobytes()

@@ -40,6 +40,30 @@ def test_ego_area_flags():
     assert not area.non_drivable.any()
 
 
+
+def test_multiple_lanes_counts_every_lane_of_every_corner():
+    """MULTIPLE_LANES on overlapping lanes (a wide lane over two narrow ones, a short one inside), random poses of
+    many proposals, against the rectangles tested directly: a corner in more than one lane, one lane holding all
+    4 corners, corners in no lane."""
+    lanes = {"E_0": (-7.0, -3.5), "E_1": (-3.5, 0.0), "WIDE": (-6.0, -0.5), "W_0": (0.0, 3.5)}
+    short = (40.0, 60.0, -7.0, -2.0)  # x0, x1, y0, y1
+    polys = [(rect(X0, -7.0, X1, 3.5), "ROADBLOCK", "R")] + [(rect(X0, y0, X1, y1), "LANE", k) for k, (y0, y1) in lanes.items()]
+    polys.append((rect(short[0], short[2], short[1], short[3]), "LANE", "SHORT"))
+    smap = build_map(polys, route=("E_0", "E_1", "WIDE", "SHORT"))
+    rng = np.random.default_rng(11)
+    n = 40
+    states = np.stack([const_states(rng.uniform(0, 70), rng.uniform(-8, 4), rng.uniform(0, 3),
+                                    heading=rng.uniform(-0.6, 0.6)) for _ in range(n)])
+    geo = ego_geometry(states, CFG)
+    area = compute_ego_area(geo, smap)
+    x, y = geo.corners[..., 0], geo.corners[..., 1]  # (n, T, 4)
+    rects = [(X0, X1, y0, y1) for y0, y1 in lanes.values()] + [short]
+    inside = np.stack([(x > a) & (x < b) & (y > c) & (y < d) for a, b, c, d in rects], -1)  # (n, T, 4, lanes)
+    want = (inside.any(2).sum(-1) > 1) & ~inside.all(2).any(-1)
+    assert want.any() and (~want).any() and (inside.all(2).any(-1) & (inside.any(2).sum(-1) > 1)).any()
+    np.testing.assert_array_equal(area.multiple_lanes, want)
+
+
 # ---------------------------------------------------------------------------------------- DDC
 @pytest.mark.parametrize("speed, expected", [(10.0, 0.0), (3.0, 0.5), (1.5, 1.0)])
 def test_ddc_in_the_oncoming_lane(speed, expected):
