@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from cosim.map.route import Route
-from cosim.planners.idm_policy import stoppable_yellow
+from cosim.planners.forecast import stoppable_yellow
 from cosim.types import AgentType, Observation, PolylineKind, TLState
 from cosim.vehicle import PACIFICA
 

@@ -20,7 +20,7 @@ from cosim.map.route import Route
 from cosim.scoring.executed import score_executed, selection_score
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.ego_area import ego_geometry
-from cosim.planners.idm_policy import stoppable_yellow
+from cosim.planners.forecast import stoppable_yellow
 from cosim.types import Observation, TLState
 
 

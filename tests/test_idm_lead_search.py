@@ -7,7 +7,7 @@ import pytest
 
 from cosim.map import load_map
 from cosim.map.route import build_route
-from cosim.planners import idm_policy
+from cosim.planners import forecast, idm_policy
 from cosim.planners.idm_policy import IDMConfig
 from cosim.types import AgentStates, AgentType, MapPolylines, Observation, PolylineKind, TLState
 from cosim.vehicle import PACIFICA
@@ -85,9 +85,9 @@ def test_the_forecast_at_every_second_step_is_the_full_forecasts_rows(nets):
                    rng.uniform(-0.6, 0.6, 12))
     obs = _obs(route, agents, 200.0, 10.0, red_at_s=330.0)
     window = (180.0, 460.0)
-    full = idm_policy.forecast_obstacles(route, agents, obs, 40, 0.1, window)
+    full = forecast.forecast_obstacles(route, agents, obs, 40, 0.1, window)
     assert full.s_m.shape == (41, 13)  # 12 cars and the red light's stop line
     for every in (2, 3):
-        part = idm_policy.forecast_obstacles(route, agents, obs, 40, 0.1, window, every=every)
+        part = forecast.forecast_obstacles(route, agents, obs, 40, 0.1, window, every=every)
         for name in ("s_m", "lat_m", "half_long_m", "half_lat_m", "v_long_mps"):
             assert np.array_equal(getattr(part, name), getattr(full, name)[::every]), name

@@ -6,8 +6,15 @@ import numpy as np
 
 from cosim.map import load_map
 from cosim.map.route import build_route
-from cosim.planners import idm_policy
+from cosim.planners import forecast, idm_policy
+from cosim.planners.forecast import AgentColumns
 from cosim.types import AgentStates, AgentType
+
+
+def _may_reach(route, agents, window, horizon_s, reach_m):
+    lo, hi = np.array([window[0]]), np.array([window[1]])
+    return forecast.may_reach(route.centerline, *route.centerline.windows(lo, hi), AgentColumns.of([agents]), horizon_s,
+                              reach_m)
 
 
 def _agents(xy, yaw=0.0, speed=0.0):
@@ -25,11 +32,11 @@ def test_an_agent_just_inside_the_widest_corridor_is_kept(nets):
     # beside the lane: its box (half width 0.9 m) reaches 5 cm into the +1 m proposal's corridor
     edge = 1.0 + half_w + 0.9 - 0.05
     agents = _agents([[300.0, y_lane + edge], [300.0, y_lane + 40.0], [300.0, y_lane - 40.0]])
-    keep = idm_policy._may_reach(route, agents, (180.0, 400.0), 6.0, 1.0 + half_w)
+    keep = _may_reach(route, agents, (180.0, 400.0), 6.0, 1.0 + half_w)
     assert keep.tolist() == [True, False, False]
     # an agent driving towards the route from afar within the horizon is kept too
     towards = _agents([[300.0, y_lane + 60.0]], yaw=-np.pi / 2, speed=10.0)
-    assert idm_policy._may_reach(route, towards, (180.0, 400.0), 6.0, 1.0 + half_w).tolist() == [True]
+    assert _may_reach(route, towards, (180.0, 400.0), 6.0, 1.0 + half_w).tolist() == [True]
 
 
 def test_proposals_equal_with_and_without_the_filter(nets, monkeypatch):
@@ -48,8 +55,8 @@ def test_proposals_equal_with_and_without_the_filter(nets, monkeypatch):
                          np.zeros(0, np.int8), ())
     obs = Observation(0, -1, 0.0, ego, ego[None], agents, empty, ("ab",), 200.0, 0)
     offs, fr = np.array([-1.0, 0.0, 1.0]), np.array([0.2, 0.6, 1.0])
-    kept = idm_policy._may_reach(route, agents, (180.0, 400.0), 6.0, 2.1)
+    kept = _may_reach(route, agents, (180.0, 400.0), 6.0, 2.1)
     assert 0 < kept.sum() < 40  # the filter really leaves some out here
     with_filter = idm_policy.idm_proposals(route, obs, 200.0, offs, fr, steps=60)
-    monkeypatch.setattr(idm_policy, "_may_reach", lambda route, agents, *a: np.ones(len(agents), bool))
+    monkeypatch.setattr(forecast, "may_reach", lambda line, i0, i1, agents, *a: np.ones(len(agents.frame), bool))
     np.testing.assert_array_equal(with_filter, idm_policy.idm_proposals(route, obs, 200.0, offs, fr, steps=60))

@@ -103,6 +103,34 @@ class Polyline:
         lat = np.sign(cross) * np.sqrt(dist2[rows, k])
         return s.reshape(q.shape[:-1]), lat.reshape(q.shape[:-1])
 
+    def windows(self, lo_m: np.ndarray, hi_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """window() of many arc-length windows at once: (i0 (W,), i1 (W,)), the same indices."""
+        i0 = np.maximum(np.searchsorted(self.s_m, lo_m, side="right") - 1, 0)
+        return i0, np.minimum(np.maximum(np.searchsorted(self.s_m, hi_m), i0 + 1), len(self.points) - 1)
+
+    def project_in_windows(self, xy: np.ndarray, i0: np.ndarray, i1: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """project() of points ``(P, 2)`` each restricted to its own segments ``i0[p] <= j < i1[p]`` (window()'s
+        indices): the same bits as one project() call per window, in one pass over the segments of their union
+        (a segment outside a point's window is infinitely far from it)."""
+        flat = np.asarray(xy, dtype=float).reshape(-1, 2)
+        u0, u1 = int(i0.min()), int(i1.max())
+        a = self.points[u0:u1]
+        d = self.points[u0 + 1:u1 + 1] - a
+        ax, ay, dx, dy = a[:, 0], a[:, 1], d[:, 0], d[:, 1]
+        qx, qy = flat[:, 0:1], flat[:, 1:2]
+        dd = np.maximum(dx * dx + dy * dy, 1e-12)
+        rx, ry = qx - ax, qy - ay
+        t = np.minimum(np.maximum((rx * dx + ry * dy) / dd, 0.0), 1.0)
+        ex, ey = qx - (ax + t * dx), qy - (ay + t * dy)
+        dist2 = ex * ex + ey * ey
+        j = np.arange(u0, u1)
+        dist2[(j < i0[:, None]) | (j >= i1[:, None])] = np.inf
+        k = np.argmin(dist2, axis=1)
+        rows = np.arange(len(flat))
+        s = self.s_m[u0 + k] + t[rows, k] * np.sqrt(dd[k])
+        cross = dx[k] * ry[rows, k] - dy[k] * rx[rows, k]
+        return s, np.sign(cross) * np.sqrt(dist2[rows, k])
+
     @cached_property
     def _floats(self) -> tuple[list, list, list]:
         return self.points[:, 0].tolist(), self.points[:, 1].tolist(), self.s_m.tolist()

@@ -1,8 +1,9 @@
 """IDM proposals along the route centre line (PDM-Closed's generator, planner-notes §5, navsim-metrics §7).
 
-Everything is batched over proposals (lateral offset × target speed) and agents; the only loop is
-over the 40 time steps of the 4 s horizon (for a single proposal, on Python floats: `_idm_floats`). Agents are forecast at constant velocity; red lights on
-the route are static obstacles at the stop line.
+Everything is batched over proposals (lateral offset × target speed), frames and agents; the only loop is
+over the 40 time steps of the 4 s horizon (for a single proposal, on Python floats: `_idm_floats`). Agents are
+forecast at constant velocity; red lights on the route are static obstacles at the stop line
+(cosim.planners.forecast).
 """
 
 from __future__ import annotations
@@ -13,7 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.map.route import Route
-from cosim.types import AgentStates, Observation, PolylineKind, TLState
+from cosim.planners import forecast
+from cosim.planners.forecast import AgentColumns
+from cosim.types import Observation
 from cosim.vehicle import PACIFICA
 
 
@@ -35,85 +38,6 @@ def idm_accel(v: np.ndarray, v0: np.ndarray, gap_m: np.ndarray, v_lead: np.ndarr
     gap = np.maximum(gap_m, cfg.min_gap_m)
     acc = a * (1.0 - (v / np.maximum(v0, 0.1)) ** cfg.exponent - (s_star / gap) ** 2)
     return np.minimum(np.maximum(acc, -b), a)  # np.clip's dispatch costs more than the IDM step
-
-
-@dataclass(frozen=True)
-class Obstacles:
-    """Forecast obstacles projected on the centre line. T instants, N obstacles.
-
-    s_m: (T, N) arc length of the centre; lat_m: (T, N) lateral offset; half_long_m / half_lat_m:
-    (T, N) the box's extent along / across the path; v_long_mps: (T, N) speed along the path.
-    """
-
-    s_m: np.ndarray
-    lat_m: np.ndarray
-    half_long_m: np.ndarray
-    half_lat_m: np.ndarray
-    v_long_mps: np.ndarray
-
-
-def stoppable_yellow(route: Route, obs: Observation, window: tuple[float, float], decel_mps2: float = 3.0) -> np.ndarray:
-    """(P,) bool: the observation's yellow on-route connector centre lines whose start (the stop line) the ego
-    can still stop before at decel_mps2 (its front, at its speed now). Planners treat those as red: stop if you
-    can, go if you cannot (the dilemma zone)."""
-    mp = obs.map
-    yellow = (mp.kind == PolylineKind.CONNECTOR_CENTER) & mp.on_route & (mp.tl_state == TLState.YELLOW)
-    if yellow.any():
-        v = max(float(obs.ego_state[3]), 0.0)
-        s_line = route.centerline.project(mp.points_m[yellow, 0], s_range_m=window)[0]
-        room = s_line - (obs.route_progress_m + PACIFICA.front_length_m)
-        yellow[np.flatnonzero(yellow)[~(room > v * v / (2.0 * decel_mps2))]] = False
-    return yellow
-
-
-def forecast_obstacles(route: Route, agents: AgentStates, obs: Observation, steps: int, dt_s: float,
-                       window: tuple[float, float], yellow_stop_decel_mps2: float = 3.0,
-                       every: int = 1) -> Obstacles:
-    """Constant-velocity agents and red route lights at the steps 0, every, 2 every, ... <= `steps` (every 1: all
-    steps+1 instants), projected on the route. Each instant is computed on its own, so any `every` gives the
-    same rows for the instants it keeps."""
-    t = np.arange(0, steps + 1, every) * dt_s
-    n_t = len(t)
-    xy = agents.xy_m[None] + t[:, None, None] * (agents.speed_mps[:, None] * np.stack(
-        [np.cos(agents.yaw_rad), np.sin(agents.yaw_rad)], 1))[None]
-    yaw = np.broadcast_to(agents.yaw_rad, (n_t, len(agents)))
-    length = np.broadcast_to(agents.length_m, yaw.shape)
-    width = np.broadcast_to(agents.width_m, yaw.shape)
-    speed = np.broadcast_to(agents.speed_mps, yaw.shape)
-    # red lights: the first point of each red on-route connector, a static zero-size obstacle; a
-    # yellow one too when the ego can still stop before it comfortably (a deviation from PDM-Closed,
-    # which ignores yellow and so runs into the dilemma zone at every light)
-    mp = obs.map
-    conn = (mp.kind == PolylineKind.CONNECTOR_CENTER) & mp.on_route
-    red = conn & (mp.tl_state == TLState.RED)
-    red |= stoppable_yellow(route, obs, window, yellow_stop_decel_mps2)
-    if red.any():
-        stop = mp.points_m[red, 0]
-        xy = np.concatenate([xy, np.broadcast_to(stop, (n_t, *stop.shape))], axis=1)
-        z = np.zeros((n_t, len(stop)))
-        yaw = np.concatenate([yaw, z], 1)
-        length = np.concatenate([length, z + 0.2], 1)
-        width = np.concatenate([width, z + 0.2], 1)
-        speed = np.concatenate([speed, z], 1)
-    s, lat = route.centerline.project(xy, s_range_m=window)
-    heading = route.centerline.heading_at(s)
-    d = yaw - heading
-    c, sn = np.abs(np.cos(d)), np.abs(np.sin(d))
-    return Obstacles(s, lat, 0.5 * (length * c + width * sn), 0.5 * (length * sn + width * c), speed * np.cos(d))
-
-
-def _may_reach(route: Route, agents: AgentStates, window: tuple[float, float], horizon_s: float, reach_m: float) -> np.ndarray:
-    """(N,) bool: the agent's constant-velocity path over horizon_s can come within reach_m plus its own half
-    extent of the route's centre line in the arc-length window. The others are farther than that from every
-    window segment at every instant, so no proposal's corridor (|lateral offset| + half ego width) ever holds
-    them, nor do they overlap the ego now: leaving them out changes no proposal."""
-    i0, i1 = route.centerline.window(window)  # the segments forecast_obstacles projects onto
-    pts = route.centerline.points[i0:i1 + 1]
-    lo, hi = pts.min(axis=0), pts.max(axis=0)
-    end = agents.xy_m + horizon_s * agents.speed_mps[:, None] * np.stack([np.cos(agents.yaw_rad), np.sin(agents.yaw_rad)], 1)
-    a_lo, a_hi = np.minimum(agents.xy_m, end), np.maximum(agents.xy_m, end)
-    margin = reach_m + 0.5 * (agents.length_m + agents.width_m) + 1.0  # + 1 m: rounding never decides
-    return ((a_lo <= hi + margin[:, None]) & (a_hi >= lo - margin[:, None])).all(axis=1)
 
 
 def idm_proposals(route: Route, obs: Observation, s_start_m: float, lateral_offsets_m: np.ndarray,
@@ -140,27 +64,18 @@ def idm_proposals_many(route: Route, observations: list[Observation], s_starts_m
     every = cfg.lead_update_steps
     s_starts = np.asarray(s_starts_m, float).reshape(F)
     v0s = np.array([max(float(o.ego_state[3]), 0.0) for o in observations])
-    obs_list = []
     reach_m = float(np.max(np.abs(offs1))) + PACIFICA.width_m / 2 + cfg.corridor_margin_m
-    for o, s0, v00 in zip(observations, s_starts, v0s):
-        horizon_m = max(v00, 15.0) * steps * dt_s + 60.0
-        window = (max(s0 - 20.0, 0.0), s0 + horizon_m)
-        agents = o.agents.select(_may_reach(route, o.agents, window, steps * dt_s, reach_m)) if len(o.agents) else o.agents
-        # the lead is searched at every lead_update_steps-th step only: the obstacles at those instants alone
-        obs_list.append(forecast_obstacles(route, agents, o, steps, dt_s, window, every=every))
-    n_max = max(ob.s_m.shape[1] for ob in obs_list)
-    T1 = obs_list[0].s_m.shape[0]
-
-    def pad(name, fill):
-        out = np.full((F, T1, n_max), fill)
-        for f, ob in enumerate(obs_list):
-            x = getattr(ob, name)
-            out[f, :, :x.shape[1]] = x
-        return out
-
-    # padding: an obstacle infinitely far to the side, in no proposal's corridor
-    ob_s, ob_lat, ob_hl, ob_hw, ob_v = (pad("s_m", 0.0), pad("lat_m", np.inf), pad("half_long_m", 0.0),
-                                        pad("half_lat_m", 0.0), pad("v_long_mps", 0.0))
+    # each frame's window: 20 m behind the ego to its horizon
+    lo = np.maximum(s_starts - 20.0, 0.0)
+    hi = s_starts + (np.maximum(v0s, 15.0) * steps * dt_s + 60.0)
+    agents = AgentColumns.of([o.agents for o in observations])
+    agents = agents.select(forecast.may_reach(route.centerline, *route.centerline.windows(lo, hi), agents, steps * dt_s,
+                                              reach_m))
+    # the lead is searched at every lead_update_steps-th step only: the obstacles at those instants alone; the
+    # padding is an obstacle infinitely far to the side, in no proposal's corridor
+    ob_s, ob_lat, ob_hl, ob_hw, ob_v = forecast.forecast_obstacles_many(route, observations, lo, hi, agents, steps, dt_s,
+                                                                        every)
+    n_max = ob_s.shape[2]
     half_w = PACIFICA.width_m / 2 + cfg.corridor_margin_m
     # agents overlapping the ego now are ignored, as PDM ignores tracks it already collides with
     ego_front0 = (s_starts + PACIFICA.front_length_m)[:, None]
