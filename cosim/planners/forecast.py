@@ -86,9 +86,13 @@ def may_reach(line: Polyline, i0: np.ndarray, i1: np.ndarray, agents: AgentColum
     others are farther than that from every window segment at every instant, so no proposal's corridor (|lateral
     offset| + half ego width) ever holds them, nor do they overlap the ego now: leaving them out changes no
     proposal."""
-    pad = np.vstack([line.points, line.points[-1:]])  # reduceat's last index may be one past the window's end
-    at = np.stack([i0, i1 + 1], 1).ravel()  # the even slots reduce each window's vertices, the odd ones are unused
-    lo, hi = np.minimum.reduceat(pad, at, axis=0)[0::2], np.maximum.reduceat(pad, at, axis=0)[0::2]
+    if len(i0) == 1:  # one frame (a planner's own plan): its window's vertices
+        w = line.points[int(i0[0]):int(i1[0]) + 1]
+        lo, hi = w.min(axis=0)[None], w.max(axis=0)[None]
+    else:
+        pad = np.vstack([line.points, line.points[-1:]])  # reduceat's last index may be one past the window's end
+        at = np.stack([i0, i1 + 1], 1).ravel()  # the even slots reduce each window's vertices, the odd ones unused
+        lo, hi = np.minimum.reduceat(pad, at, axis=0)[0::2], np.maximum.reduceat(pad, at, axis=0)[0::2]
     f = agents.frame
     end = agents.xy_m + horizon_s * agents.speed_mps[:, None] * agents.direction
     a_lo, a_hi = np.minimum(agents.xy_m, end), np.maximum(agents.xy_m, end)
@@ -124,28 +128,35 @@ def forecast_obstacles_many(route: Route, observations: list[Observation], lo_m:
     if n_max == 0:
         return out
     n_a, n_s = len(fid), int(n_stop.sum())
-    stop_f = np.repeat(np.arange(F), n_stop)
-    col_f = cat([fid, stop_f])
-    col_k = cat([np.arange(n_a) - (np.cumsum(n_agents) - n_agents)[fid],
-                 n_agents[stop_f] + np.arange(n_s) - (np.cumsum(n_stop) - n_stop)[stop_f]])
     xy = agents.xy_m[None] + t[:, None, None] * (agents.speed_mps[:, None] * agents.direction)[None]  # (T, N, 2)
     if n_s:
         xy = cat([xy, np.broadcast_to(cat(stops), (n_t, n_s, 2))], axis=1)
     z = np.zeros(n_s)
     yaw, speed = cat([agents.yaw_rad, z]), cat([agents.speed_mps, z])
     length, width = cat([agents.length_m, z + 0.2]), cat([agents.width_m, z + 0.2])
-    s, lat = np.empty((n_t, len(col_f))), np.empty((n_t, len(col_f)))
-    for a, b in projection_groups(i0, i1, n_t * (n_agents + n_stop)):
-        cols = np.flatnonzero((col_f >= a) & (col_f < b))
-        if len(cols):
-            f = np.broadcast_to(col_f[cols], (n_t, len(cols))).ravel()
-            s_g, lat_g = line.project_in_windows(xy[:, cols], i0[f], i1[f])
-            s[:, cols], lat[:, cols] = s_g.reshape(n_t, -1), lat_g.reshape(n_t, -1)
+    if F == 1:  # one frame: its columns are the padded ones, in order
+        s, lat = line.project(xy, (lo_m[0], hi_m[0]))
+        col_f = col_k = None
+    else:
+        stop_f = np.repeat(np.arange(F), n_stop)
+        col_f = cat([fid, stop_f])
+        col_k = cat([np.arange(n_a) - (np.cumsum(n_agents) - n_agents)[fid],
+                     n_agents[stop_f] + np.arange(n_s) - (np.cumsum(n_stop) - n_stop)[stop_f]])
+        s, lat = np.empty((n_t, len(col_f))), np.empty((n_t, len(col_f)))
+        for a, b in projection_groups(i0, i1, n_t * (n_agents + n_stop)):
+            cols = np.flatnonzero((col_f >= a) & (col_f < b))
+            if len(cols):
+                f = np.broadcast_to(col_f[cols], (n_t, len(cols))).ravel()
+                s_g, lat_g = line.project_in_windows(xy[:, cols], i0[f], i1[f])
+                s[:, cols], lat[:, cols] = s_g.reshape(n_t, -1), lat_g.reshape(n_t, -1)
     d = yaw - line.heading_at(s)
     c, sn = np.abs(np.cos(d)), np.abs(np.sin(d))
     values = (s, lat, 0.5 * (length * c + width * sn), 0.5 * (length * sn + width * c), speed * np.cos(d))
     for o, v in zip(out, values):
-        o.transpose(0, 2, 1)[col_f, col_k] = v.T
+        if F == 1:
+            o[0] = v
+        else:
+            o.transpose(0, 2, 1)[col_f, col_k] = v.T
     return out
 
 
