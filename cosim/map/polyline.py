@@ -83,24 +83,8 @@ class Polyline:
         on long routes, and disambiguates routes that pass the same place twice).
         """
         q = np.asarray(xy, dtype=float)
-        flat = q.reshape(-1, 2)
         i0, i1 = (0, len(self.points) - 1) if s_range_m is None else self.window(s_range_m)
-        a = self.points[i0:i1]
-        d = self.points[i0 + 1:i1 + 1] - a
-        # x and y as separate (points, segments) planes: the same arithmetic as on (points, segments, 2)
-        # arrays summed over the last axis (a sum of two is one addition), without the 3-D temporaries
-        ax, ay, dx, dy = a[:, 0], a[:, 1], d[:, 0], d[:, 1]
-        qx, qy = flat[:, 0:1], flat[:, 1:2]
-        dd = np.maximum(dx * dx + dy * dy, 1e-12)
-        rx, ry = qx - ax, qy - ay
-        t = np.minimum(np.maximum((rx * dx + ry * dy) / dd, 0.0), 1.0)
-        ex, ey = qx - (ax + t * dx), qy - (ay + t * dy)
-        dist2 = ex * ex + ey * ey
-        k = np.argmin(dist2, axis=1)
-        rows = np.arange(len(flat))
-        s = self.s_m[i0 + k] + t[rows, k] * np.sqrt(dd[k])
-        cross = dx[k] * ry[rows, k] - dy[k] * rx[rows, k]
-        lat = np.sign(cross) * np.sqrt(dist2[rows, k])
+        s, lat = self._nearest(q.reshape(-1, 2), i0, i1)
         return s.reshape(q.shape[:-1]), lat.reshape(q.shape[:-1])
 
     def windows(self, lo_m: np.ndarray, hi_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -112,10 +96,15 @@ class Polyline:
         """project() of points ``(P, 2)`` each restricted to its own segments ``i0[p] <= j < i1[p]`` (window()'s
         indices): the same bits as one project() call per window, in one pass over the segments of their union
         (a segment outside a point's window is infinitely far from it)."""
-        flat = np.asarray(xy, dtype=float).reshape(-1, 2)
-        u0, u1 = int(i0.min()), int(i1.max())
+        return self._nearest(np.asarray(xy, dtype=float).reshape(-1, 2), int(i0.min()), int(i1.max()), (i0, i1))
+
+    def _nearest(self, flat: np.ndarray, u0: int, u1: int, own: tuple | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """(arc length, signed lateral offset) (P,) of points (P, 2) on their nearest of the segments u0 .. u1 - 1
+        (own: (i0 (P,), i1 (P,)), each point's own part of them)."""
         a = self.points[u0:u1]
         d = self.points[u0 + 1:u1 + 1] - a
+        # x and y as separate (points, segments) planes: the same arithmetic as on (points, segments, 2)
+        # arrays summed over the last axis (a sum of two is one addition), without the 3-D temporaries
         ax, ay, dx, dy = a[:, 0], a[:, 1], d[:, 0], d[:, 1]
         qx, qy = flat[:, 0:1], flat[:, 1:2]
         dd = np.maximum(dx * dx + dy * dy, 1e-12)
@@ -123,8 +112,9 @@ class Polyline:
         t = np.minimum(np.maximum((rx * dx + ry * dy) / dd, 0.0), 1.0)
         ex, ey = qx - (ax + t * dx), qy - (ay + t * dy)
         dist2 = ex * ex + ey * ey
-        j = np.arange(u0, u1)
-        dist2[(j < i0[:, None]) | (j >= i1[:, None])] = np.inf
+        if own is not None:
+            j = np.arange(u0, u1)
+            dist2[(j < own[0][:, None]) | (j >= own[1][:, None])] = np.inf
         k = np.argmin(dist2, axis=1)
         rows = np.arange(len(flat))
         s = self.s_m[u0 + k] + t[rows, k] * np.sqrt(dd[k])
