@@ -12,9 +12,8 @@ import numpy as np
 
 from cosim.control import plan_to_reference, simulate
 from cosim.scoring.config import ScorerConfig
-from cosim.scoring.layers import constant_velocity_tracks
+from cosim.scoring.layers import constant_velocity_batch
 from cosim.scoring.progress import ego_progress_v2
-from cosim.scoring.scene import SceneBatch
 from cosim.scoring.scorer import score_proposal_batch
 from cosim.types import Observation
 
@@ -81,14 +80,14 @@ def score_executed_many(observations: list, poses: np.ndarray, layers, num_lanes
     for f, obs in enumerate(observations):
         lane_states[f, obs.map.lane] = obs.map.tl_state
     red = layers.red_light_mask(lane_states)
-    tracks = [constant_velocity_tracks(obs.agents, red[f], scorer.n_samples, braking_mps2=braking_mps2)
-              for f, obs in enumerate(observations)]
     out = []
     for fs in _chunks(counts, SCORE_PROPOSALS):  # ranking: v2 only
         width = max(counts[f] for f in fs)
         # each frame's distinct proposals, padded to the chunk's widest with copies of its first (EP unchanged)
         rows = [start[f] + np.minimum(np.arange(width), counts[f] - 1) for f in fs]
-        got = score_proposal_batch(states[np.stack(rows)], SceneBatch.from_tracks(layers.smap, [tracks[f] for f in fs]), scorer, v1=False)
+        batch = constant_velocity_batch(layers.smap, [observations[f].agents for f in fs], red[fs], scorer.n_samples,
+                                        braking_mps2=braking_mps2)
+        got = score_proposal_batch(states[np.stack(rows)], batch, scorer, v1=False)
         out += [{k: v[g][inverse[f]] for k, v in got.items()} for g, f in enumerate(fs)]
     return out
 

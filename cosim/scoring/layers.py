@@ -14,7 +14,7 @@ from cosim.geometry.polygons import PolygonIndex
 from cosim.map.cache import derived_entry, write_whole
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
-from cosim.scoring.scene import AgentTracks, MapLayer, ScoringAgents, ScoringMap
+from cosim.scoring.scene import AgentTracks, MapLayer, SceneBatch, ScoringAgents, ScoringMap
 from cosim.types import AgentStates, AgentType, TLState
 
 
@@ -170,27 +170,52 @@ def constant_velocity_agents(agents: AgentStates, red_light_now: np.ndarray, n_f
 
 def constant_velocity_tracks(agents: AgentStates, red_light_now: np.ndarray, n_frames: int = 41,
                              dt_s: float = 0.1, braking_mps2: float | None = None) -> AgentTracks:
-    """PDM-Closed's planning observation before its build: current agents moved at constant velocity; lights held.
+    """PDM-Closed's planning observation before its build: current agents moved at constant velocity; lights held
+    (constant_velocity_columns of one frame)."""
+    boxes, speed, is_agent, ids, _ = constant_velocity_columns([agents], n_frames, dt_s, braking_mps2)
+    red = np.repeat(np.asarray(red_light_now, bool)[None], n_frames, axis=0)
+    return AgentTracks(boxes, np.ones(speed.shape, bool), speed, is_agent, red, ids)
+
+
+def constant_velocity_batch(smap: ScoringMap, agents: list[AgentStates], red_light_now: np.ndarray, n_frames: int = 41,
+                            dt_s: float = 0.1, braking_mps2: float | None = None) -> SceneBatch:
+    """SceneBatch.from_tracks of G frames' constant_velocity_tracks (red_light_now (G, P)), the agents moved in one
+    pass (constant_velocity_columns)."""
+    boxes, speed, is_agent, ids, counts = constant_velocity_columns(agents, n_frames, dt_s, braking_mps2)
+    red = np.repeat(np.asarray(red_light_now, bool)[:, None], n_frames, axis=1)
+    return SceneBatch.from_columns(smap, boxes, np.ones(speed.shape, bool), speed, is_agent, red, ids, counts)
+
+
+def constant_velocity_columns(agents: list[AgentStates], n_frames: int = 41, dt_s: float = 0.1,
+                              braking_mps2: float | None = None) -> tuple:
+    """The agents of F frames moved at constant velocity, end to end (N in all): boxes (T, N, 5), speed (T, N),
+    is_agent (N,), ids (N strings), counts (F,); every value the one frame's.
 
     braking_mps2: agents decelerating harder than this (a positive rate) keep their deceleration until they stand
     (a braking lead forecast at its current speed looks 20-30 m farther away after 4 s than it will be)."""
     t = np.arange(n_frames) * dt_s
-    N = len(agents)
-    now = agents.boxes()
+    counts = np.array([len(a) for a in agents], dtype=np.int64)
+    some = [a for a in agents if len(a)]
+    if len(some) == 1:
+        a = some[0]
+    elif some:
+        a = AgentStates(*(np.concatenate([getattr(x, f) for x in some]) for f in
+                          ("uid", "xy_m", "yaw_rad", "speed_mps", "accel_mps2", "length_m", "width_m", "kind")))
+    else:
+        a = AgentStates.empty()
+    now = a.boxes()
     boxes = np.repeat(now[None], n_frames, axis=0)
-    speed = np.repeat(agents.speed_mps[None], n_frames, axis=0)
-    if N:
-        heading = np.stack([np.cos(agents.yaw_rad), np.sin(agents.yaw_rad)], 1)
-        d = heading * agents.speed_mps[:, None]
+    speed = np.repeat(a.speed_mps[None], n_frames, axis=0)
+    if len(a):
+        heading = np.stack([np.cos(a.yaw_rad), np.sin(a.yaw_rad)], 1)
+        d = heading * a.speed_mps[:, None]
         boxes[:, :, :2] += t[:, None, None] * d[None]
         if braking_mps2 is not None:
-            brake = np.flatnonzero((agents.accel_mps2 < -braking_mps2) & (agents.speed_mps > 0.0))
+            brake = np.flatnonzero((a.accel_mps2 < -braking_mps2) & (a.speed_mps > 0.0))
             if brake.shape[0]:
-                v, a = agents.speed_mps[brake], agents.accel_mps2[brake]
-                tc = np.minimum(t[:, None], v[None] / -a[None])  # (T, K) time braking before standing
-                dist = v[None] * tc + 0.5 * a[None] * tc * tc
+                v, acc = a.speed_mps[brake], a.accel_mps2[brake]
+                tc = np.minimum(t[:, None], v[None] / -acc[None])  # (T, K) time braking before standing
+                dist = v[None] * tc + 0.5 * acc[None] * tc * tc
                 boxes[:, brake, :2] = now[None, brake, :2] + dist[..., None] * heading[None, brake]
-                speed[:, brake] = np.maximum(v[None] + a[None] * t[:, None], 0.0)
-    red = np.repeat(np.asarray(red_light_now, bool)[None], n_frames, axis=0)
-    return AgentTracks(boxes, np.ones((n_frames, N), bool), speed, agents.kind != AgentType.STATIC, red,
-                       [str(u) for u in agents.uid])
+                speed[:, brake] = np.maximum(v[None] + acc[None] * t[:, None], 0.0)
+    return boxes, speed, a.kind != AgentType.STATIC, [str(u) for u in a.uid], counts

@@ -361,11 +361,22 @@ class SceneBatch:
         counts = np.array([np.shape(t.is_agent)[0] for t in tracks], dtype=np.int64)
         ids = [str(i) for t, n in zip(tracks, counts) for i in (range(n) if t.ids is None else t.ids)]
         cat = np.concatenate
-        a = ScoringAgents.build(cat([t.boxes for t in tracks], axis=1), cat([t.valid for t in tracks], axis=1),
-                                cat([t.speed_mps for t in tracks], axis=1), cat([t.is_agent for t in tracks]),
-                                red[0], ids)
+        return cls.from_columns(smap, cat([t.boxes for t in tracks], axis=1), cat([t.valid for t in tracks], axis=1),
+                                cat([t.speed_mps for t in tracks], axis=1), cat([t.is_agent for t in tracks]), red, ids,
+                                counts)
+
+    @classmethod
+    def from_columns(cls, smap: "ScoringMap", boxes: np.ndarray, valid: np.ndarray, speed_mps: np.ndarray,
+                     is_agent: np.ndarray, red_light: np.ndarray, ids: Sequence[str], counts: np.ndarray) -> "SceneBatch":
+        """from_tracks of G scenes whose objects come end to end already: boxes (T, N, 5), valid and speed_mps
+        (T, N), is_agent (N,), ids (N), counts (G,) objects per scene, red_light (G, T_r, P)."""
+        red = np.asarray(red_light, dtype=bool)
+        if red.ndim != 3 or red.shape[2] != smap.n_polygons:
+            raise ValueError(f"red_light covers {red.shape[-1]} polygons, map has {smap.n_polygons}")
+        counts = np.asarray(counts, dtype=np.int64)
+        a = ScoringAgents.build(boxes, valid, speed_mps, is_agent, red[0], ids)
         start = np.concatenate([[0], np.cumsum(counts)])
-        return cls(smap, a, _ro(red), _ro(start), _ro(np.repeat(np.arange(len(tracks), dtype=np.int64), counts)))
+        return cls(smap, a, _ro(red), _ro(start), _ro(np.repeat(np.arange(len(counts), dtype=np.int64), counts)))
 
     @property
     def n_groups(self) -> int:

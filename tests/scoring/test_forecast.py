@@ -26,3 +26,26 @@ def test_a_braking_agent_keeps_braking_to_a_stop_and_the_others_keep_their_speed
     np.testing.assert_allclose(got.boxes[:, 1], cv.boxes[:, 1])  # -0.3 m/s^2: under the threshold, CV
     np.testing.assert_allclose(got.boxes[:, 2], cv.boxes[:, 2])  # standing: stays
     np.testing.assert_allclose(got.boxes[:, :, 1:], cv.boxes[:, :, 1:])  # only along its heading, only x here
+
+
+def test_a_batch_of_frames_is_each_frames_view():
+    """constant_velocity_batch (PDM-Closed's and the rules' planning views of a block of frames, moved in one pass)
+    is SceneBatch.from_tracks of each frame's constant_velocity_tracks: the same objects, groups and lights, frames
+    without agents and with braking ones among them."""
+    from scoring_helpers import build_map
+
+    from cosim.scoring.layers import constant_velocity_batch, constant_velocity_tracks
+    from cosim.scoring.scene import SceneBatch
+
+    smap = build_map()
+    rng = np.random.default_rng(6)
+    frames = [_agents(rng.uniform(0, 12, n), rng.uniform(-6, 1, n)) for n in (3, 0, 5, 1, 0, 4)]
+    red = rng.random((len(frames), smap.n_polygons)) < 0.5
+    want = SceneBatch.from_tracks(smap, [constant_velocity_tracks(a, r, braking_mps2=2.0) for a, r in zip(frames, red)])
+    got = constant_velocity_batch(smap, frames, red, braking_mps2=2.0)
+    for f in ("red_light", "obj_start", "obj_group"):
+        assert np.array_equal(getattr(got, f), getattr(want, f)), f
+    assert got.agents.ids == want.agents.ids
+    for f in ("boxes", "valid", "speed_mps", "is_agent", "first_speed_mps", "red_light", "radius_m", "track_bbox"):
+        assert getattr(got.agents, f).tobytes() == getattr(want.agents, f).tobytes(), f
+    assert (red[0] != red[2]).any() and (got.agents.speed_mps[-1] < got.agents.speed_mps[0]).any()  # lights differ; some brake
