@@ -35,7 +35,7 @@ from cosim.rollout_log import RolloutLog
 from cosim.scoring.comfort import extended_comfort
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.progress import ego_progress_v1, ego_progress_v2
-from cosim.scoring.scene import SceneBatch, ScoringScene
+from cosim.scoring.scene import ScoringScene
 from cosim.scoring.scorer import EPDMS_KEYS, at_fault_objects, score_proposal_batch
 
 HISTORY_STEPS = 15  # NAVSIM's past trajectory: states at -1.5 ... -0.2 s (14 of them)
@@ -131,7 +131,7 @@ class ExpertVerdicts:
         new = sorted({int(k) for k in j[has]} - set(self._cache))
         for c in range(0, len(new), 32):  # one scorer call per 32 instants
             ks = new[c:c + 32]
-            batch = SceneBatch.from_tracks(layers.smap, [table.window_tracks(k, red[k:k + T], T) for k in ks])
+            batch = table.window_batch(layers.smap, np.array(ks), red, 0, T)
             out = score_proposal_batch(np.stack([ee[k:k + T] for k in ks])[:, None], batch, self.cfg)
             for g, k in enumerate(ks):
                 self._cache[k] = {key: float(out[key][g, 0]) for key in EPDMS_KEYS}
@@ -251,21 +251,23 @@ def score_frame_block(log: RolloutLog, m: MapData, layers, frames: list, plans: 
                                    [dt for gd in dts for dt in gd], horizon, cfg.dt_s)
     sim = simulate(ref_poses, init, cfg.dt_s).reshape(len(groups), n, T, -1)
     table = RolloutAgents(log.agents[k0:k1])  # one scatter per instant; each window is a slice
-    tracks = [table.window_tracks(k - k0, red[k - off:k - off + T], T) for k in steps]
+    scenes = table.window_batch(layers.smap, steps - k0, red, k0 - off, T)
     hist = [ego[k - HISTORY_STEPS:k - 1] if k >= HISTORY_STEPS else None for k in steps]
     # one scorer call for every frame's [reference, tracked plan, executed, (rebased human)]: only EP couples
     # proposals, so it is re-normalised per pair (reference, candidate) as NAVSIM scores two at a time
     executed = np.stack([ego[k:k + T] for k in steps])
     group = np.concatenate([sim[0][:, None], sim[1][:, None], executed[:, None]]
                            + ([sim[2][:, None]] if rebased is not None else []), axis=1)
-    out = score_proposal_batch(group, SceneBatch.from_tracks(layers.smap, tracks), cfg, hist)
+    out = score_proposal_batch(group, scenes, cfg, hist)
     ps = {k: out[k][:, 1].copy() for k in FRAME_KEYS}
     cl = {k: out[k][:, 2].copy() for k in FRAME_KEYS}
     for view, j in ((ps, 1), (cl, 2)):
         _pairwise_progress(view, out, j, cfg)
     at_fault: set[str] = set()
     for i in np.flatnonzero(out["nc"][:, 2] < 1.0):  # who the ego really hit, at fault
-        at_fault.update(at_fault_objects(executed[i][None], ScoringScene(layers.smap, tracks[i].build()), cfg)[0])
+        k = int(steps[i])
+        scene = ScoringScene(layers.smap, table.window(k - k0, red[k - off:k - off + T], T))
+        at_fault.update(at_fault_objects(executed[i][None], scene, cfg)[0])
     hum = None
     if rebased is not None:
         hum = {k: out[k][:, 3].copy() for k in EPDMS_KEYS}

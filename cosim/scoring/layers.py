@@ -160,6 +160,27 @@ class RolloutAgents:
             red = np.concatenate([red, np.zeros((n_frames - len(red), red.shape[1]), bool)])
         return AgentTracks(boxes, valid, speed, ~self.static[cols], red, [str(u) for u in self.uids[cols]])
 
+    def window_batch(self, smap: ScoringMap, ks: np.ndarray, red_light: np.ndarray, red_offset: int = 0,
+                     n_frames: int = 41) -> SceneBatch:
+        """SceneBatch.from_tracks of window_tracks(k, red_light[k + red_offset:], n_frames) for every k of ks, the
+        windows gathered in one pass: group g's objects are those present in its window, ascending."""
+        ks = np.asarray(ks, dtype=np.int64)
+        S, U = self.valid.shape
+        seen = np.concatenate([np.zeros((1, U), np.int64), np.cumsum(self.valid, axis=0)])
+        g, u = np.nonzero(seen[np.minimum(ks + n_frames, S)] - seen[np.minimum(ks, S)] > 0)  # by window, then uid
+        rows = ks[g][None] + np.arange(n_frames)[:, None]  # (T, N) the table's instants
+        inside = rows < S
+        rows = np.minimum(rows, S - 1)
+        boxes = np.where(inside[..., None], self.boxes[rows, u], 0.0)
+        valid = self.valid[rows, u] & inside
+        speed = np.where(inside, self.speed[rows, u], 0.0)
+        r = (ks + red_offset)[:, None] + np.arange(n_frames)[None]  # (G, T) the lights' instants
+        red = np.zeros((len(ks), n_frames, red_light.shape[1]), bool)
+        if len(red_light):
+            red = np.where((r < len(red_light))[..., None], red_light[np.minimum(r, len(red_light) - 1)], False)
+        return SceneBatch.from_columns(smap, boxes, valid, speed, ~self.static[u], red, [str(x) for x in self.uids[u]],
+                                       np.bincount(g, minlength=len(ks)))
+
 
 def constant_velocity_agents(agents: AgentStates, red_light_now: np.ndarray, n_frames: int = 41,
                              dt_s: float = 0.1, braking_mps2: float | None = None) -> ScoringAgents:

@@ -103,7 +103,9 @@ def test_the_rebased_human_inherits_the_ego_state_and_is_only_an_option(road):
 
 def test_closed_loop_nc_is_never_forgiven_and_the_collision_is_in_the_headline(road):
     m = road[0]
-    wall = lambda k: _wall(120.0)  # noqa: E731  (the ego and the expert both drive into it at 10 m/s)
+    # the ego and the expert both drive into it at 10 m/s; it is there from 5 s on (the collision's window is not the
+    # rollout's first: the at-fault ids are read from the right one)
+    wall = lambda k: _wall(120.0) if k >= 50 else NO_AGENTS  # noqa: E731
     ego = make_log(road, "p", 20.0, agents=wall)
     expert = make_log(road, "expert", 20.0, agents=wall)
     s = evaluate(ego, m, expert)

@@ -139,3 +139,24 @@ def test_copies_among_a_frames_proposals_are_tracked_once_and_scored_as_before(j
         want = score_proposal_batch(states[None], SceneBatch.stack([scene]), cfg, v1=False)
         for k, v in want.items():
             np.testing.assert_allclose(got[f][k], v[0], rtol=0, atol=1e-9, err_msg=f"{k} frame {f}")  # (batch rounding)
+
+
+def test_the_windows_of_a_block_are_each_window(junction_run):
+    """RolloutAgents.window_batch (a block of frames' 4 s windows gathered in one pass) is SceneBatch.from_tracks of
+    each window_tracks: windows at the start, inside and running past the rollout's end, lights offset."""
+    from cosim.scoring.layers import RolloutAgents, scoring_map
+    from cosim.scoring.scene import SceneBatch
+
+    m, log, _ = junction_run
+    smap = scoring_map(m, log.route).smap
+    table = RolloutAgents(log.agents)
+    S = len(log.agents)
+    red = np.random.default_rng(1).random((S + 5, smap.n_polygons)) < 0.3
+    ks = np.arange(S)  # every window, the last ones running past the end
+    want = SceneBatch.from_tracks(smap, [table.window_tracks(k, red[k + 5:k + 5 + 41], 41) for k in ks])
+    got = table.window_batch(smap, ks, red, 5, 41)
+    for f in ("red_light", "obj_start", "obj_group"):
+        assert np.array_equal(getattr(got, f), getattr(want, f)), f
+    assert got.agents.ids == want.agents.ids and len(got.agents.ids) > 20
+    for f in ("boxes", "valid", "speed_mps", "is_agent", "first_speed_mps", "red_light", "radius_m", "track_bbox"):
+        assert getattr(got.agents, f).tobytes() == getattr(want.agents, f).tobytes(), f
