@@ -169,15 +169,16 @@ class RolloutAgents:
         seen = np.concatenate([np.zeros((1, U), np.int64), np.cumsum(self.valid, axis=0)])
         g, u = np.nonzero(seen[np.minimum(ks + n_frames, S)] - seen[np.minimum(ks, S)] > 0)  # by window, then uid
         rows = ks[g][None] + np.arange(n_frames)[:, None]  # (T, N) the table's instants
-        inside = rows < S
-        rows = np.minimum(rows, S - 1)
-        boxes = np.where(inside[..., None], self.boxes[rows, u], 0.0)
-        valid = self.valid[rows, u] & inside
-        speed = np.where(inside, self.speed[rows, u], 0.0)
+        at = np.minimum(rows, S - 1)
+        boxes, valid, speed = self.boxes[at, u], self.valid[at, u], self.speed[at, u]
+        past = rows >= S  # windows running past the rollout's end: no agents there
+        if past.any():
+            boxes[past], valid[past], speed[past] = 0.0, False, 0.0
         r = (ks + red_offset)[:, None] + np.arange(n_frames)[None]  # (G, T) the lights' instants
-        red = np.zeros((len(ks), n_frames, red_light.shape[1]), bool)
-        if len(red_light):
-            red = np.where((r < len(red_light))[..., None], red_light[np.minimum(r, len(red_light) - 1)], False)
+        n_r = len(red_light)
+        if n_r <= r.max():  # past the end: no red light
+            red_light = np.concatenate([red_light, np.zeros((int(r.max()) + 1 - n_r, red_light.shape[1]), bool)])
+        red = red_light[r]
         return SceneBatch.from_columns(smap, boxes, valid, speed, ~self.static[u], red, [str(x) for x in self.uids[u]],
                                        np.bincount(g, minlength=len(ks)))
 
