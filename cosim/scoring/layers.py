@@ -147,7 +147,7 @@ class RolloutAgents:
         return self.window_tracks(k, red_light, n_frames).build()
 
     def window_tracks(self, k: int, red_light: np.ndarray, n_frames: int = 41) -> AgentTracks:
-        """window() before its build (SceneBatch.from_tracks builds many windows at once)."""
+        """window() before its build (window_batch gathers a block of windows at once)."""
         sl = slice(k, k + n_frames)
         cols = np.flatnonzero(self.valid[sl].any(axis=0))
         m = self.valid[sl].shape[0]
