@@ -52,19 +52,20 @@ class Polyline:
 
     def interpolate(self, s_m: np.ndarray) -> np.ndarray:
         """(...,) arc lengths -> (..., 3) poses (x, y, heading); clamped to the ends."""
+        return self._poses_at(s_m)[0]
+
+    def interpolate_with_normals(self, s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """interpolate, and the left normals (-sin, cos of the heading) (..., 2) at those arc lengths."""
+        poses, i = self._poses_at(s_m)
+        return poses, self._segments[3][i]
+
+    def _poses_at(self, s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(interpolate's poses, their segments (...,))."""
         s, i = self._segment_at(s_m)
         seg, seg_len, heading, _ = self._segments
         t = ((s - self.s_m[i]) / seg_len[i])[..., None]
         xy = self.points[i] + t * seg[i]
-        return np.concatenate([xy, heading[i][..., None]], axis=-1)
-
-    def interpolate_with_normals(self, s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """interpolate, and the left normals (-sin, cos of the heading) (..., 2) at those arc lengths."""
-        s, i = self._segment_at(s_m)
-        seg, seg_len, heading, normal = self._segments
-        t = ((s - self.s_m[i]) / seg_len[i])[..., None]
-        xy = self.points[i] + t * seg[i]
-        return np.concatenate([xy, heading[i][..., None]], axis=-1), normal[i]
+        return np.concatenate([xy, heading[i][..., None]], axis=-1), i
 
     def heading_at(self, s_m: np.ndarray) -> np.ndarray:
         """interpolate(s_m)[..., 2] without the positions."""
