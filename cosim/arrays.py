@@ -13,13 +13,19 @@ tests/evaluation/test_rollout_scores.py).
 
 ``unwrap`` is ``np.unwrap(p, axis=-1)`` for float arrays: its operations in its order, without the generic set-up
 that made it ~60 us on a plan's 13 headings (every plan resampled for tracking unwraps its headings).
+
+``fold`` and ``xy_bounds`` are reductions over a short axis (a box's 4 corners, a point's 2 coordinates, a box row's
+5 numbers): NumPy calls its inner loop once per output element there, so ``a.all(axis=-1)`` on (150,000, 4) bools
+took 4.3 ms and ``p.min(axis=0)`` on (150,000, 2) points 6.6 ms, against 16 us and 0.16 ms for the same values from
+elementwise calls on the axis's slices or from a 1-D reduction of each column (measured). Min, max, and, or are exact:
+the same values in any order (NaN propagates through both).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["row_product", "unique", "unwrap"]
+__all__ = ["fold", "row_product", "unique", "unwrap", "xy_bounds"]
 
 
 def unique(a) -> np.ndarray:
@@ -58,3 +64,34 @@ def unwrap(p: np.ndarray) -> np.ndarray:
     ph_correct[small] = 0.0
     up[..., 1:] = p[..., 1:] + ph_correct.cumsum(-1)
     return up
+
+
+def fold(ufunc: np.ufunc, a: np.ndarray, axis: int = -1) -> np.ndarray:
+    """``ufunc.reduce(a, axis)`` for a short axis (2-8 entries) as elementwise calls on its slices, for the exact
+    reductions (np.minimum, np.maximum, np.logical_and, np.logical_or): the same values, without NumPy's per-output
+    inner-loop call."""
+    a = np.asarray(a)
+    n = a.shape[axis]
+    if n == 0:
+        return ufunc.reduce(a, axis=axis)
+    lead = (slice(None),) * (axis % a.ndim)
+    part = [a[lead + (j,)] for j in range(n)]  # views
+    if n == 1:
+        return ufunc(part[0], part[0])  # x op x is x for these ufuncs; a new array, as reduce gives
+    out = ufunc(part[0], part[1])
+    for p in part[2:]:
+        ufunc(out, p, out=out)
+    return out
+
+
+def xy_bounds(points: np.ndarray, axis: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """(lo, hi) of ``(..., 2)`` points: over every point ((2,) each) or along one leading ``axis`` ((..., 2) each, that
+    axis gone). The same values as ``points.min(axis)``, ``points.max(axis)`` (NaN propagates), from each coordinate's
+    own reduction."""
+    p = np.asarray(points)
+    if axis is None:
+        flat = p.reshape(-1, 2)
+        x, y = flat[:, 0], flat[:, 1]
+        return np.array([x.min(), y.min()]), np.array([x.max(), y.max()])
+    x, y = p[..., 0], p[..., 1]
+    return np.stack([x.min(axis=axis), y.min(axis=axis)], -1), np.stack([x.max(axis=axis), y.max(axis=axis)], -1)

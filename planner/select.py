@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from cosim.arrays import unique
+from cosim.arrays import unique, xy_bounds
 from cosim.scoring.layers import scoring_map
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
@@ -156,7 +156,7 @@ class RuleSelector:
         geo = ego_geometry(states, self.scorer)
         c = geo.corners[0]  # (K, 4, 2) FL, RL, RR, FR
         pts = np.concatenate([c, 0.5 * (c[:, :1] + c[:, 3:]), 0.5 * (c[:, 1:2] + c[:, 2:3])], axis=1)  # (K, 6, 2)
-        lo, hi = pts.reshape(-1, 2).min(0), pts.reshape(-1, 2).max(0)
+        lo, hi = xy_bounds(pts)
         bb = self.layers.smap.index.bbox[red]
         red = red[(bb[:, 0] <= hi[0]) & (bb[:, 2] >= lo[0]) & (bb[:, 1] <= hi[1]) & (bb[:, 3] >= lo[1])]
         if red.shape[0] == 0:  # no red connector near these poses

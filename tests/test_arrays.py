@@ -1,12 +1,12 @@
 """cosim.arrays: unique and unwrap against numpy's own np.unique and np.unwrap (the calls they stand in for);
-row_product against x @ m."""
+row_product against x @ m; fold and xy_bounds against the reductions they stand in for."""
 
 import math
 
 import numpy as np
 import pytest
 
-from cosim.arrays import row_product, unique, unwrap
+from cosim.arrays import fold, row_product, unique, unwrap, xy_bounds
 
 
 @pytest.mark.parametrize("n, high", [(0, 1), (1, 5), (2, 1), (7, 3), (300, 40), (5000, 100000)])
@@ -57,3 +57,41 @@ def test_unwrap_is_numpys_bits():
 def test_unwrap_propagates_nan_as_numpy_does():
     for c in (np.array([0.1, np.nan, 0.2, 0.3]), np.array([[0.1, 0.2, np.nan], [0.0, 0.1, 0.2]])):
         assert np.array_equal(unwrap(c), np.unwrap(c, axis=-1), equal_nan=True)
+
+
+@pytest.mark.parametrize("shape, axis", [((50, 4), -1), ((50, 4), 1), ((6, 5, 3), 1), ((6, 5, 3), 0), ((9, 1), -1),
+                                         ((4, 0), 0), ((3, 7, 2), 2)])
+def test_fold_is_the_reduction(shape, axis):
+    """Every value, NaN included, and the shape of ufunc.reduce over that axis, for the four exact reductions."""
+    rng = np.random.default_rng(len(shape) * 10 + axis)
+    a = rng.normal(size=shape)
+    a[a > 1.2] = np.nan
+    for uf in (np.minimum, np.maximum):
+        np.testing.assert_array_equal(fold(uf, a, axis), uf.reduce(a, axis=axis))
+    b = a > 0.0
+    for uf in (np.logical_and, np.logical_or):
+        got = fold(uf, b, axis)
+        assert got.dtype == bool
+        np.testing.assert_array_equal(got, uf.reduce(b, axis=axis))
+
+
+def test_fold_of_one_slice_is_a_new_array():
+    a = np.array([[1.0], [2.0]])
+    got = fold(np.minimum, a)
+    got[0] = 5.0
+    assert a[0, 0] == 1.0
+
+
+def test_xy_bounds_are_min_and_max():
+    rng = np.random.default_rng(3)
+    p = rng.normal(size=(5, 8, 4, 2))
+    lo, hi = xy_bounds(p)
+    np.testing.assert_array_equal(lo, p.reshape(-1, 2).min(axis=0))
+    np.testing.assert_array_equal(hi, p.reshape(-1, 2).max(axis=0))
+    for axis in (0, 1, 2):
+        lo, hi = xy_bounds(p, axis=axis)
+        np.testing.assert_array_equal(lo, p.min(axis=axis))
+        np.testing.assert_array_equal(hi, p.max(axis=axis))
+    p[1, 2, 3, 0] = np.nan  # NaN propagates as in min / max
+    lo, hi = xy_bounds(p)
+    assert np.isnan(lo[0]) and np.isnan(hi[0]) and lo[1] == p[..., 1].min()

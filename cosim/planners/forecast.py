@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cosim.arrays import fold, xy_bounds
 from cosim.map.polyline import Polyline
 from cosim.map.route import Route
 from cosim.types import AgentStates, Observation, PolylineKind, TLState
@@ -88,7 +89,8 @@ def may_reach(line: Polyline, i0: np.ndarray, i1: np.ndarray, agents: AgentColum
     proposal."""
     if len(i0) == 1:  # one frame (a planner's own plan): its window's vertices
         w = line.points[int(i0[0]):int(i1[0]) + 1]
-        lo, hi = w.min(axis=0)[None], w.max(axis=0)[None]
+        lo, hi = xy_bounds(w)
+        lo, hi = lo[None], hi[None]
     else:
         pad = np.vstack([line.points, line.points[-1:]])  # reduceat's last index may be one past the window's end
         at = np.stack([i0, i1 + 1], 1).ravel()  # the even slots reduce each window's vertices, the odd ones unused
@@ -97,7 +99,7 @@ def may_reach(line: Polyline, i0: np.ndarray, i1: np.ndarray, agents: AgentColum
     end = agents.xy_m + horizon_s * agents.speed_mps[:, None] * agents.direction
     a_lo, a_hi = np.minimum(agents.xy_m, end), np.maximum(agents.xy_m, end)
     margin = reach_m + 0.5 * (agents.length_m + agents.width_m) + 1.0  # + 1 m: rounding never decides
-    return ((a_lo <= hi[f] + margin[:, None]) & (a_hi >= lo[f] - margin[:, None])).all(axis=1)
+    return fold(np.logical_and, (a_lo <= hi[f] + margin[:, None]) & (a_hi >= lo[f] - margin[:, None]))
 
 
 def forecast_obstacles_many(route: Route, observations: list[Observation], lo_m: np.ndarray, hi_m: np.ndarray,

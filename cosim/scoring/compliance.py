@@ -9,7 +9,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from cosim.arrays import row_product, unique
+from cosim.arrays import row_product, unique, xy_bounds
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.ego_area import EgoArea, EgoGeometry
 from cosim.geometry.cells import ragged_arange
@@ -74,7 +74,7 @@ def traffic_light_compliance(geo: EgoGeometry, area: EgoArea, batch: SceneBatch)
     red_polys = np.flatnonzero(red.any(axis=(0, 1)))
     if red_polys.shape[0] == 0:
         return out
-    lo, hi = geo.corners.reshape(-1, 2).min(axis=0), geo.corners.reshape(-1, 2).max(axis=0)
+    lo, hi = xy_bounds(geo.corners)
     bb = batch.map.index.bbox[red_polys]
     if not ((bb[:, 0] <= hi[0]) & (bb[:, 2] >= lo[0]) & (bb[:, 1] <= hi[1]) & (bb[:, 3] >= lo[1])).any():
         return out  # no red polygon near the swept footprint
@@ -110,7 +110,7 @@ def centerline_distance_m(points: np.ndarray, smap: ScoringMap, n_groups: int = 
     pts = np.asarray(points, dtype=np.float64)
     flat = pts.reshape(n_groups, -1, 2)  # (G, M, 2)
     a, d, dd = smap.centerline_segments
-    lo, hi = flat.min(axis=1), flat.max(axis=1)
+    lo, hi = xy_bounds(flat, axis=1)
     c = 0.5 * (lo + hi)  # (G, 2)
     r = 0.5 * np.hypot(hi[:, 0] - lo[:, 0], hi[:, 1] - lo[:, 1])
     cx, cy = c[:, 0:1], c[:, 1:2]

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cosim.arrays import fold
 from cosim.control.state import StateIndex as S
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.scene import ScoringMap
@@ -112,7 +113,7 @@ def compute_ego_area(geo: EgoGeometry, smap: ScoringMap, chunk_states: int | Non
     sel = smap.drivable_mask[c_poly]
     covered = np.zeros(n_state * 4, dtype=bool)
     covered[c_pt[sel]] = True
-    non_drivable = ~covered.reshape(n_state, 4).all(axis=1)
+    non_drivable = ~fold(np.logical_and, covered.reshape(n_state, 4))
 
     # MULTIPLE_LANES: count corners per (state, lane polygon).
     sel = smap.lane_mask[c_poly]

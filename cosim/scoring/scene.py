@@ -23,6 +23,7 @@ from typing import Sequence
 
 import numpy as np
 
+from cosim.arrays import fold
 from cosim.geometry.polygons import PolygonIndex
 from cosim.map.polyline import Polyline
 
@@ -227,7 +228,7 @@ class ScoringAgents:
         present = valid.any(axis=0)
         first = np.argmax(valid, axis=0)
         first_speed = np.where(present, speed[first, np.arange(n)], np.nan)
-        ok = valid & np.isfinite(boxes).all(axis=2)
+        ok = valid & fold(np.logical_and, np.isfinite(boxes))
         radius = 0.5 * np.hypot(boxes[..., 3], boxes[..., 4])
         bbox = np.full((n, 4), np.inf)
         bbox[:, 2:] = -np.inf

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cosim.arrays import fold
 from cosim.geometry.polygons import PolygonIndex
 
 __all__ = ["boxes_hit_polygons", "points_in_polygon_pairs", "segment_hits_box", "segments_intersect"]
@@ -125,7 +126,7 @@ def boxes_hit_polygons(corners: np.ndarray, boxes: np.ndarray, poly: np.ndarray,
         return out
     # Broad phase: axis-aligned bounding boxes.
     b = index.bbox[poly]
-    cmin, cmax = corners.min(axis=1), corners.max(axis=1)
+    cmin, cmax = fold(np.minimum, corners, axis=1), fold(np.maximum, corners, axis=1)
     cand = (cmin[:, 0] <= b[:, 2]) & (cmax[:, 0] >= b[:, 0]) & (cmin[:, 1] <= b[:, 3]) & (cmax[:, 1] >= b[:, 1])
     ci = np.flatnonzero(cand)
     if ci.shape[0] == 0:
