@@ -234,7 +234,16 @@ def half_plane_inside(px: np.ndarray, py: np.ndarray, e: np.ndarray, side: np.nd
     x0_all, y0_all, _, dx_all, dy_all, len2_all = edges
     x0, y0, dx, dy = x0_all[e], y0_all[e], dx_all[e], dy_all[e]
     rel_x, rel_y = px - x0, py - y0
-    return ((rel_x * dy - rel_y * dx) * side > 0.0) & ~_on_edge(rel_x, rel_y, dx, dy, len2_all[e], eps_m)
+    cross = rel_x * dy - rel_y * dx
+    out = cross * side > 0.0
+    # The boundary rule only where it can hold: a point's distance to the edge is at least its distance to the edge's
+    # line, |cross| / |edge|, so one with cross^2 > 4 eps^2 |edge|^2 is farther than eps (the factor 2 dwarfs the
+    # rounding of both sides, ~1e-12 m against eps |edge|); a zero-length edge (cross 0) always takes the exact rule
+    len2 = len2_all[e]
+    near = np.flatnonzero(out & (cross * cross <= (4.0 * eps_m * eps_m) * len2))
+    if near.shape[0]:
+        out[near] = ~_on_edge(rel_x[near], rel_y[near], dx[near], dy[near], len2[near], eps_m)
+    return out
 
 
 def _on_edge(rel_x, rel_y, dx, dy, len2, eps_m: float) -> np.ndarray:

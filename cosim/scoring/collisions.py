@@ -67,7 +67,7 @@ def collision_events(geo: EgoGeometry, batch: SceneBatch, cfg: ScorerConfig) -> 
         rows_d.append(np.full(ts.shape, d))
         rows_i.append(np.full(ts.shape, i))
     rt, rd, ri = np.concatenate(rows_t), np.concatenate(rows_d), np.concatenate(rows_i)
-    ego = geo.boxes[:, rt].copy()  # (B, R, 5)
+    ego = np.take(geo.boxes, rt, axis=1)  # (B, R, 5), a new array
     yaw = ego[..., 2]
     cos, sin = np.cos(yaw), np.sin(yaw)
     shift = geo.speed_mps[:, rt] * rd * cfg.dt_s
@@ -133,12 +133,13 @@ def _candidates(
         dy = oy - ey.reshape(shape)
         rs = r_e.reshape(shape) + r_o
         hit = ((dx * dx + dy * dy <= rs * rs) & ok).reshape(n_b, n_r, -1)
-    b, r, k = np.nonzero(hit)
+    flat = np.flatnonzero(hit)  # np.nonzero(hit)'s order, in a quarter of its time; dx, dy share hit's layout
+    row, k = np.divmod(flat, hit.shape[2])
+    b, r = np.divmod(row, n_r)
     if b.shape[0] == 0:
         return b, r, k
-    g, j = np.divmod(b, per)
-    n = cols[g, k]
-    dx, dy = dx[g, j, r, k], dy[g, j, r, k]
+    n = cols[b // per, k]
+    dx, dy = dx.reshape(-1).take(flat), dy.reshape(-1).take(flat)
     c, s = cos[b, r], sin[b, r]
     o = agents.boxes[frame[r], n]
     dc = np.abs(np.cos(o[:, 2]) * c + np.sin(o[:, 2]) * s)  # |cos(yaw_o - yaw_e)|

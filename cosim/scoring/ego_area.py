@@ -19,8 +19,6 @@ from cosim.scoring.scene import ScoringMap
 
 __all__ = ["EgoArea", "EgoGeometry", "compute_ego_area", "ego_geometry", "rear_axle_in_intersection"]
 
-_SIGN_L = np.array([1.0, -1.0, -1.0, 1.0])  # FL, RL, RR, FR along the heading
-_SIGN_W = np.array([1.0, 1.0, -1.0, -1.0])  # ... and to the left
 
 @dataclass(frozen=True, eq=False)
 class EgoGeometry:
@@ -57,10 +55,16 @@ def ego_geometry(states: np.ndarray, cfg: ScorerConfig) -> EgoGeometry:
     boxes[..., 2] = yaw
     boxes[..., 3] = cfg.ego_length_m
     boxes[..., 4] = cfg.ego_width_m
-    # FL, RL, RR, FR (cosim.geometry.boxes order): centre + (±L/2) u + (±W/2) v.
-    hl = 0.5 * cfg.ego_length_m * u[..., None, :]
-    hw = 0.5 * cfg.ego_width_m * v[..., None, :]
-    corners = center[..., None, :] + _SIGN_L[:, None] * hl + _SIGN_W[:, None] * hw
+    # FL, RL, RR, FR (cosim.geometry.boxes order): (centre ± L/2 u) ± W/2 v, the front and rear middles once each
+    # (the same bits as centre + sign * L/2 u + sign * W/2 v; four broadcasts over the corners cost twice as much)
+    hl = 0.5 * cfg.ego_length_m * u
+    hw = 0.5 * cfg.ego_width_m * v
+    front, back = center + hl, center - hl
+    corners = np.empty(states.shape[:2] + (4, 2))
+    np.add(front, hw, out=corners[..., 0, :])
+    np.add(back, hw, out=corners[..., 1, :])
+    np.subtract(back, hw, out=corners[..., 2, :])
+    np.subtract(front, hw, out=corners[..., 3, :])
     speed = np.hypot(states[..., S.VELOCITY_X], states[..., S.VELOCITY_Y])
     return EgoGeometry(states, boxes, corners, center, rear, speed)
 
@@ -106,13 +110,13 @@ def compute_ego_area(geo: EgoGeometry, smap: ScoringMap, chunk_states: int | Non
     q_pt, q_poly = smap.index.query(pts.reshape(-1, 2))
     q_state, slot = np.divmod(q_pt, 5)
     corner = slot < 4
-    c_state, c_poly = q_state[corner], q_poly[corner]
-    c_pt = 4 * c_state + slot[corner]
+    c_state, c_poly = q_state.compress(corner), q_poly.compress(corner)  # compress: a quarter of a[mask]'s time
+    c_pt = 4 * c_state + slot.compress(corner)
 
     # NON_DRIVABLE: union coverage of each corner by the DAC layers.
     sel = smap.drivable_mask[c_poly]
     covered = np.zeros(n_state * 4, dtype=bool)
-    covered[c_pt[sel]] = True
+    covered[c_pt.compress(sel)] = True
     non_drivable = ~fold(np.logical_and, covered.reshape(n_state, 4))
 
     # MULTIPLE_LANES: count corners per (state, lane polygon).
@@ -121,7 +125,7 @@ def compute_ego_area(geo: EgoGeometry, smap: ScoringMap, chunk_states: int | Non
     if sel.any():
         # more than one lane where the state's lowest and highest lane ids differ (the pairs come by state); only
         # those states need the corners counted per lane (a sort, on a few per cent of the pairs)
-        l_state, l_poly = c_state[sel], c_poly[sel]
+        l_state, l_poly = c_state.compress(sel), c_poly.compress(sel)
         first = np.flatnonzero(np.concatenate([[True], l_state[1:] != l_state[:-1]]))
         mixed = np.zeros(n_state, dtype=bool)
         mixed[l_state[first[np.minimum.reduceat(l_poly, first) != np.maximum.reduceat(l_poly, first)]]] = True
@@ -136,7 +140,7 @@ def compute_ego_area(geo: EgoGeometry, smap: ScoringMap, chunk_states: int | Non
     # Centre: ONCOMING (no on-route lane) and intersections (DDC v2.1+, LK).
     centre = ~corner
     centre &= smap.center_query_mask[q_poly]
-    o_pt, o_poly = q_state[centre], q_poly[centre]
+    o_pt, o_poly = q_state.compress(centre), q_poly.compress(centre)
     inter = smap.intersection_mask[o_poly]
     on_route = np.zeros(n_state, dtype=bool)
     on_route[o_pt[~inter]] = True

@@ -266,6 +266,24 @@ def test_filled_cell_next_to_an_edge_keeps_the_boundary_rule():
     assert idx.cell_full.sum() == 8 * 8  # the cells not next to the boundary
 
 
+def test_the_boundary_rule_holds_up_to_the_tolerance_off_a_slanted_edge():
+    # Points inside a triangle at 0.3 to 3 tolerances from its slanted edge, measured perpendicular to it (the cells
+    # along it are answered by the edge's side): within the tolerance they are outside, beyond it inside, as the
+    # exact test says, for a long edge and a short one.
+    eps = 1e-6
+    for tri in (np.array([[0.0, 0.0], [40.0, 0.0], [0.0, 30.0]]), np.array([[0.0, 0.0], [0.4, 0.0], [0.0, 0.3]])):
+        idx = PolygonIndex.build([tri], cell_m=1.0 if tri[1, 0] > 1 else 0.05, boundary_eps_m=eps)
+        a, b = tri[1], tri[2]
+        inward = np.array([-(b - a)[1], (b - a)[0]]) / np.hypot(*(b - a))
+        inward *= np.sign(inward @ (tri.mean(0) - a))
+        f = np.linspace(0.05, 0.95, 40)[:, None]
+        k = np.array([0.3, 0.9, 0.99, 1.01, 1.1, 1.9, 2.1, 3.0])
+        pts = (a + f * (b - a))[:, None] + (k[:, None] * eps) * inward
+        got = idx.contains_any(pts.reshape(-1, 2)).reshape(pts.shape[:2])
+        assert (idx.cell_side != 0).any()
+        assert not got[:, k < 0.99].any() and got[:, k > 1.01].all()
+
+
 def test_touched_cells_near_one_edge_answer_by_its_side_like_the_exact_test():
     # The hypotenuse passes within 1e-11 m of the 1 m grid's corners (k, 10 - k): every cell it crosses has
     # corners on it, whose exact test says outside (the boundary rule) whichever side is inside, so a cell's
