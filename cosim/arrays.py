@@ -18,14 +18,15 @@ that made it ~60 us on a plan's 13 headings (every plan resampled for tracking u
 5 numbers): NumPy calls its inner loop once per output element there, so ``a.all(axis=-1)`` on (150,000, 4) bools
 took 4.3 ms and ``p.min(axis=0)`` on (150,000, 2) points 6.6 ms, against 16 us and 0.16 ms for the same values from
 elementwise calls on the axis's slices or from a 1-D reduction of each column (measured). Min, max, and, or are exact:
-the same values in any order (NaN propagates through both).
+the same values in any order (NaN propagates through both). ``norm_xy`` is ``np.linalg.norm(v, axis=-1)`` of 2-vectors
+for the same reason (its sum of two squares is a reduction over a length-2 axis): the same bits.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["fold", "row_product", "unique", "unwrap", "xy_bounds"]
+__all__ = ["fold", "norm_xy", "row_product", "unique", "unwrap", "xy_bounds"]
 
 
 def unique(a) -> np.ndarray:
@@ -95,3 +96,11 @@ def xy_bounds(points: np.ndarray, axis: int | None = None) -> tuple[np.ndarray, 
         return np.array([x.min(), y.min()]), np.array([x.max(), y.max()])
     x, y = p[..., 0], p[..., 1]
     return np.stack([x.min(axis=axis), y.min(axis=axis)], -1), np.stack([x.max(axis=axis), y.max(axis=axis)], -1)
+
+
+def norm_xy(v: np.ndarray) -> np.ndarray:
+    """``(..., 2)`` -> ``(...)`` Euclidean lengths: np.linalg.norm(v, axis=-1)'s bits (the square root of x^2 + y^2, the
+    reduction's own sum of two terms), without its per-vector reduction."""
+    v = np.asarray(v, dtype=np.float64)
+    x, y = v[..., 0], v[..., 1]
+    return np.sqrt(x * x + y * y)

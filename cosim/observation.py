@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cosim.arrays import norm_xy
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
 from cosim.types import AgentStates, MapPolylines, Observation, PolylineKind, TLState
@@ -90,7 +91,7 @@ class ObservationBuilder:
         polys = self._lane_polys[lanes].ravel()
         polys = np.sort(polys[polys >= 0])
         ln = self._lane[polys]
-        jd = np.linalg.norm(self._junction_center - xy, axis=1) - self._junction_radius if len(self._junction_center) else np.zeros(0)
+        jd = norm_xy(self._junction_center - xy) - self._junction_radius if len(self._junction_center) else np.zeros(0)
         junctions = tuple(self.m.junction_polygons[i] for i in np.flatnonzero(jd <= self.radius_m))
         return MapPolylines(self._pts[polys], self._kind[polys], ln, self.m.lane_speed_mps[ln],
                             self.route.on_route_lane[ln], lane_states[ln], junctions)

@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from cosim.arrays import unique, xy_bounds
+from cosim.arrays import norm_xy, unique, xy_bounds
 from cosim.scoring.layers import scoring_map
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
@@ -135,7 +135,7 @@ class RuleSelector:
         t = late.shape[1]
         if t == 0:
             return np.zeros(0, int), 1, np.zeros((0, 3))
-        step = np.linalg.norm(np.diff(poses_world[:, k0 - 1:, :2], axis=1), axis=-1)  # (N, t) m per waypoint
+        step = norm_xy(np.diff(poses_world[:, k0 - 1:, :2], axis=1))  # (N, t) m per waypoint
         slow = step < self.cfg.red_creep_mps * self.cfg.plan_dt_s
         which = np.flatnonzero(slow.reshape(-1))  # (cand, waypoint) entries to test: the slow ones only
         return which, t, late.reshape(-1, 3)[which]
@@ -175,5 +175,5 @@ class RuleSelector:
         n = len(old)
         if shift < 1 or n == 0:
             return 0.0
-        d = np.linalg.norm(poses[:, :n, :2] - old[None], axis=-1).mean(1)
+        d = norm_xy(poses[:, :n, :2] - old[None]).mean(1)
         return self.cfg.consistency_weight * np.exp(-d / self.cfg.consistency_scale_m)

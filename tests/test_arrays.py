@@ -1,12 +1,12 @@
 """cosim.arrays: unique and unwrap against numpy's own np.unique and np.unwrap (the calls they stand in for);
-row_product against x @ m; fold and xy_bounds against the reductions they stand in for."""
+row_product against x @ m; fold, xy_bounds and norm_xy against the reductions they stand in for."""
 
 import math
 
 import numpy as np
 import pytest
 
-from cosim.arrays import fold, row_product, unique, unwrap, xy_bounds
+from cosim.arrays import fold, norm_xy, row_product, unique, unwrap, xy_bounds
 
 
 @pytest.mark.parametrize("n, high", [(0, 1), (1, 5), (2, 1), (7, 3), (300, 40), (5000, 100000)])
@@ -95,3 +95,12 @@ def test_xy_bounds_are_min_and_max():
     p[1, 2, 3, 0] = np.nan  # NaN propagates as in min / max
     lo, hi = xy_bounds(p)
     assert np.isnan(lo[0]) and np.isnan(hi[0]) and lo[1] == p[..., 1].min()
+
+
+def test_norm_xy_is_numpys_norm_bit_for_bit():
+    rng = np.random.default_rng(11)
+    v = rng.normal(size=(300, 7, 2)) * 10.0 ** rng.integers(-6, 6, size=(300, 7, 1))
+    v[0, 0] = [0.0, -0.0]
+    v[1, 1] = [np.nan, 1.0]
+    np.testing.assert_array_equal(norm_xy(v), np.linalg.norm(v, axis=-1))
+    assert norm_xy(np.array([3.0, 4.0])) == 5.0

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from cosim.arrays import norm_xy
+from cosim.control.simulate import interpolate_poses
 from cosim.geometry.collision import boxes_overlap
 from cosim.vehicle import PACIFICA, rear_axle_to_center
 
@@ -17,8 +19,6 @@ PLAN_DT_S = 0.5
 def at_plan_dt(poses: np.ndarray, dt_s: float, origin: np.ndarray) -> np.ndarray:
     """A plan (N, 3) at dt_s spacing -> its poses at PLAN_DT_S, 2 PLAN_DT_S, ... up to its horizon
     (interpolated; `origin` (3,) is the pose at time 0, for plans spaced wider than PLAN_DT_S)."""
-    from cosim.control.simulate import interpolate_poses
-
     poses = np.asarray(poses, float)
     if abs(dt_s - PLAN_DT_S) < 1e-9:
         return poses
@@ -44,7 +44,7 @@ def l2_at(plans: np.ndarray, truth: np.ndarray, valid: np.ndarray, horizons_s=(1
         if i >= plans.shape[1]:
             continue
         ok = valid[:, i]
-        d = np.linalg.norm(plans[ok, i, :2] - truth[ok, i, :2], axis=-1)
+        d = norm_xy(plans[ok, i, :2] - truth[ok, i, :2])
         out[f"l2_{h}s"] = float(d.mean()) if len(d) else None
     vals = [v for v in out.values() if v is not None]
     out["l2_avg"] = float(np.mean(vals)) if vals else None
@@ -61,7 +61,7 @@ def plan_collision_rate(plans: np.ndarray, frame_steps: np.ndarray, agent_boxes:
     F, N, _ = plans.shape
     xy = plans[..., :2]
     d = np.gradient(xy, axis=1) if N > 1 else np.zeros_like(xy)
-    yaw = np.where(np.linalg.norm(d, axis=-1) > 0.05, np.arctan2(d[..., 1], d[..., 0]), plans[..., 2])
+    yaw = np.where(norm_xy(d) > 0.05, np.arctan2(d[..., 1], d[..., 0]), plans[..., 2])
     out = {}
     S = agent_boxes.shape[0]
     for h in horizons_s:
@@ -89,7 +89,7 @@ def tpc(plans_local: np.ndarray, consecutive: np.ndarray, horizons_s=(1, 2, 3, 4
     out = {}
     if plans_local.shape[0] < 2 or not consecutive[1:].any():
         return {f"tpc_{h}s": None for h in horizons_s}
-    d = np.linalg.norm(plans_local[1:, :, :2] - plans_local[:-1, :, :2], axis=-1)[consecutive[1:]]
+    d = norm_xy(plans_local[1:, :, :2] - plans_local[:-1, :, :2])[consecutive[1:]]
     for h in horizons_s:
         n = int(round(h / PLAN_DT_S))
         out[f"tpc_{h}s"] = float(d[:, :n].mean()) if n <= d.shape[1] else None
@@ -103,7 +103,7 @@ def tpc_time_aligned(plans_world: np.ndarray, consecutive: np.ndarray, shift: in
         return None
     cur = plans_world[1:, :-shift, :2]
     prev = plans_world[:-1, shift:, :2]
-    return float(np.linalg.norm(cur - prev, axis=-1)[consecutive[1:]].mean())
+    return float(norm_xy(cur - prev)[consecutive[1:]].mean())
 
 
 def diversity(candidates_local: np.ndarray, horizons_s=(1, 2, 3, 4, 5, 6), eps: float = 1e-6) -> dict:
@@ -121,9 +121,9 @@ def diversity(candidates_local: np.ndarray, horizons_s=(1, 2, 3, 4, 5, 6), eps: 
         if i >= candidates_local.shape[2]:
             continue
         p = candidates_local[:, :, i, :2]  # (F, M, 2)
-        dij = np.linalg.norm(p[:, :, None] - p[:, None, :], axis=-1)[:, iu[0], iu[1]]
+        dij = norm_xy(p[:, iu[0]] - p[:, iu[1]])  # the pairs i < j
         raw = dij.mean(1)
-        z = eps + np.linalg.norm(p, axis=-1).mean(1)
+        z = eps + norm_xy(p).mean(1)
         out[f"div_{h}s"] = float(np.minimum(1.0, raw / z).mean())
     out["div_avg"] = float(np.mean(list(out.values()))) if out else None
     return out

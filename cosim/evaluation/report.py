@@ -16,7 +16,7 @@ from cosim.rollout_log import RolloutLog, agent_table
 from cosim.scenarios.outcome import scenario_outcome
 from cosim.scoring.config import ScorerConfig
 from cosim.scoring.ego_area import compute_ego_area, ego_geometry
-from cosim.summary import collisions, summarize
+from cosim.summary import summarize
 from cosim.types import AgentType
 from cosim.vehicle import PACIFICA, rear_axle_to_center
 
@@ -78,7 +78,7 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
     out["epdms"], out["pdms"] = _mean(cl["epdms"]), _mean(cl["pdms"])
     for k in HEADLINE:
         out[k] = _mean(cl[k])
-    col = collisions(log)
+    col = {"agents_hit": summary["collisions"], "first_contact_s": summary["first_contact_s"]}  # summarize's fcl pass
     runs = red_light_runs(log, m, fr.get("layers"), fr.get("red"))
     raw = cl["raw"]
     # failures in the headline, beside EPDMS

@@ -9,6 +9,8 @@ from functools import cached_property
 
 import numpy as np
 
+from cosim.arrays import norm_xy
+
 
 @dataclass(frozen=True)
 class Polyline:
@@ -25,11 +27,11 @@ class Polyline:
         p = np.asarray(points, dtype=float).reshape(-1, 2)
         if len(p) > 1:
             keep = np.ones(len(p), bool)
-            keep[1:] = np.linalg.norm(np.diff(p, axis=0), axis=1) > 1e-6
+            keep[1:] = norm_xy(np.diff(p, axis=0)) > 1e-6
             p = p[keep]
         if len(p) == 1:
             p = np.vstack([p, p + [1e-3, 0.0]])
-        s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(p, axis=0), axis=1))])
+        s = np.concatenate([[0.0], np.cumsum(norm_xy(np.diff(p, axis=0)))])
         return Polyline(p, s)
 
     @property
