@@ -312,6 +312,9 @@ def _horizon_windows(t: int, n_h: int) -> tuple[np.ndarray, np.ndarray]:
     return ref_idx, win
 
 
+_PRODUCTS_AT_ONCE = 100_000  # up to this many curvature products (~0.8 MB) in one array, then one term at a time
+
+
 class TrackingReference:
     """What lqr_control needs of the reference at every step k, computed once for the whole horizon (the
     per-step commands then only combine it with the state).
@@ -340,8 +343,14 @@ class TrackingReference:
         # reduction over their outermost axis adds the rows one after the other, elementwise (kappa's own layout,
         # a transposed view, let numpy reduce along memory and changed the bits with the batch); any batch gives
         # the same bits (tests/control/test_simulate.py), in 2 calls instead of 2 a term
-        prods = np.multiply(kappa[:, None], w.T[:, :, None, None], order="C")
-        self.k0, self.k1, self.ka, self.kb, self.kc = np.add.reduce(prods, axis=0)
+        if kappa.size * 5 <= _PRODUCTS_AT_ONCE:
+            prods = np.multiply(kappa[:, None], w.T[:, :, None, None], order="C")
+            sums = np.add.reduce(prods, axis=0)
+        else:  # the same additions one term at a time: the (n_h, 5, T, B) products of a large batch outgrow the caches
+            sums = np.multiply(kappa[0][None], w.T[0][:, None, None])
+            for i in range(1, n_h):
+                sums += np.multiply(kappa[i][None], w.T[i][:, None, None])
+        self.k0, self.k1, self.ka, self.kb, self.kc = sums
         b_lon = n_h * self.dt
         self.gain_lon = -1.0 / (b_lon * cfg.q_longitudinal * b_lon + cfg.r_longitudinal) * b_lon * cfg.q_longitudinal
         self.beta2 = n_h * self.dt

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import operator
+from itertools import chain
 
 import numpy as np
 
@@ -51,13 +52,14 @@ def _track_floats(tr: TrackingReference, init: np.ndarray, h: float, lqr: LQRCon
     b, t1 = init.shape[0], tr.x.shape[0]
     consts = float_constants(tr, h, lqr, bic)
     cols = [a.T.tolist() for a in (tr.x, tr.y, tr.heading, tr.sin, tr.cos, tr.v_ref, tr.k0, tr.k1, tr.ka, tr.kb, tr.kc)]
-    out = np.zeros((b, t1, N_STATE))  # VELOCITY_Y and ACCELERATION_Y stay 0, as the bicycle sets them
+    out = np.empty((b, t1, N_STATE))
     out[:, 0] = init
     steps = range(t1 - 1)
+    rows = []  # every proposal's rows, into the array at once (half the time of a list of tuples per proposal)
     for i, st in enumerate(init.tolist()):
-        rows = track_float_steps(consts, [c[i] for c in cols], float_state(st), steps)
-        if rows:
-            out[i, 1:] = rows
+        rows += track_float_steps(consts, [c[i] for c in cols], float_state(st), steps)
+    if t1 > 1:
+        out[:, 1:] = np.fromiter(chain.from_iterable(rows), float, b * (t1 - 1) * N_STATE).reshape(b, t1 - 1, N_STATE)
     return out
 
 

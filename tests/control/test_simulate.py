@@ -197,10 +197,14 @@ def test_small_batches_on_floats_are_the_numpy_loop_to_the_bit(seed, steer):
     np.testing.assert_array_equal(small, simulate(ref, init)[:FLOAT_LOOP_MAX_BATCH])
 
 
-def test_the_reference_curvature_sums_are_index_ordered_and_batch_invariant():
+@pytest.mark.parametrize("at_once", [10**9, 0])  # the products in one array; one term at a time (large batches)
+def test_the_reference_curvature_sums_are_index_ordered_and_batch_invariant(monkeypatch, at_once):
     """TrackingReference's five curvature sums: kappa_0 w_0 + kappa_1 w_1 + ... added in index order (NAVSIM's step
     products summed as they come), the same bits for a proposal alone and in a batch."""
+    from cosim.control import lqr
     from cosim.control.lqr import LQRConfig, TrackingReference, fit_reference_profiles, lateral_sums
+
+    monkeypatch.setattr(lqr, "_PRODUCTS_AT_ONCE", at_once)
 
     rng = np.random.default_rng(11)
     x = np.cumsum(rng.uniform(0.5, 1.5, (24, 41)), 1)
