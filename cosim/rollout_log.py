@@ -66,8 +66,10 @@ def agent_table(log: RolloutLog) -> tuple[np.ndarray, np.ndarray]:
         t = np.repeat(np.arange(T), counts)
         j = np.arange(len(t)) - np.repeat(np.cumsum(counts) - counts, counts)
         cat = np.concatenate
-        boxes[t, j, :2] = cat([a.xy_m for a in rows])
+        r = t * boxes.shape[1] + j  # flat (instant, slot) rows: 1-D scatters, a third of 2-index ones' time
+        xy, flat = cat([a.xy_m for a in rows]), boxes.reshape(-1)
+        flat[5 * r], flat[5 * r + 1] = xy[:, 0], xy[:, 1]
         for c, name in ((2, "yaw_rad"), (3, "length_m"), (4, "width_m")):
-            boxes[t, j, c] = cat([getattr(a, name) for a in rows])
-        uid[t, j] = cat([a.uid for a in rows])
+            flat[5 * r + c] = cat([getattr(a, name) for a in rows])
+        uid.reshape(-1)[r] = cat([a.uid for a in rows])
     return boxes, uid

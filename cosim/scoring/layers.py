@@ -135,11 +135,13 @@ class RolloutAgents:
         if len(uid):
             t = np.repeat(np.arange(S), [len(f) for f in frames])
             j = np.searchsorted(self.uids, uid)
-            self.boxes[t, j, :2] = cat([f.xy_m for f in frames])
+            r = t * U + j  # flat (instant, uid) rows: a 1-D scatter per column, a third of a 2-index one's time
+            xy, flat = cat([f.xy_m for f in frames]), self.boxes.reshape(-1)
+            flat[5 * r], flat[5 * r + 1] = xy[:, 0], xy[:, 1]
             for c, name in ((2, "yaw_rad"), (3, "length_m"), (4, "width_m")):
-                self.boxes[t, j, c] = cat([getattr(f, name) for f in frames])
-            self.valid[t, j] = True
-            self.speed[t, j] = cat([f.speed_mps for f in frames])
+                flat[5 * r + c] = cat([getattr(f, name) for f in frames])
+            self.valid.reshape(-1)[r] = True
+            self.speed.reshape(-1)[r] = cat([f.speed_mps for f in frames])
             self.static[j[cat([f.kind for f in frames]) == AgentType.STATIC]] = True
 
     def window(self, k: int, red_light: np.ndarray, n_frames: int = 41) -> ScoringAgents:
@@ -167,10 +169,12 @@ class RolloutAgents:
         ks = np.asarray(ks, dtype=np.int64)
         S, U = self.valid.shape
         seen = np.concatenate([np.zeros((1, U), np.int64), np.cumsum(self.valid, axis=0)])
-        g, u = np.nonzero(seen[np.minimum(ks + n_frames, S)] - seen[np.minimum(ks, S)] > 0)  # by window, then uid
+        present = seen[np.minimum(ks + n_frames, S)] - seen[np.minimum(ks, S)] > 0
+        g, u = np.divmod(np.flatnonzero(present), U)  # by window, then uid
         rows = ks[g][None] + np.arange(n_frames)[:, None]  # (T, N) the table's instants
-        at = np.minimum(rows, S - 1)
-        boxes, valid, speed = self.boxes[at, u], self.valid[at, u], self.speed[at, u]
+        at = np.minimum(rows, S - 1) * U + u  # flat (instant, uid) rows: 1-D gathers, a third of 2-index ones' time
+        boxes = np.take(self.boxes.reshape(S * U, 5), at, axis=0)
+        valid, speed = self.valid.reshape(-1).take(at), self.speed.reshape(-1).take(at)
         past = rows >= S  # windows running past the rollout's end: no agents there
         if past.any():
             boxes[past], valid[past], speed[past] = 0.0, False, 0.0
