@@ -40,10 +40,21 @@ def unique(a) -> np.ndarray:
     return s[keep]
 
 
+ROW_PRODUCT_TRANSPOSED_ROWS = 256  # from this many rows the product runs on x transposed (below, the copy costs more)
+
+
 def row_product(x: np.ndarray, m: np.ndarray) -> np.ndarray:
     """``x @ m`` for ``x (..., n)`` and ``m (n, k)``, each output a plain sum over n in index order (einsum):
-    independent of the other rows (~10x BLAS's time on 240 rows of 40; a few us on the scorer's batches)."""
-    return np.einsum("...j,jk->...k", x, m)
+    independent of the other rows (~10x BLAS's time on 240 rows of 40; a few us on the scorer's batches).
+
+    Many rows (the EP reference's 960 proposals) run on x transposed: einsum's inner loop then runs along the rows
+    (one call per (n, k) pair, not per (row, n) pair), the same sums in the same order (-35 % on 960 rows of 40)."""
+    x = np.asarray(x)
+    rows = x.size // max(x.shape[-1], 1) if x.ndim else 0
+    if x.ndim < 2 or rows < ROW_PRODUCT_TRANSPOSED_ROWS:
+        return np.einsum("...j,jk->...k", x, m)
+    xt = np.ascontiguousarray(x.reshape(rows, x.shape[-1]).T)  # (n, rows)
+    return np.einsum("jk,jr->kr", m, xt).T.reshape(*x.shape[:-1], m.shape[1])
 
 
 _PI, _TWO_PI = np.pi, 2 * np.pi  # np.unwrap's period (2 pi), its half and its discontinuity (pi)

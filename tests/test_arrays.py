@@ -104,3 +104,17 @@ def test_norm_xy_is_numpys_norm_bit_for_bit():
     v[1, 1] = [np.nan, 1.0]
     np.testing.assert_array_equal(norm_xy(v), np.linalg.norm(v, axis=-1))
     assert norm_xy(np.array([3.0, 4.0])) == 5.0
+
+
+@pytest.mark.parametrize("shape", [(5, 40), (300, 40), (2, 200, 41)])  # below and above the transposed path's rows
+def test_row_product_is_the_index_ordered_sum(shape):
+    """Each output is 0 + x_0 m_0k + x_1 m_1k + ..., added in index order, on both of row_product's paths."""
+    rng = np.random.default_rng(shape[0])
+    x = rng.normal(size=shape) * 10.0 ** rng.integers(-6, 6, size=shape)
+    m = rng.normal(size=(shape[-1], 33))
+    want = np.zeros(shape[:-1] + (33,))
+    for j in range(shape[-1]):
+        want = want + x[..., j, None] * m[j]
+    got = row_product(x, m)
+    assert got.shape == want.shape
+    np.testing.assert_array_equal(got, want)

@@ -36,10 +36,10 @@ def ragged_arange(starts: np.ndarray, counts: np.ndarray) -> tuple[np.ndarray, n
 
     Returns ``(owner (M,), values (M,))`` with ``M = counts.sum()``; ``owner`` is the segment index i.
     """
-    total = int(counts.sum())
     owner = np.repeat(np.arange(counts.shape[0]), counts)
     seg_first = np.cumsum(counts) - counts  # position of each segment's first element
-    values = np.arange(total) + np.repeat(starts - seg_first, counts)
+    values = np.arange(owner.shape[0])
+    values += (starts - seg_first).take(owner)  # a gather by the owners: cheaper than a second repeat
     return owner, values
 
 
