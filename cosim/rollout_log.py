@@ -56,13 +56,13 @@ class RolloutLog:
 
 def agent_table(log: RolloutLog) -> tuple[np.ndarray, np.ndarray]:
     """Pad the per-instant agents to (S+1, N, 5) boxes with a (S+1, N) validity mask and (S+1, N) uids."""
-    counts = np.array([len(a) for a in log.agents], dtype=np.int64)
+    counts = np.array([len(a.uid) for a in log.agents], dtype=np.int64)  # len(a.uid): a third of AgentStates.__len__'s time
     n = int(counts.max()) if len(counts) else 0
     T = len(log.agents)
     boxes = np.zeros((T, max(n, 1), 5))
     uid = np.full((T, max(n, 1)), -1, int)
     if n:  # one scatter of every instant's rows: instant t's agents fill its first counts[t] slots
-        rows = [a for a in log.agents if len(a)]
+        rows = [a for a in log.agents if len(a.uid)]
         t = np.repeat(np.arange(T), counts)
         j = np.arange(len(t)) - np.repeat(np.cumsum(counts) - counts, counts)
         cat = np.concatenate

@@ -18,10 +18,11 @@ def ego_boxes(ego_states: np.ndarray) -> np.ndarray:
     return np.column_stack([c, ego_states[:, 2], np.full(T, PACIFICA.length_m), np.full(T, PACIFICA.width_m)])
 
 
-def collisions(log: RolloutLog) -> dict:
-    """Ego-agent box overlaps found with python-fcl (SUMO's own detector misses straddling overlaps)."""
+def collisions(log: RolloutLog, table: tuple[np.ndarray, np.ndarray] | None = None) -> dict:
+    """Ego-agent box overlaps found with python-fcl (SUMO's own detector misses straddling overlaps). table: the log's
+    agent_table, where the caller has it."""
     ego = np.array(log.ego)
-    boxes, uid = agent_table(log)
+    boxes, uid = agent_table(log) if table is None else table
     hit = boxes_overlap(ego_boxes(ego), boxes, uid >= 0)
     steps, slots = np.nonzero(hit)
     agents = unique(uid[steps, slots])
@@ -29,7 +30,7 @@ def collisions(log: RolloutLog) -> dict:
     return {"collision_steps": int(hit.any(1).sum()), "agents_hit": len(agents), "first_contact_s": first}
 
 
-def summarize(log: RolloutLog, route: Route) -> dict:
+def summarize(log: RolloutLog, route: Route, table: tuple[np.ndarray, np.ndarray] | None = None) -> dict:
     ego = np.array(log.ego)
     dist = float(np.linalg.norm(np.diff(ego[:, :2], axis=0), axis=1).sum()) if len(ego) > 1 else 0.0
     sim_s = float(log.times_s[-1] - log.times_s[0]) if log.times_s else 0.0
@@ -37,7 +38,7 @@ def summarize(log: RolloutLog, route: Route) -> dict:
     # the route is complete when the front bumper reaches its end (RolloutConfig.route_end_margin_m)
     usable = route.length_m - PACIFICA.front_length_m - 1.0 - s0
     completion = 1.0 if log.end_reason == "route completed" else (float(log.progress_m[-1]) - s0) / max(usable, 1e-6)
-    col = collisions(log)
+    col = collisions(log, table)
     return {
         "planner": log.planner, "seed": log.seed, "network": log.network,
         "end_reason": log.end_reason, "simulated_s": round(sim_s, 2), "distance_m": round(dist, 2),

@@ -67,7 +67,8 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
     fr = score_frames(log, m, expert, cfg, references, human, verdicts, blocks)
     if artefacts is not None and "reference_plans" in fr:
         artefacts["reference_plans"] = fr["reference_plans"]
-    summary = summarize(log, route)
+    table = agent_table(log)  # the collisions' and the open-loop metrics' boxes, built once
+    summary = summarize(log, route, table)
     ego = np.asarray(log.ego)
     out: dict = {"planner": log.planner, "seed": log.seed, "network": log.network, "n_frames": fr["n_frames"] if "n_frames" in fr else len(fr["steps"])}
     if "closed_loop" not in fr:
@@ -105,9 +106,9 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
                           "failed_frame": fr["failed"].tolist()}
 
     # scenario level
-    kinds = {}
-    for a in log.agents:
-        kinds.update(zip(a.uid.tolist(), a.kind.tolist()))
+    uids_all = np.concatenate([a.uid for a in log.agents]) if log.agents else np.zeros(0, int)
+    kinds_all = np.concatenate([a.kind for a in log.agents]) if log.agents else np.zeros(0)
+    kinds = dict(zip(uids_all.tolist(), kinds_all.tolist()))  # each uid's last kind, as instant after instant
     out["scenario"] = {
         "at_fault_collision": bool(out["at_fault_collisions"] or (raw["nc"][~fr["failed"]] < 1).any()),
         "at_fault_agents": [int(u) for u in fr["at_fault_agents"]], "collisions": col["agents_hit"],
@@ -132,9 +133,8 @@ def evaluate(log: RolloutLog, m: MapData, expert: RolloutLog | None = None,
                                speed_limit=slc, comfort=1.0 if comf is None or comf >= 1.0 else 0.0, cfg=cl_cfg)
     if out["failed_run"]:  # the run did not finish: nuPlan would have had no score for it
         out["nuplan"]["cls"] = 0.0
-    boxes, uid = agent_table(log)
+    boxes, uid = table
     speeds = np.concatenate([a.speed_mps for a in log.agents]) if log.agents else np.zeros(0)
-    kinds_all = np.concatenate([a.kind for a in log.agents]) if log.agents else np.zeros(0)
     others = speeds[np.isin(kinds_all, (int(AgentType.CAR), int(AgentType.TRUCK)))]
     out["bench2drive"] = bench2drive(route_completion=summary["route_completion"],
                                      collided_kinds=[kinds.get(u, 0) for u in col["first_contact_s"]],

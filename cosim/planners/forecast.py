@@ -52,7 +52,7 @@ class AgentColumns:
 
     @staticmethod
     def of(agents: list[AgentStates]) -> "AgentColumns":
-        counts = np.array([len(a) for a in agents], dtype=np.int64)
+        counts = np.array([len(a.uid) for a in agents], dtype=np.int64)
         some = [a for a in agents if len(a)]
         if not some:
             z = np.zeros(0)

@@ -133,7 +133,7 @@ class RolloutAgents:
         self.speed = np.zeros((S, U))
         self.static = np.zeros(U, bool)
         if len(uid):
-            t = np.repeat(np.arange(S), [len(f) for f in frames])
+            t = np.repeat(np.arange(S), [len(f.uid) for f in frames])  # len(f.uid): a third of len(f)'s time
             j = np.searchsorted(self.uids, uid)
             r = t * U + j  # flat (instant, uid) rows: a 1-D scatter per column, a third of a 2-index one's time
             xy, flat = cat([f.xy_m for f in frames]), self.boxes.reshape(-1)
@@ -220,7 +220,7 @@ def constant_velocity_columns(agents: list[AgentStates], n_frames: int = 41, dt_
     braking_mps2: agents decelerating harder than this (a positive rate) keep their deceleration until they stand
     (a braking lead forecast at its current speed looks 20-30 m farther away after 4 s than it will be)."""
     t = np.arange(n_frames) * dt_s
-    counts = np.array([len(a) for a in agents], dtype=np.int64)
+    counts = np.array([len(a.uid) for a in agents], dtype=np.int64)
     some = [a for a in agents if len(a)]
     if len(some) == 1:
         a = some[0]
