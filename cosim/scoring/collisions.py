@@ -68,12 +68,14 @@ def collision_events(geo: EgoGeometry, batch: SceneBatch, cfg: ScorerConfig) -> 
         rows_i.append(np.full(ts.shape, i))
     rt, rd, ri = np.concatenate(rows_t), np.concatenate(rows_d), np.concatenate(rows_i)
     ego = np.take(geo.boxes, rt, axis=1)  # (B, R, 5), a new array
-    yaw = ego[..., 2]
-    cos, sin = np.cos(yaw), np.sin(yaw)
+    # each instant's heading and circle once (the rows repeat each instant for every TTC offset), then to the rows
+    yaw = geo.boxes[..., 2]
+    cos, sin = np.take(np.cos(yaw), rt, axis=1), np.take(np.sin(yaw), rt, axis=1)
+    r_e = np.take(0.5 * np.hypot(geo.boxes[..., 3], geo.boxes[..., 4]), rt, axis=1)
     shift = geo.speed_mps[:, rt] * rd * cfg.dt_s
     ego[..., 0] += shift * cos
     ego[..., 1] += shift * sin
-    b, r, n = _candidates(ego, cos, sin, rt + rd, batch)
+    b, r, n = _candidates(ego, cos, sin, rt + rd, batch, r_e)
     hit = pairwise_overlap(ego[b, r], agents.boxes[rt[r] + rd[r], n], narrow_phase=cfg.collision_narrow_phase)
     b, r, n = b[hit], r[hit], n[hit]
     return CollisionEvents(b=b, t=rt[r], offset_steps=rd[r], offset_idx=ri[r], n=n)
@@ -102,10 +104,12 @@ def _near_columns(ex: np.ndarray, ey: np.ndarray, reach: float, batch: SceneBatc
 
 
 def _candidates(
-    ego: np.ndarray, cos: np.ndarray, sin: np.ndarray, frame: np.ndarray, batch: SceneBatch
+    ego: np.ndarray, cos: np.ndarray, sin: np.ndarray, frame: np.ndarray, batch: SceneBatch,
+    r_e: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(b, r, n) pairs of ego rows ``ego (B, R, 5)`` and objects n of b's group in frames ``frame (R,)``
-    that may overlap (conservative), by b, then r, then n.
+    that may overlap (conservative), by b, then r, then n; r_e (B, R): the ego rows' bounding-circle radii (from ego's
+    length and width when not given).
 
     1. objects whose whole track stays away from the group's swept bounding box are dropped;
     2. bounding circles; 3. the exact separating-axis test on the ego's heading and left axes
@@ -113,7 +117,8 @@ def _candidates(
     Invalid objects and NaN rows never pass.
     """
     agents = batch.agents
-    r_e = 0.5 * np.hypot(ego[..., 3], ego[..., 4])
+    if r_e is None:  # (B, R) the ego boxes' bounding circles
+        r_e = 0.5 * np.hypot(ego[..., 3], ego[..., 4])
     ex, ey = ego[..., 0], ego[..., 1]
     empty = np.zeros(0, dtype=np.int64)
     cols = _near_columns(ex, ey, float(r_e.max()) + agents.max_radius_m, batch)

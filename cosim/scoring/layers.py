@@ -183,7 +183,8 @@ class RolloutAgents:
         if n_r <= r.max():  # past the end: no red light
             red_light = np.concatenate([red_light, np.zeros((int(r.max()) + 1 - n_r, red_light.shape[1]), bool)])
         red = red_light[r]
-        return SceneBatch.from_columns(smap, boxes, valid, speed, ~self.static[u], red, [str(x) for x in self.uids[u]],
+        ids = list(map(str, self.uids[u].tolist()))
+        return SceneBatch.from_columns(smap, boxes, valid, speed, ~self.static[u], red, ids,
                                        np.bincount(g, minlength=len(ks)))
 
 
@@ -244,4 +245,4 @@ def constant_velocity_columns(agents: list[AgentStates], n_frames: int = 41, dt_
                 dist = v[None] * tc + 0.5 * acc[None] * tc * tc
                 boxes[:, brake, :2] = now[None, brake, :2] + dist[..., None] * heading[None, brake]
                 speed[:, brake] = np.maximum(v[None] + acc[None] * t[:, None], 0.0)
-    return boxes, speed, a.kind != AgentType.STATIC, [str(u) for u in a.uid], counts
+    return boxes, speed, a.kind != AgentType.STATIC, list(map(str, a.uid.tolist())), counts

@@ -222,7 +222,7 @@ class ScoringAgents:
             raise ValueError(f"valid/speed must be {(t, n)} and is_agent {(n,)}")
         if red.ndim != 2:
             raise ValueError(f"red_light must be (T, P), got {red.shape}")
-        ids = tuple(str(i) for i in (range(n) if ids is None else ids))
+        ids = tuple(map(str, range(n) if ids is None else ids))
         if len(ids) != n:
             raise ValueError(f"{len(ids)} ids for {n} objects")
         present = valid.any(axis=0)
