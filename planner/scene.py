@@ -10,6 +10,8 @@ from cosim.planners.forecast import stoppable_yellow
 from cosim.types import AgentType, Observation, PolylineKind, TLState
 from cosim.vehicle import PACIFICA
 
+_CONNECTOR, _RED = int(PolylineKind.CONNECTOR_CENTER), int(TLState.RED)  # plain ints: an IntEnum against an array costs ~4x
+
 LEAD_LATERAL_M = 1.8  # a lead: the nearest agent ahead this near the route line, heading along it
 STOP_LIGHT_M = 100.0  # stops=lights: offered where a red / stoppable yellow stop line is this close ahead
 DETOUR_AHEAD_M, DETOUR_LATERAL_M = 60.0, 2.0  # detour=on: a static object this near the route line ahead ...
@@ -65,7 +67,7 @@ def light_ahead(route: Route | None, obs: Observation, yellow_stop_decel_mps2: f
     if route is None:
         return False
     mp, s0 = obs.map, obs.route_progress_m
-    stop = (mp.kind == PolylineKind.CONNECTOR_CENTER) & mp.on_route & (mp.tl_state == TLState.RED)
+    stop = (mp.kind == _CONNECTOR) & mp.on_route & (mp.tl_state == _RED)
     if yellow_stop_decel_mps2 is not None:
         stop |= stoppable_yellow(route, obs, (s0 - 10.0, s0 + STOP_LIGHT_M + 10.0), yellow_stop_decel_mps2)
     if not stop.any():

@@ -23,6 +23,8 @@ from cosim.scoring.ego_area import ego_geometry
 from cosim.planners.forecast import stoppable_yellow
 from cosim.types import Observation, TLState
 
+_RED = int(TLState.RED)  # a plain int: an IntEnum against an array costs ~4x
+
 
 @dataclass(frozen=True)
 class SelectConfig:
@@ -145,7 +147,7 @@ class RuleSelector:
         connector (the lights as in `view`). A planning rule, not the TLC metric: the exact box-polygon test cost
         0.3 ms a plan, and a box entering a connector does so corner first."""
         out = np.zeros(len(poses), bool)
-        red_lanes = view.map.lane[view.map.tl_state == TLState.RED]
+        red_lanes = view.map.lane[view.map.tl_state == _RED]
         if red_lanes.shape[0] == 0 or len(poses) == 0:
             return out
         lane_states = np.zeros((1, self.m.num_lanes), np.int8)

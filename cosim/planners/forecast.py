@@ -19,6 +19,9 @@ from cosim.map.route import Route
 from cosim.types import AgentStates, Observation, PolylineKind, TLState
 from cosim.vehicle import PACIFICA
 
+# plain ints: an array compared with an IntEnum member costs ~4x the comparison with its value (measured: 4.5 vs 1.0 us)
+_CONNECTOR, _RED, _YELLOW = int(PolylineKind.CONNECTOR_CENTER), int(TLState.RED), int(TLState.YELLOW)
+
 _AGENT_COLUMNS = ("xy_m", "yaw_rad", "speed_mps", "length_m", "width_m")
 
 
@@ -71,7 +74,7 @@ def stoppable_yellow(route: Route, obs: Observation, window: tuple[float, float]
     can still stop before at decel_mps2 (its front, at its speed now). Planners treat those as red: stop if you
     can, go if you cannot (the dilemma zone)."""
     mp = obs.map
-    yellow = (mp.kind == PolylineKind.CONNECTOR_CENTER) & mp.on_route & (mp.tl_state == TLState.YELLOW)
+    yellow = (mp.kind == _CONNECTOR) & mp.on_route & (mp.tl_state == _YELLOW)
     if yellow.any():
         v = max(float(obs.ego_state[3]), 0.0)
         s_line = route.centerline.project(mp.points_m[yellow, 0], s_range_m=window)[0]
@@ -120,7 +123,7 @@ def forecast_obstacles_many(route: Route, observations: list[Observation], lo_m:
     stops, n_stop = [], np.zeros(F, np.int64)
     for f, o in enumerate(observations):  # a stop line: a static zero-size obstacle at the connector's first point
         mp = o.map
-        red = (mp.kind == PolylineKind.CONNECTOR_CENTER) & mp.on_route & (mp.tl_state == TLState.RED)
+        red = (mp.kind == _CONNECTOR) & mp.on_route & (mp.tl_state == _RED)
         red |= stoppable_yellow(route, o, (lo_m[f], hi_m[f]), yellow_stop_decel_mps2)
         if red.any():
             stops.append(mp.points_m[red, 0])

@@ -17,6 +17,8 @@ from cosim.map.route import Route
 from cosim.scoring.scene import AgentTracks, MapLayer, SceneBatch, ScoringAgents, ScoringMap
 from cosim.types import AgentStates, AgentType, TLState
 
+_RED, _STATIC = int(TLState.RED), int(AgentType.STATIC)  # plain ints: an IntEnum against an array costs ~4x
+
 
 @dataclass(frozen=True, eq=False)
 class SumoScoringMap:
@@ -28,7 +30,7 @@ class SumoScoringMap:
 
     def red_light_mask(self, lane_states: np.ndarray) -> np.ndarray:
         """(T, L) TLState per lane -> (T, P) red on-route connector polygons."""
-        red = (np.asarray(lane_states) == TLState.RED) & self.connector_on_route[None]
+        red = (np.asarray(lane_states) == _RED) & self.connector_on_route[None]
         out = np.zeros((red.shape[0], self.smap.n_polygons), bool)
         t, ln = np.nonzero(red)
         out[t, self.lane_poly[ln]] = True
@@ -110,7 +112,7 @@ def agents_from_frames(frames: list[AgentStates], red_light: np.ndarray, n_frame
             boxes[t, j] = f.boxes()
             valid[t, j] = True
             speed[t, j] = f.speed_mps
-            static[j] |= f.kind == AgentType.STATIC
+            static[j] |= f.kind == _STATIC
     red = red_light[:n_frames]
     if len(red) < n_frames:
         red = np.concatenate([red, np.zeros((n_frames - len(red), red.shape[1]), bool)])
@@ -142,7 +144,7 @@ class RolloutAgents:
                 flat[5 * r + c] = cat([getattr(f, name) for f in frames])
             self.valid.reshape(-1)[r] = True
             self.speed.reshape(-1)[r] = cat([f.speed_mps for f in frames])
-            self.static[j[cat([f.kind for f in frames]) == AgentType.STATIC]] = True
+            self.static[j[cat([f.kind for f in frames]) == _STATIC]] = True
 
     def window(self, k: int, red_light: np.ndarray, n_frames: int = 41) -> ScoringAgents:
         """Instants k .. k + n_frames - 1 (past the end: no agents); red_light (T_r, P) from instant k."""
@@ -245,4 +247,4 @@ def constant_velocity_columns(agents: list[AgentStates], n_frames: int = 41, dt_
                 dist = v[None] * tc + 0.5 * acc[None] * tc * tc
                 boxes[:, brake, :2] = now[None, brake, :2] + dist[..., None] * heading[None, brake]
                 speed[:, brake] = np.maximum(v[None] + acc[None] * t[:, None], 0.0)
-    return boxes, speed, a.kind != AgentType.STATIC, list(map(str, a.uid.tolist())), counts
+    return boxes, speed, a.kind != _STATIC, list(map(str, a.uid.tolist())), counts
