@@ -54,6 +54,16 @@ class RolloutLog:
     stage_s: dict = field(default_factory=dict)  # wall time per loop stage (observation, planner, ...)
 
 
+def scatter_boxes(boxes: np.ndarray, rows: np.ndarray, frames: list) -> None:
+    """Write the frames' agents, concatenated in order, as box rows (cx, cy, yaw, length, width) into the (..., 5) table
+    boxes at its flat row indices rows (one per agent): 1-D scatters per column, a third of 2-index ones' time."""
+    cat, flat = np.concatenate, boxes.reshape(-1)
+    xy = cat([a.xy_m for a in frames])
+    flat[5 * rows], flat[5 * rows + 1] = xy[:, 0], xy[:, 1]
+    for c, name in ((2, "yaw_rad"), (3, "length_m"), (4, "width_m")):
+        flat[5 * rows + c] = cat([getattr(a, name) for a in frames])
+
+
 def agent_table(log: RolloutLog) -> tuple[np.ndarray, np.ndarray]:
     """Pad the per-instant agents to (S+1, N, 5) boxes with a (S+1, N) validity mask and (S+1, N) uids."""
     counts = np.array([len(a.uid) for a in log.agents], dtype=np.int64)  # len(a.uid): a third of AgentStates.__len__'s time
@@ -65,11 +75,7 @@ def agent_table(log: RolloutLog) -> tuple[np.ndarray, np.ndarray]:
         rows = [a for a in log.agents if len(a.uid)]
         t = np.repeat(np.arange(T), counts)
         j = np.arange(len(t)) - np.repeat(np.cumsum(counts) - counts, counts)
-        cat = np.concatenate
-        r = t * boxes.shape[1] + j  # flat (instant, slot) rows: 1-D scatters, a third of 2-index ones' time
-        xy, flat = cat([a.xy_m for a in rows]), boxes.reshape(-1)
-        flat[5 * r], flat[5 * r + 1] = xy[:, 0], xy[:, 1]
-        for c, name in ((2, "yaw_rad"), (3, "length_m"), (4, "width_m")):
-            flat[5 * r + c] = cat([getattr(a, name) for a in rows])
-        uid.reshape(-1)[r] = cat([a.uid for a in rows])
+        r = t * boxes.shape[1] + j  # flat (instant, slot) rows
+        scatter_boxes(boxes, r, rows)
+        uid.reshape(-1)[r] = np.concatenate([a.uid for a in rows])
     return boxes, uid

@@ -14,6 +14,7 @@ from cosim.geometry.polygons import PolygonIndex
 from cosim.map.cache import derived_entry, write_whole
 from cosim.map.netmap import MapData
 from cosim.map.route import Route
+from cosim.rollout_log import scatter_boxes
 from cosim.scoring.scene import AgentTracks, MapLayer, SceneBatch, ScoringAgents, ScoringMap
 from cosim.types import AgentStates, AgentType, TLState
 
@@ -137,11 +138,8 @@ class RolloutAgents:
         if len(uid):
             t = np.repeat(np.arange(S), [len(f.uid) for f in frames])  # len(f.uid): a third of len(f)'s time
             j = np.searchsorted(self.uids, uid)
-            r = t * U + j  # flat (instant, uid) rows: a 1-D scatter per column, a third of a 2-index one's time
-            xy, flat = cat([f.xy_m for f in frames]), self.boxes.reshape(-1)
-            flat[5 * r], flat[5 * r + 1] = xy[:, 0], xy[:, 1]
-            for c, name in ((2, "yaw_rad"), (3, "length_m"), (4, "width_m")):
-                flat[5 * r + c] = cat([getattr(f, name) for f in frames])
+            r = t * U + j  # flat (instant, uid) rows
+            scatter_boxes(self.boxes, r, frames)
             self.valid.reshape(-1)[r] = True
             self.speed.reshape(-1)[r] = cat([f.speed_mps for f in frames])
             self.static[j[cat([f.kind for f in frames]) == _STATIC]] = True
