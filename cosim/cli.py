@@ -85,19 +85,25 @@ def cmd_sim(a: argparse.Namespace) -> int:
     if a.scenario and a.ego_id:
         raise InputError("--scenario places its own ego; it cannot be combined with --ego-id")
     net, routes, additional, begin = _sumo_inputs(a)
+    from cosim.recording.child import spawn_child
+
+    # the recorder's child interpreter starts now, its imports beside this process's own (cosim.recording.child)
+    rec_child = None if a.no_record else spawn_child()
     traffic = None
     if not routes and os.path.isfile(net):  # generated traffic: randomTrips runs while this process imports, loads
         from cosim.random_trips import PendingTraffic
 
         traffic = PendingTraffic(net, a.seed, a.seconds)
     try:
-        return _sim(a, net, routes, additional, begin, traffic)
+        return _sim(a, net, routes, additional, begin, traffic, rec_child)
     finally:
+        if rec_child is not None and not rec_child.taken:  # failed before the recording began: let it exit
+            rec_child.close()
         if traffic is not None:
             traffic.close()
 
 
-def _sim(a, net, routes, additional, begin, traffic) -> int:
+def _sim(a, net, routes, additional, begin, traffic, rec_child=None) -> int:
     from cosim.map import load_map
     from cosim.planners import check_name, make_planner
     from cosim.session import ScenarioSpec
@@ -128,14 +134,14 @@ def _sim(a, net, routes, additional, begin, traffic) -> int:
     try:
         planner = make_planner(a.planner)  # an unknown planner or a bad checkpoint: one line (the child is stopped)
         return _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, observers, planner,
-                                      wants_expert, beside, traffic)
+                                      wants_expert, beside, traffic, rec_child)
     finally:
         if beside is not None:
             beside.cancel()
 
 
 def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, observers, planner,
-                           wants_expert, beside, traffic) -> int:
+                           wants_expert, beside, traffic, rec_child=None) -> int:
     from cosim.evaluation.report import evaluate, format_table
     from cosim.runio import save_rollout, write_json
     from cosim.session import run_scenario
@@ -144,7 +150,8 @@ def _sim_rollout_and_score(a, spec, m, net, routes, additional, begin, out, obse
     planner_controls = planner.controls_ego
     # --- recording (issue #5): cosim/recording writes <out>/rollout.mcap while the rollout runs ---
     from cosim.recording import NullRecorder, make_recorder
-    rec = NullRecorder() if a.no_record else make_recorder(os.path.join(out, "rollout.mcap"), m, spec, a.planner)
+    rec = NullRecorder() if a.no_record else make_recorder(os.path.join(out, "rollout.mcap"), m, spec, a.planner,
+                                                           child=rec_child)
     observers += (rec,)
     # --- end recording ---
     if beside is not None and planner_controls:  # the frames are scored beside the rollout as their windows complete

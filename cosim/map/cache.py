@@ -14,6 +14,7 @@ import hashlib
 import os
 import pickle
 import tempfile
+import weakref
 
 from cosim.cache import cache_dir
 
@@ -60,15 +61,39 @@ def cached_map(path: str, parse):
         return parse(path)  # a missing or unreadable net: parse's own one-line error
     entry = entry_path(raw)
     try:
-        with open(entry, "rb") as f:
-            m = pickle.load(f)
-        return dataclasses.replace(m, path=os.path.abspath(path))  # the same bytes, perhaps under another name
+        m = read_entry(entry, os.path.abspath(path))  # the same bytes, perhaps under another name
     except Exception:  # noqa: BLE001 - none yet, damaged, cut short, another version's classes: parse it
-        pass
-    m = parse(path)
-    # whole or not at all, also with two processes writing the same net
-    write_whole(entry, lambda f: pickle.dump(m, f, protocol=pickle.HIGHEST_PROTOCOL))
+        m = None
+    if m is None:
+        m = parse(path)
+        # whole or not at all, also with two processes writing the same net
+        if not write_whole(entry, lambda f: pickle.dump(m, f, protocol=pickle.HIGHEST_PROTOCOL)):
+            return m
+    _remember(m, entry)
     return m
+
+
+def read_entry(entry: str, path: str):
+    """The MapData of a cache entry, under the net path `path`."""
+    with open(entry, "rb") as f:
+        return dataclasses.replace(pickle.load(f), path=path)
+
+
+# maps this process read from or wrote to the cache: another process gets one as (entry, path) for read_entry,
+# not pickled (the junction's MapData pickles in ~3 ms)
+_ENTRIES: dict[int, tuple[weakref.ref, str]] = {}
+
+
+def _remember(m, entry: str) -> None:
+    key = id(m)
+    _ENTRIES[key] = (weakref.ref(m, lambda _: _ENTRIES.pop(key, None)), entry)
+
+
+def entry_of(m) -> str | None:
+    """The cache entry that holds `m` as it is (read_entry(entry, m.path) equals it), None where there is none:
+    a map not from load_map, or loaded with the cache off or unwritable."""
+    got = _ENTRIES.get(id(m))
+    return got[1] if got is not None and got[0]() is m else None
 
 
 def derived_entry(net_path: str, tag: str, sources: tuple[str, ...]) -> str | None:
@@ -88,8 +113,9 @@ def derived_entry(net_path: str, tag: str, sources: tuple[str, ...]) -> str | No
     return os.path.join(cache_dir(), "maps", f"{h.hexdigest()[:32]}.{tag}")
 
 
-def write_whole(entry: str, write) -> None:
-    """write(file object) into `entry` whole or not at all (a temporary file, renamed); nothing where it cannot."""
+def write_whole(entry: str, write) -> bool:
+    """write(file object) into `entry` whole or not at all (a temporary file, renamed); nothing where it cannot.
+    True where it was written."""
     try:
         os.makedirs(os.path.dirname(entry), exist_ok=True)
         fd, tmp = tempfile.mkstemp(dir=os.path.dirname(entry), suffix=".tmp")
@@ -97,4 +123,5 @@ def write_whole(entry: str, write) -> None:
             write(f)
         os.replace(tmp, entry)
     except OSError:
-        pass
+        return False
+    return True

@@ -1,11 +1,12 @@
-"""The Recorder in a forked child process, so recording costs the rollout almost nothing.
+"""The Recorder in a child process, so recording costs the rollout almost nothing.
 
 Why: encoding the per-step Foxglove scene and the MCAP records is pure Python (~0.1 ms per 0.1 s
 step), 20 % of the fastest rollouts (the `expert`). SUMO and the planner use one core; the child
 encodes, compresses and writes on the other. Every `flush_every_steps` the rollout's process packs the
 log's new entries into one float array (cosim.log_stream) and copies it into a shared-memory ring
 (cosim.recording.ring: no system call, no wake-up; the child polls it). A pipe stays for a doorbell byte
-after control messages, and its closing tells the child that the rollout's process is gone.
+after control messages, and its closing tells the child that the rollout's process is gone. The child is a
+spawned interpreter (cosim.recording.child: why not a fork), its first message the Recorder's arguments.
 
 Same file as the in-process Recorder (the child runs one), same crash safety: a flush in the rollout
 is a flush in the child; if the rollout's process is killed the child writes what it received and
@@ -15,17 +16,14 @@ exits without finishing the file, which `cosim replay --salvage` repairs.
 from __future__ import annotations
 
 import atexit
-import contextlib
-import multiprocessing
-import os
 import pickle
-import queue
-import threading
+import subprocess
 
 import numpy as np
 
 from cosim.log_stream import LogStream, apply_delta, pack_log, unpack_log
-from cosim.recording.ring import POLL_S, ShmRing
+from cosim.map.cache import entry_of, read_entry
+from cosim.recording.child import RecorderChild, background_available, send_reply
 from cosim.rollout_log import RolloutLog
 
 CLOSE_TIMEOUT_S = 120.0
@@ -42,45 +40,29 @@ def _decode(b: bytes):
     return pickle.loads(b[1:])
 
 
-def _drain_ring(conn, ring: ShmRing, inbox) -> None:
-    """The child's reading thread: decode every message of the ring into `inbox` as it comes (every POLL_S,
-    at once on a doorbell byte; without a pause while the parent is filling the ring), so the ring never
-    stays full however far behind the child's own work is; at the pipe's EOF (the rollout's process is
-    gone) what the ring holds, then None."""
-    eof = False
-    while not eof:
-        try:
-            while conn.poll(0 if ring.has_data() else POLL_S):
-                conn.recv_bytes()
-        except (EOFError, OSError):
-            eof = True
-        for b in ring.take():
-            inbox.put(_decode(b))
-    for b in ring.take():
-        inbox.put(_decode(b))
-    inbox.put(None)
-
-
-def _serve(conn, reply, parent_ends, ring, path: str, m, spec, planner_spec: str, kw: dict) -> None:
-    """Child: own the Recorder; mirror the rollout log from the deltas; obey the parent's calls.
-    conn: the doorbell pipe's reading end; reply: the answer pipe's writing end; ring: the messages."""
+def serve(inbox, reply_fd: int) -> None:
+    """Child (cosim.recording.child): own the Recorder; mirror the rollout log from the deltas; obey the parent's
+    calls. inbox: the ring's raw messages (None: the rollout's process is gone), the first one the Recorder's
+    arguments; reply_fd: the answer pipe's writing end."""
     from cosim.recording.writer import Recorder
 
-    for c in parent_ends:  # the fork copied them: without this the parent's death would never read as EOF
-        c.close()
-    with contextlib.suppress(OSError):
-        os.nice(10)  # the rollout comes first where the two share a CPU
-    inbox: queue.SimpleQueue = queue.SimpleQueue()
+    def reply(msg) -> None:
+        send_reply(reply_fd, msg)
 
-    threading.Thread(target=_drain_ring, args=(conn, ring, inbox), daemon=True).start()
     rec, log = None, None
     try:
+        first = inbox.get()
+        if first is None:  # the rollout's process died before it could say what to record
+            return
+        _, path, where, spec, planner_spec, kw = _decode(first)
+        m = read_entry(*where[1:]) if where[0] == "entry" else where[1]
         rec = Recorder(path, m, spec, planner_spec, **kw)  # ~0.3-0.6 s: hashing the net, trimesh, the road mesh
         while True:
-            msg = inbox.get()
-            if msg is None:  # the rollout's process is gone: keep what was flushed, do not finish
+            raw = inbox.get()
+            if raw is None:  # the rollout's process is gone: keep what was flushed, do not finish
                 rec.flush()
                 return
+            msg = _decode(raw)
             op = msg[0]
             if op == "data":
                 _, head, d, flush = msg
@@ -91,10 +73,10 @@ def _serve(conn, reply, parent_ends, ring, path: str, m, spec, planner_spec: str
                     setattr(log, k, v)
                 rec.end_rollout(log, msg[2])
             elif op == "sync":
-                reply.send(("synced", None))
+                reply(("synced", None))
             elif op == "close":
                 rec.close(msg[1])
-                reply.send(("closed", {"n_messages": rec.n_messages, "flush_points": rec.flush_points,
+                reply(("closed", {"n_messages": rec.n_messages, "flush_points": rec.flush_points,
                                        "flush_s": rec.flush_s}))
                 return
             elif op == "add_expert_packed":
@@ -105,26 +87,21 @@ def _serve(conn, reply, parent_ends, ring, path: str, m, spec, planner_spec: str
         try:
             if rec is not None:
                 rec.flush()
-            reply.send(("error", f"{type(e).__name__}: {e}"))
+            reply(("error", f"{type(e).__name__}: {e}"))
         except (OSError, ValueError, BrokenPipeError):
             pass
 
 
 class BackgroundRecorder:
-    """Drop-in for Recorder (observer, end_rollout, add_expert, add_references, add_scores, close)."""
+    """Drop-in for Recorder (observer, end_rollout, add_expert, add_references, add_scores, close).
+    child: a RecorderChild spawned earlier (None: spawned now); a child serves one recorder."""
 
-    def __init__(self, path: str, m, spec=None, planner_spec: str = "", **kw):
-        ctx = multiprocessing.get_context("fork")
-        data_r, self._conn = ctx.Pipe(duplex=False)  # parent -> child: doorbells, and EOF at the parent's death
-        self._reply, reply_w = ctx.Pipe(duplex=False)  # child -> parent
-        # 256 KB, about 13 s of simulation: the parent does not wait while the child starts up (hashing the net,
-        # importing trimesh, the road mesh); the child drains it as it comes, whatever its own backlog
-        self._ring = ShmRing()
-        self._proc = ctx.Process(target=_serve, args=(data_r, reply_w, (self._conn, self._reply), self._ring, path, m,
-                                                      spec, planner_spec, kw), name="cosim-recorder", daemon=True)
-        self._proc.start()
-        data_r.close()
-        reply_w.close()
+    def __init__(self, path: str, m, spec=None, planner_spec: str = "", child: RecorderChild | None = None, **kw):
+        if child is not None and child.taken:
+            raise ValueError("a RecorderChild serves one recorder")
+        child = child or RecorderChild()
+        child.taken = True
+        self._child, self._proc, self._ring = child, child.proc, child.ring
         self.path = path
         self.flush_every_steps = max(1, int(kw.get("flush_every_steps", 10)))
         self.closed = False
@@ -132,6 +109,8 @@ class BackgroundRecorder:
         self.n_messages, self.flush_points, self.flush_s = 0, [], 0.0
         self._stream = LogStream()
         atexit.register(self.close)
+        entry = entry_of(m)  # the child reads the map from the cache (~1 ms there) rather than a pickle (~3 ms here)
+        self._send("init", path, ("entry", entry, m.path) if entry else ("map", m), spec, planner_spec, kw)
 
     def _send(self, *msg) -> None:
         self._put((b"P", pickle.dumps(msg, protocol=pickle.HIGHEST_PROTOCOL)), doorbell=True)
@@ -139,15 +118,13 @@ class BackgroundRecorder:
     def _put(self, parts: tuple, doorbell: bool) -> None:
         if self.closed:
             return
-        if not self._ring.put(parts, alive=self._proc.is_alive, timeout_s=CLOSE_TIMEOUT_S, wake=self._ring_doorbell):
+        if not self._ring.put(parts, alive=self._child.alive, timeout_s=CLOSE_TIMEOUT_S, wake=self._ring_doorbell):
             self._fail("the recorder process stopped")
         elif doorbell:  # a control message or a large one-off: the child reads it at once
             self._ring_doorbell()
 
     def _ring_doorbell(self) -> None:
-        try:
-            self._conn.send_bytes(b"!")
-        except (BrokenPipeError, OSError):
+        if not self._child.ring_doorbell():
             self._fail("the recorder process stopped")
 
     def _ship(self, log: RolloutLog, flush: bool) -> None:
@@ -187,8 +164,8 @@ class BackgroundRecorder:
 
         t0 = time.perf_counter()
         self._send("sync")
-        if not self.closed and self._reply.poll(timeout_s):
-            kind, info = self._reply.recv()
+        if not self.closed and self._child.poll_reply(timeout_s):
+            kind, info = self._child.recv_reply()
             if kind == "error":
                 self._fail(info)
         return time.perf_counter() - t0
@@ -202,8 +179,8 @@ class BackgroundRecorder:
         atexit.unregister(self.close)
         done = False
         try:
-            if self._reply.poll(CLOSE_TIMEOUT_S):
-                kind, info = self._reply.recv()
+            if self._child.poll_reply(CLOSE_TIMEOUT_S):
+                kind, info = self._child.recv_reply()
                 if kind == "closed":
                     self.n_messages, self.flush_points, self.flush_s = info["n_messages"], info["flush_points"], info["flush_s"]
                     done = True
@@ -214,13 +191,13 @@ class BackgroundRecorder:
         except (EOFError, OSError):
             self.error = self.error or "the recorder process stopped"
         if not done:
-            self._proc.join(5.0)
-            if self._proc.is_alive():
+            try:
+                self._proc.wait(5.0)
+            except subprocess.TimeoutExpired:
                 self._proc.kill()
-        # else the file is complete: the child's own exit (~10 ms for a forked copy of a big process) is not
-        # waited for; multiprocessing reaps it
-        self._conn.close()
-        self._reply.close()
+        else:  # the file is complete: the child's exit (~ms) is waited for at this process's, not now
+            atexit.register(_reap, self._proc)
+        self._child.close()
 
     def _fail(self, why: str) -> None:
         self.error = self.error or why
@@ -233,10 +210,19 @@ class BackgroundRecorder:
         self.close()
 
 
-def make_recorder(path: str, m, spec=None, planner_spec: str = "", **kw):
-    """BackgroundRecorder where fork exists (Linux), else the in-process Recorder."""
-    if "fork" in multiprocessing.get_all_start_methods() and os.environ.get("COSIM_RECORD_INPROCESS") != "1":
-        return BackgroundRecorder(path, m, spec, planner_spec, **kw)
+def _reap(proc: subprocess.Popen) -> None:
+    """At exit: a finished recorder's child has exited or is about to (no process left behind)."""
+    try:
+        proc.wait(5.0)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+
+
+def make_recorder(path: str, m, spec=None, planner_spec: str = "", child: RecorderChild | None = None, **kw):
+    """BackgroundRecorder where memory files exist (Linux), else the in-process Recorder. child: from spawn_child()
+    (None: spawned now where needed; cosim.recording.child.spawn_child)."""
+    if child is not None or background_available():
+        return BackgroundRecorder(path, m, spec, planner_spec, child=child, **kw)
     from cosim.recording.writer import Recorder
 
     return Recorder(path, m, spec, planner_spec, **kw)

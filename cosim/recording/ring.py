@@ -1,5 +1,5 @@
 """A one-writer, one-reader byte ring in shared memory: the rollout's process hands the recorder's child its
-messages without a system call.
+messages without a system call (the child forked or spawned: the memory is a memfd's).
 
 Why: a pipe write that wakes a reader blocked on the pipe costs ~55 µs whatever its size (measured: 4 KB
 58 µs, 16 KB 54 µs; a copy into shared memory 7-8 µs), once per simulated second, a third of what recording
@@ -17,6 +17,7 @@ a record read before its bytes arrived (a CPU that reorders stores) is read agai
 from __future__ import annotations
 
 import mmap
+import os
 import time
 import zlib
 
@@ -32,20 +33,32 @@ def _pad8(n: int) -> int:
 
 
 class ShmRing:
-    """Create before fork; afterwards one process calls `put`, the other `take`."""
+    """Create in the writer, then hand it to the reader: across a fork as it is, or to a spawned process by its
+    file descriptor (`fileno()`; the reader opens it with `ShmRing(size_b, fd=...)`). Afterwards one process
+    calls `put`, the other `take`."""
 
-    def __init__(self, size_b: int = 256 << 10):
+    def __init__(self, size_b: int = 256 << 10, fd: int | None = None, populate: bool = True):
         if size_b % 8 or size_b < 1024:
             raise ValueError("the ring's size must be a multiple of 8 bytes, at least 1 KiB")
         self.size_b = size_b
-        # anonymous MAP_SHARED: the fork shares the pages. Small and populated at once: a write into a page
-        # not yet faulted in costs ~5 us a page (shared memory is allocated and zeroed at the first touch),
-        # ~1.3 ms per MB, and a small ring is reused lap after lap (a second of simulation is ~20 KB)
-        flags = mmap.MAP_SHARED | getattr(mmap, "MAP_POPULATE", 0)
-        self._mm = mmap.mmap(-1, HEADER_B + size_b, flags=flags)
+        # a memory file (memfd) mapped MAP_SHARED: a fork shares the pages, and a spawned process maps the same
+        # ones from the descriptor. populate: all pages at once, else each at its first write. Either way a page
+        # costs ~5 us (shared memory is allocated and zeroed at the first touch), ~1.3 ms per MB; a small ring
+        # is best populated (reused lap after lap: a second of simulation is ~20 KB), a large one that a short
+        # rollout never fills not
+        if fd is None:
+            fd = os.memfd_create("cosim-ring", os.MFD_CLOEXEC)
+            os.ftruncate(fd, HEADER_B + size_b)
+        self._fd = fd
+        flags = mmap.MAP_SHARED | (getattr(mmap, "MAP_POPULATE", 0) if populate else 0)
+        self._mm = mmap.mmap(fd, HEADER_B + size_b, flags=flags)
         self._pos = memoryview(self._mm)[:16].cast("Q")  # [0] written up to, [1] read up to (byte counters)
         self._chunk_b = size_b // 4 - RECORD_HEADER_B  # a long message goes as several records, read as they come
         self._partial: list[bytes] = []  # the reader's records of a message not yet whole
+
+    def fileno(self) -> int:
+        """The memory file's descriptor, for a spawned reader (pass it with subprocess's pass_fds)."""
+        return self._fd
 
     # ------------------------------------------------------------------ writer
     def put(self, parts, alive=lambda: True, timeout_s: float = 120.0, wake=lambda: None) -> bool:

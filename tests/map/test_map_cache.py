@@ -99,3 +99,20 @@ def test_an_unwritable_cache_parses_every_time(nets, tmp_path, monkeypatch):
     parse, calls = _counting()
     a, b = mc.cached_map(nets["cross"], parse), mc.cached_map(nets["cross"], parse)
     assert len(calls) == 2 and _same(a, b)
+
+
+def test_a_map_from_the_cache_is_named_by_its_entry(nets, cache, tmp_path, monkeypatch):
+    """entry_of (how the recorder's child gets the map without a pickle): read_entry of it is the map, path and
+    all, whether the net was parsed now or read back; a map that is not the cache's has none."""
+    parse, _ = _counting()
+    for m in (mc.cached_map(nets["cross"], parse), mc.cached_map(nets["cross"], parse)):  # parsed, then read back
+        entry = mc.entry_of(m)
+        assert entry is not None and _equal(mc.read_entry(entry, m.path), m)
+    assert mc.read_entry(entry, str(tmp_path / "other.net.xml")).path == str(tmp_path / "other.net.xml")
+    assert mc.entry_of(dataclasses.replace(m)) is None  # another object, perhaps changed
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    monkeypatch.setenv("COSIM_CACHE_DIR", str(blocker / "cache"))  # unwritable: parsed, no entry
+    assert mc.entry_of(mc.cached_map(nets["straight"], parse)) is None
+    monkeypatch.setenv("COSIM_MAP_CACHE", "0")
+    assert mc.entry_of(mc.cached_map(nets["cross"], parse)) is None

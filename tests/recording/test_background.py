@@ -1,6 +1,7 @@
-"""The background recorder (a forked child encodes and writes) makes the same file as the in-process one,
+"""The background recorder (a child process encodes and writes) makes the same file as the in-process one,
 and a killed run still leaves every shipped second salvageable."""
 
+import dataclasses
 import os
 import signal
 import subprocess
@@ -36,18 +37,21 @@ def test_same_messages_as_in_process(nets, tmp_path):
     m = load_map(nets["cross"])
     spec = ScenarioSpec(nets["cross"], None, 8.0, 3, 20.0)
     a = Recorder(str(tmp_path / "a.mcap"), m, spec, "idm")
-    b = BackgroundRecorder(str(tmp_path / "b.mcap"), m, spec, "idm")
-    _, _, log = run_scenario(spec, "idm", str(tmp_path), m, (a, b))
+    b = BackgroundRecorder(str(tmp_path / "b.mcap"), m, spec, "idm")  # the child reads the map from the cache
+    c = BackgroundRecorder(str(tmp_path / "c.mcap"), dataclasses.replace(m), spec, "idm")  # not the cache's: pickled
+    _, _, log = run_scenario(spec, "idm", str(tmp_path), m, (a, b, c))
     _, _, expert = run_scenario(spec, "expert", str(tmp_path), m)
     scores = evaluate(log, m, expert)
-    for r in (a, b):
+    for r in (a, b, c):
         r.end_rollout(log)
         r.add_expert(expert)
         r.close(scores)
-    assert b.error is None
-    ma, mb = read_raw(a.path).messages, read_raw(b.path).messages
-    assert len(ma) == len(mb) == b.n_messages > 100
-    assert [(x.channel_id, x.log_time, x.data) for x in ma] == [(x.channel_id, x.log_time, x.data) for x in mb]
+    assert b.error is None and c.error is None
+    ma = read_raw(a.path).messages
+    for r in (b, c):
+        mb = read_raw(r.path).messages
+        assert len(ma) == len(mb) == r.n_messages > 100
+        assert [(x.channel_id, x.log_time, x.data) for x in ma] == [(x.channel_id, x.log_time, x.data) for x in mb]
     assert b.flush_points  # the child flushed once per simulated second
     assert load_recording(b.path).complete["planner"] is True
 
