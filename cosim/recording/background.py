@@ -219,7 +219,7 @@ def _reap(proc: subprocess.Popen) -> None:
 
 
 def make_recorder(path: str, m, spec=None, planner_spec: str = "", child: RecorderChild | None = None, **kw):
-    """BackgroundRecorder where memory files exist (Linux), else the in-process Recorder. child: from spawn_child()
+    """BackgroundRecorder on POSIX systems, else the in-process Recorder. child: from spawn_child()
     (None: spawned now where needed; cosim.recording.child.spawn_child)."""
     if child is not None or background_available():
         return BackgroundRecorder(path, m, spec, planner_spec, child=child, **kw)

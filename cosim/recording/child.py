@@ -36,8 +36,9 @@ _PACKAGE_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(
 
 
 def background_available() -> bool:
-    """Memory files (memfd, Linux) exist and COSIM_RECORD_INPROCESS=1 does not ask for the in-process Recorder."""
-    return hasattr(os, "memfd_create") and os.environ.get("COSIM_RECORD_INPROCESS") != "1"
+    """A POSIX system (a descriptor passes to the child) where COSIM_RECORD_INPROCESS=1 does not ask for the
+    in-process Recorder."""
+    return os.name == "posix" and os.environ.get("COSIM_RECORD_INPROCESS") != "1"
 
 
 def spawn_child() -> "RecorderChild | None":

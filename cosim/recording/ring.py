@@ -32,6 +32,17 @@ def _pad8(n: int) -> int:
     return (n + 7) & ~7
 
 
+def _memory_file() -> int:
+    """A descriptor of an anonymous file in memory: a memfd (Linux), else an unlinked file in /dev/shm or the
+    temporary folder (macOS)."""
+    if hasattr(os, "memfd_create"):
+        return os.memfd_create("cosim-ring", os.MFD_CLOEXEC)
+    import tempfile
+
+    f = tempfile.TemporaryFile(dir="/dev/shm" if os.path.isdir("/dev/shm") else None)
+    return os.dup(f.fileno())  # the file object closes its own descriptor; this one stays for the mapping
+
+
 class ShmRing:
     """Create in the writer, then hand it to the reader: across a fork as it is, or to a spawned process by its
     file descriptor (`fileno()`; the reader opens it with `ShmRing(size_b, fd=...)`). Afterwards one process
@@ -47,7 +58,7 @@ class ShmRing:
         # is best populated (reused lap after lap: a second of simulation is ~20 KB), a large one that a short
         # rollout never fills not
         if fd is None:
-            fd = os.memfd_create("cosim-ring", os.MFD_CLOEXEC)
+            fd = _memory_file()
             os.ftruncate(fd, HEADER_B + size_b)
         self._fd = fd
         flags = mmap.MAP_SHARED | (getattr(mmap, "MAP_POPULATE", 0) if populate else 0)

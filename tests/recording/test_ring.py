@@ -78,3 +78,26 @@ def test_a_full_ring_of_a_dead_reader_gives_up():
 def test_bad_size_refused():
     with pytest.raises(ValueError):
         ShmRing(1000)
+
+
+@pytest.mark.parametrize("memfd", [True, False])
+def test_a_spawned_reader_maps_the_ring_by_its_descriptor(monkeypatch, memfd):
+    """The recorder's child is spawned (cosim.recording.child): it maps the ring from the descriptor it inherits,
+    a memfd, or where there is none (macOS) an unlinked temporary file."""
+    import subprocess
+    import sys
+
+    if not memfd:
+        monkeypatch.delattr(os, "memfd_create", raising=False)
+    ring = ShmRing(4096, populate=memfd)
+    sent = _messages(30, seed=2)
+    reader = ("import os, sys; from cosim.recording.ring import ShmRing\n"
+              "r = ShmRing(4096, fd=int(sys.argv[1])); out = []\n"
+              "while len(out) < 30: out += r.take()\n"
+              "sys.stdout.write(','.join(m.hex() for m in out))")
+    p = subprocess.Popen([sys.executable, "-c", reader, str(ring.fileno())], pass_fds=(ring.fileno(),),
+                         stdout=subprocess.PIPE)
+    for m in sent:
+        assert ring.put((m,), alive=lambda: p.poll() is None, timeout_s=30)
+    out = p.communicate(timeout=60)[0].decode()
+    assert [bytes.fromhex(h) for h in out.split(",")] == sent
