@@ -356,7 +356,7 @@ def _bench(a: argparse.Namespace, res: dict, tmp: str) -> int:
     t0 = time.perf_counter()  # one-time cost per process: hashing the net and the road mesh of this map
     Recorder(os.path.join(tmp, "warm.mcap"), m, spec, "warm").close()
     res["recording_first_open_s"] = time.perf_counter() - t0
-    logs = {}
+    logs, bares = {}, [res["bare_libsumo"]]
     for p in a.planners.split(","):
         try:
             from cosim.planners import make_planner
@@ -367,23 +367,23 @@ def _bench(a: argparse.Namespace, res: dict, tmp: str) -> int:
         tables = []
         try:
             for i in range(max(a.repeat, 1)):
+                # the overhead over bare libsumo pair by pair, the bare run just before the rollout: the machine's
+                # speed drifts by up to 2x within a bench (bare 0.145-0.273 ms a step in one, twenty-fifth session)
+                bares.append(_bare_sumo(a.net, [a.routes], [], 0, 30.0, a.seconds))
                 log = _recorded_rollout(spec, p, tmp, m, i)
-                tables.append(_stage_table(log))
+                t = _stage_table(log)
+                t["bare_step_ms"] = bares[-1]["step_ms"]
+                t["stepping_overhead_ratio"] = t["stepping_ms"] / t["bare_step_ms"]
+                tables.append(t)
         except Exception as e:  # noqa: BLE001 - a planner that fails shows its targets as MISSED
             res["planners"][p] = {"error": f"{type(e).__name__}: {e}"}
             continue
         logs[p] = log
         res["planners"][p] = _median_spread(tables)
-    res["bare_libsumo"] = _median_spread([res["bare_libsumo"]] + [_bare_sumo(a.net, [a.routes], [], 0, 30.0, a.seconds)
-                                                                    for _ in range(max(a.repeat, 1) - 1)])
-    bare = res["bare_libsumo"]["step_ms"]
+        res["planners"][p]["stepping_bare_pairs_ms"] = [[t["stepping_ms"], t["bare_step_ms"]] for t in tables]
+    res["bare_libsumo"] = _median_spread(bares)
     res["bare_libsumo_cold"] = _median_spread([_bare_sumo(a.net, [a.routes], [], 0, 30.0, a.seconds, cold=True)
                                                for _ in range(max(a.repeat, 1))])
-    for p, r in res["planners"].items():
-        if "stepping_ms" in r:
-            r["stepping_overhead_ratio"] = r["stepping_ms"] / bare
-            if "stepping_ms_spread" in r:
-                r["stepping_overhead_ratio_spread"] = [v / bare for v in r["stepping_ms_spread"]]
     shares = [(r["recording_share"], r.get("recording_share_spread")) for r in res["planners"].values()
               if "recording_share" in r]
     if shares:
@@ -515,8 +515,12 @@ def _check(res: dict) -> dict:
 
 
 def format_bench(res: dict) -> str:
+    bare = res["bare_libsumo"]
+    spread = bare.get("step_ms_spread")
     L = [f"bench: {res['scenario']['net']} {res['scenario']['seconds']:.0f} s; bare libsumo "
-         f"{res['bare_libsumo']['step_ms']:.3f} ms/step ({res['bare_libsumo']['vehicles_at_end']} vehicles at the end)"]
+         f"{bare['step_ms']:.3f} ms/step" + (f" [{spread[0]:.3f}, {spread[1]:.3f}] over {bare['repeats']} runs, each "
+                                             "planner's overhead taken against the run just before its own"
+                                             if spread else "") + f" ({bare['vehicles_at_end']:g} vehicles at the end)"]
     sp = [res.get("machine", {}).get(k) for k in ("speed_at_start", "speed_at_end")]
     if all(sp):
         L.append("  machine's phase (start / end of the bench): a Python float loop "

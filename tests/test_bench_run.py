@@ -28,6 +28,11 @@ def test_bench_reports_every_target_and_a_failing_planner_as_missed(tmp_path):
         assert targets[key]["value"] is not None and targets[key]["value"] > 0, key
     # every measured figure is the median of repeated measurements and comes with its spread
     assert res["planners"]["pdm"]["repeats"] == 2
+    # the overhead over bare libsumo pair by pair: each rollout against the bare run just before it
+    for p in ("pdm", "idm"):
+        pairs = res["planners"][p]["stepping_bare_pairs_ms"]
+        assert len(pairs) == 2 and res["planners"][p]["stepping_overhead_ratio"] == sum(s / b for s, b in pairs) / 2
+    assert res["bare_libsumo"]["repeats"] == 1 + 2 * 2  # the first, then one before each of the 4 rollouts
     for key, t in targets.items():
         if t["value"] is not None:
             lo, hi = t["spread"]
