@@ -34,6 +34,7 @@ import threading
 
 from cosim.errors import InputError
 from cosim.evaluation.beside import Split, joined, score_beside, score_tail
+from cosim.forkshare import ForkEvent, shared_ints
 from cosim.log_stream import LogStream, drain, pack_log, unpack_log
 from cosim.scoring.config import ScorerConfig
 
@@ -78,13 +79,13 @@ class _SharedTraffic:
     """The rollout's process's randomTrips (cosim.random_trips.PendingTraffic), as the child sees it: its folder
     once a thread here has seen it finish (folder() waits; None if it failed: the rollout's process says why)."""
 
-    def __init__(self, ctx, pending):
-        self.dir, self._ready, self._ok = pending.dir, ctx.Event(), ctx.RawValue("b", 0)
+    def __init__(self, pending):
+        self.dir, self._ready, self._ok = pending.dir, ForkEvent(), shared_ints([0])
 
     def announce(self, pending) -> None:
         try:
             pending.wait()
-            self._ok.value = 1
+            self._ok[0] = 1
         except InputError:
             pass
         finally:
@@ -92,7 +93,7 @@ class _SharedTraffic:
 
     def folder(self) -> str | None:
         self._ready.wait()
-        return self.dir if self._ok.value else None
+        return self.dir if self._ok[0] else None
 
 
 class ExpertReference:
@@ -103,8 +104,8 @@ class ExpertReference:
 
     def __init__(self, spec, m, defer: bool = False, traffic=None):
         ctx = mp.get_context("fork")
-        self._m, self._split = m, Split(ctx)
-        shared = _SharedTraffic(ctx, traffic) if traffic is not None else None  # the child copies its files
+        self._m, self._split = m, Split()
+        shared = _SharedTraffic(traffic) if traffic is not None else None  # the child copies its files
         self._tmp = tempfile.mkdtemp(prefix="cosim-expert-")  # the child's generated traffic; removed here
         self._recv, send = ctx.Pipe(duplex=False)
         frames_r, self._frames = ctx.Pipe(duplex=False)

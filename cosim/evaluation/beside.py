@@ -13,6 +13,7 @@ import queue
 
 import numpy as np
 
+from cosim.forkshare import ForkLock, shared_ints
 from cosim.scoring.config import ScorerConfig
 
 # the scoring's modules are imported where they are used: the expert reference's process is forked (with a Split)
@@ -31,8 +32,8 @@ class Split:
 
     OPEN = 1 << 62  # hi before the rollout has ended
 
-    def __init__(self, ctx):
-        self._lock, self._v = ctx.Lock(), ctx.RawArray("q", [0, self.OPEN])  # lo, hi
+    def __init__(self):  # before the fork: the child shares both
+        self._lock, self._v = ForkLock(), shared_ints([0, self.OPEN])  # lo, hi
 
     @staticmethod
     def _size(lo: int, hi: int) -> int:
