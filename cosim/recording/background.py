@@ -77,7 +77,7 @@ def serve(inbox, reply_fd: int) -> None:
             elif op == "close":
                 rec.close(msg[1])
                 reply(("closed", {"n_messages": rec.n_messages, "flush_points": rec.flush_points,
-                                       "flush_s": rec.flush_s}))
+                                  "flush_s": rec.flush_s}))
                 return
             elif op == "add_expert_packed":
                 rec.add_expert(unpack_log(msg[1]))
