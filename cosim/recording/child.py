@@ -1,5 +1,5 @@
-"""The recorder's child process: spawned by `RecorderChild` (`python -m cosim.recording.child RING_FD RING_SIZE
-BELL_FD REPLY_FD`), served by cosim.recording.background.serve.
+"""The recorder's child process: spawned by `RecorderChild` (a fresh interpreter running `main(RING_FD RING_SIZE
+BELL_FD REPLY_FD)`), served by cosim.recording.background.serve.
 
 Spawned, not forked: a fork of the rollout's process cost it ~4.5 ms (copying the page tables of a 110-300 MB
 process), and afterwards every page the rollout wrote was copied first while the child lived (copy-on-write,
@@ -31,8 +31,13 @@ from cosim.recording.ring import POLL_S, ShmRing
 # its main thread imports a C extension (numpy's takes ~70 ms and holds the GIL): a 256 KB ring (0.1 s of the
 # expert's rollout) filled then, and the rollout waited up to 0.15 s (measured)
 RING_B = 1 << 20
-# the folder holding the cosim package, for the child's imports wherever this process was started
+# the folder holding this cosim package: the child imports the same one, wherever this process was started (put
+# first only where it is not on the path already: a site-packages folder ahead of the standard library would shadow it)
 _PACKAGE_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+_ENTRY = ("import sys\n"
+          "if sys.argv[1] not in sys.path: sys.path.insert(0, sys.argv[1])\n"
+          "from cosim.recording.child import main\n"
+          "main(sys.argv[2:])\n")
 
 
 def background_available() -> bool:
@@ -57,11 +62,9 @@ class RecorderChild:
         bell_r, self._bell = os.pipe()  # parent -> child: doorbells, and EOF at the parent's death
         self._reply, reply_w = os.pipe()  # child -> parent: length-prefixed pickles
         fds = (self.ring.fileno(), bell_r, reply_w)
-        env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in (_PACKAGE_ROOT, os.environ.get("PYTHONPATH")) if p))
         try:
-            self.proc = subprocess.Popen(
-                [sys.executable, "-m", "cosim.recording.child", str(fds[0]), str(self.ring.size_b), *map(str, fds[1:])],
-                pass_fds=fds, env=env, stdin=subprocess.DEVNULL)
+            self.proc = subprocess.Popen([sys.executable, "-c", _ENTRY, _PACKAGE_ROOT, str(fds[0]), str(self.ring.size_b),
+                                          *map(str, fds[1:])], pass_fds=fds, stdin=subprocess.DEVNULL)
         except BaseException:
             os.close(self._bell)
             os.close(self._reply)
@@ -176,7 +179,3 @@ def main(argv: list[str]) -> None:
         sys.stdout.flush()
         sys.stderr.flush()
         os._exit(0)
-
-
-if __name__ == "__main__":
-    main(sys.argv[1:])
