@@ -72,7 +72,7 @@ class RecorderChild:
         finally:
             for fd in fds:  # the child's now (the ring stays mapped here)
                 os.close(fd)
-        _LIVE[id(self)] = self
+        _LIVE.add(self)
         self.taken = False
         self.closed = False
 
@@ -99,7 +99,7 @@ class RecorderChild:
     def close(self) -> None:
         """This side's pipe ends: the child reads end of file (and, unless it was told to close, leaves the file
         unfinished, as after this process's death). Idempotent."""
-        _LIVE.pop(id(self), None)
+        _LIVE.discard(self)
         if not self.closed:
             self.closed = True
             for fd in (self._bell, self._reply):
@@ -127,11 +127,11 @@ def send_reply(fd: int, msg) -> None:
 
 # this process's live children: a process forked from this one (the expert reference's) closes their pipe ends, so
 # that a recorder's child still reads end of file when this process dies
-_LIVE: dict[int, RecorderChild] = {}
+_LIVE: set[RecorderChild] = set()
 
 
 def _close_in_fork() -> None:
-    for c in list(_LIVE.values()):
+    for c in list(_LIVE):
         c.close()
 
 
