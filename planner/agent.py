@@ -474,7 +474,7 @@ class MomADv2Planner:
                 inside = ((junctions_m[:, 0][None, None] < hi[..., None]) & (junctions_m[:, 1][None, None] > lo[..., None])).any(-1)
                 prof = prof[~(slow & inside).any(1)]
             if len(prof):
-                s_ego = float(center.project(np.zeros(2))[0])
+                s_ego = center.origin[0]
                 stop_plans = snap_to_center(center.interpolate(s_ego + prof)[..., :2], center, self.snap_cfg, off_road=off_road)
                 cands = np.concatenate([cands, stop_plans])
                 prob = np.concatenate([prob, np.zeros(len(stop_plans))])
@@ -513,9 +513,11 @@ class MomADv2Planner:
         t0 = time.perf_counter()
         feats = build_features(obs)
         t_feat = (time.perf_counter() - t0) * 1e3
-        select = None if self.selector is None else (  # (N,T,2) local candidates -> the rules' ranking
-            lambda c, p, comply=None: self.selector.rank(
-                obs, obs.to_world(np.concatenate([c, headings(c)[..., None]], -1)), p, self.prev_plan, comply)[0])
+        ranked = []  # (candidates, their headings) the rules ranked: the same headings the plan's poses need
+        def select(c, p, comply=None):  # (N,T,2) local candidates -> the rules' ranking
+            ranked[:] = [c, headings(c)]
+            return self.selector.rank(obs, obs.to_world(np.concatenate([c, ranked[1][..., None]], -1)), p,
+                                      self.prev_plan, comply)[0]
         center = None
         if self.route is not None:
             s0 = obs.route_progress_m
@@ -526,14 +528,18 @@ class MomADv2Planner:
         off_road = None if self.selector is None else (  # (...,2) local waypoints -> (...) outside the road
             lambda c: self.selector.off_road(obs.to_world(np.concatenate([c, np.zeros_like(c[..., :1])], -1))))
         junctions = None if self.route is None else self.route.junction_s_m - obs.route_progress_m
-        xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s, select, center, off_road,
+        xy, cands = self.plan_local(feats, obs.frame_id, obs.prev_frame_id, obs.time_s,
+                                    None if self.selector is None else select, center, off_road,
                                     junctions, self.stops == "always" or (self.stops == "lights" and light_ahead(
                                         self.route, obs, self.select_cfg.yellow_stop_decel_mps2)),
                                     braking_lead_stand_m(self.route, obs) if self.stops != "off" else None,
                                     detour_offsets(self.route, obs, self.route_lane_width_m) if self.detour else None)
         self.network_ms[-1] += t_feat
-        poses = np.column_stack([xy, headings(xy)])
-        cp = np.concatenate([cands, headings(cands)[..., None]], -1)
+        # a row's headings are its own (per-row operations), so the ranked candidates' serve the chosen one
+        yaw = ranked[1] if ranked and ranked[0] is cands else headings(cands)
+        j = self.last_info["choice"]
+        poses = np.column_stack([xy, yaw[j] if j >= 0 else headings(xy)])
+        cp = np.concatenate([cands, yaw[..., None]], -1)
         self.timings_ms.append((time.perf_counter() - t0) * 1e3)
         world = obs.to_world(poses)
         self.prev_plan = (obs.time_s, world)

@@ -82,11 +82,43 @@ def load_weights(ckpt: str, digest: str) -> tuple[dict, dict, dict, dict]:
 
 # ---- layers -------------------------------------------------------------------------------------------------
 def _softplus(x):  # torch's: beta 1, linear above 20
-    return np.where(x > 20.0, x, np.log1p(np.exp(np.minimum(x, 20.0)))).astype(F32)
+    return np.where(x > 20.0, x, np.log1p(np.exp(np.minimum(x, 20.0)))).astype(F32, copy=False)
 
 
 def _sigmoid(x):  # the tanh form: no overflow for large |x|
-    return (F32(0.5) * (F32(1.0) + np.tanh(F32(0.5) * x))).astype(F32)
+    if not isinstance(x, np.ndarray) or x.ndim == 0:
+        return (F32(0.5) * (F32(1.0) + np.tanh(F32(0.5) * x))).astype(F32)
+    y = x * F32(0.5)  # the same operations in place: two temporaries fewer
+    np.tanh(y, out=y)
+    y += F32(1.0)
+    y *= F32(0.5)
+    return y.astype(F32, copy=False)
+
+
+_ZEROS = np.zeros(0, F32)
+
+
+def _relu(h):
+    """max(h, 0) in place. A large array against zeros of its shape: numpy's maximum against a scalar runs a loop
+    ~4x slower (1280 x 64 float32: 68 against 15 us; the same values)."""
+    global _ZEROS
+    if h.size < 4096:
+        return np.maximum(h, 0, out=h)
+    if _ZEROS.size < h.size:
+        _ZEROS = np.zeros(h.size, F32)
+    return np.maximum(h, _ZEROS[:h.size].reshape(h.shape), out=h)
+
+
+def _max_points(h, keepdims: bool = False):
+    """h.max(1) of (P, n, d) as a halving tree of elementwise maxima: the same values (a maximum is exact) in about
+    half the time of numpy's reduction over the middle axis ((64, 20, 64) float32: 79 against 42 us)."""
+    while h.shape[1] > 1:
+        half = h.shape[1] // 2
+        m = np.maximum(h[:, :half], h[:, half:2 * half])
+        if h.shape[1] % 2:
+            np.maximum(m[:, :1], h[:, 2 * half:], out=m[:, :1])
+        h = m
+    return h if keepdims else h[:, 0]
 
 
 def _silu(x):
@@ -120,6 +152,10 @@ class NumpyNetwork:
         self._fold: dict = {}  # (LayerNorm, Linear) -> folded (W^T, bias)
         self.d, self.heads, self.M, self.T = cfg["d"], cfg["heads"], cfg["M_c"], cfg["T"]
         self.N = 3 * self.M
+        # attention's 1/sqrt(head dim): a power of two (head dim 4, 16, 64, ...) scales the queries' projection exactly,
+        # so it is folded into those weights (the same bits as scaling the scores, one pass over them fewer)
+        scale = 1.0 / math.sqrt(self.d // self.heads)
+        self._q_scale = F32(scale) if math.frexp(scale)[0] == 0.5 else None
         anc = self.p["anchors"]  # (N, T, 2) cumulative
         self.anchor_disp = np.concatenate([anc[:, :1], anc[:, 1:] - anc[:, :-1]], 1)
         self.q0 = self._mlp("anchor_enc", anc.reshape(self.N, -1) / F32(cfg["pos_scale"])) + self.p["query_emb.weight"]
@@ -144,7 +180,11 @@ class NumpyNetwork:
         if out is None:
             wt, b = self._w(lin)
             g, beta = self.p[f"{ln}.weight"], self.p[f"{ln}.bias"]
-            out = self._fold[key] = (np.ascontiguousarray(g[:, None] * wt), beta @ wt + (0 if b is None else b))
+            wt, b = np.ascontiguousarray(g[:, None] * wt), beta @ wt + (0 if b is None else b)
+            if lin.endswith("#in") and self._q_scale is not None:  # the queries' part, pre-scaled (_attend)
+                wt[:, :self.d] *= self._q_scale
+                b[:self.d] *= self._q_scale
+            out = self._fold[key] = (wt, b)
         return out
 
     def _lin(self, name: str, x):
@@ -166,16 +206,18 @@ class NumpyNetwork:
 
     def _mlp(self, name: str, x):  # planner.model.mlp: Linear, ReLU, LayerNorm, Linear
         h = self._lin(f"{name}.0", x)
-        return self._ln_lin(f"{name}.2", f"{name}.3", np.maximum(h, 0, out=h))
+        return self._ln_lin(f"{name}.2", f"{name}.3", _relu(h))
 
     def _attend(self, name: str, qq, kk, vv):
-        """Scaled dot-product attention over heads, then the output projection: (..., L, d) projected inputs."""
+        """Scaled dot-product attention over heads, then the output projection: (..., L, d) projected inputs (the
+        queries from _folded: pre-scaled where the scale is a power of two)."""
         H = self.heads
         hd = self.d // H
         split = lambda x: np.swapaxes(x.reshape(*x.shape[:-1], H, hd), -2, -3)  # (..., H, L, hd)
         qq, kk, vv = split(qq), split(kk), split(vv)
         s = qq @ np.swapaxes(kk, -1, -2)
-        s *= F32(1.0 / math.sqrt(hd))
+        if self._q_scale is None:
+            s *= F32(1.0 / math.sqrt(hd))
         s -= s.max(-1, keepdims=True)
         np.exp(s, out=s)
         s /= s.sum(-1, keepdims=True)
@@ -198,7 +240,7 @@ class NumpyNetwork:
     def _enc_layer(self, name: str, x):  # nn.TransformerEncoderLayer, norm_first, ReLU
         x = x + self._self_attn(f"{name}.norm1", f"{name}.self_attn", x)
         h = self._ln_lin(f"{name}.norm2", f"{name}.linear1", x)
-        return x + self._lin(f"{name}.linear2", np.maximum(h, 0, out=h))
+        return x + self._lin(f"{name}.linear2", _relu(h))
 
     # -- the network --
     def base(self, f: dict) -> tuple:
@@ -217,8 +259,8 @@ class NumpyNetwork:
         if len(h):  # pt_enc2 on [h, max h]: its first Linear as two (the max's part once per polyline)
             w0, b0 = self._w("pt_enc2.0")
             h2 = h @ w0[:self.d]
-            h2 += h.max(1, keepdims=True) @ w0[self.d:] + b0
-            h = self._ln_lin("pt_enc2.2", "pt_enc2.3", np.maximum(h2, 0, out=h2)).max(1)
+            h2 += _max_points(h, keepdims=True) @ w0[self.d:] + b0
+            h = _max_points(self._ln_lin("pt_enc2.2", "pt_enc2.3", _relu(h2)))
         else:
             h = np.zeros((0, self.d), F32)
         att = np.asarray(f["poly_attrs"], F32)
@@ -245,7 +287,7 @@ class NumpyNetwork:
             kv = mem @ self._wt_in(f"{n}.ca")[:, d:] + self.p[f"{n}.ca.in_proj_bias"][d:]
             q = q + self._attend(f"{n}.ca", qq, kv[:, :d], kv[:, d:])
             h = self._ln_lin(f"{n}.n3", f"{n}.ff.0", q)
-            q = q + self._lin(f"{n}.ff.2", np.maximum(h, 0, out=h))
+            q = q + self._lin(f"{n}.ff.2", _relu(h))
         cls = self._mlp("heads.cls", q)[:, 0]
         Y = self.anchor_disp + self._mlp("heads.reg", q).reshape(self.N, self.T, 2)
         return q, cls, Y

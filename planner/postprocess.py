@@ -205,7 +205,7 @@ def detour_paths(center: Polyline, offsets_m, speed_mps: float, n_steps: int, dt
     Why: a work zone's cones closing the route's lane left only standing behind them (the rules fail NC for a plan
     that hits a cone): the network's modes and the snapping keep to the route's lane, so the planner waited until
     the run ended (hard suite, lane closure: 5 of 8 runs "not resolved")."""
-    s_ego, l0 = (float(v) for v in center.project(np.zeros(2)))
+    s_ego, l0 = center.origin
     v = max(float(speed_mps), min_speed_mps)
     d = v * dt_s * np.arange(1, n_steps + 1)
     u = np.minimum(d / max(min_shift_m, shift_s * v), 1.0)
@@ -279,7 +279,7 @@ def snap_to_center(paths: np.ndarray, center: Polyline | None, cfg: SnapConfig =
         return paths
     paths = np.asarray(paths, float)
     M, T, _ = paths.shape
-    s_ego, l0 = (float(v) for v in center.project(np.zeros(2)))
+    s_ego, l0 = center.origin
     # only the part of the centre line the plans can reach (a route may pass the same place twice)
     reach = float(_arc(paths)[1][:, -1].max())
     s_q, lat_q = center.project(paths, (0.0, s_ego + reach + 10.0))

@@ -90,6 +90,13 @@ class Polyline:
         s, lat = self._nearest(q.reshape(-1, 2), i0, i1)
         return s.reshape(q.shape[:-1]), lat.reshape(q.shape[:-1])
 
+    @cached_property
+    def origin(self) -> tuple[float, float]:
+        """project() of the point (0, 0) as floats, once per line: an ego-frame line's arc length and lateral offset
+        of the ego, which a plan's post-processing asks up to three times (~80 us a call on arrays)."""
+        s, lat = self.project(np.zeros(2))
+        return float(s), float(lat)
+
     def windows(self, lo_m: np.ndarray, hi_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """window() of many arc-length windows at once: (i0 (W,), i1 (W,)), the same indices."""
         i0 = np.maximum(np.searchsorted(self.s_m, lo_m, side="right") - 1, 0)
