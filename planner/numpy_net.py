@@ -125,14 +125,22 @@ def _silu(x):
     return x * _sigmoid(x)
 
 
+_MEAN_W: dict = {}
+
+
 def _normalise(x, eps: float):
-    """LayerNorm without its scale and shift, over the last axis (biased variance, as torch)."""
-    inv_n = F32(1.0 / x.shape[-1])
-    c = x - x.sum(-1, keepdims=True) * inv_n
-    var = (c * c).sum(-1, keepdims=True)
-    var *= inv_n
+    """LayerNorm without its scale and shift, over the last axis (biased variance, as torch). The mean and the
+    variance as products with a (n,) vector of 1/n: BLAS's dot instead of numpy's reduction over a short last
+    axis, and five passes over x instead of nine ((1280, 64) float32: 231 against 142 us; the same to float32
+    rounding, ~5e-7 on unit outputs)."""
+    n = x.shape[-1]
+    w = _MEAN_W.get(n)
+    if w is None:
+        w = _MEAN_W[n] = np.full(n, 1.0 / n, F32)
+    c = x - (x @ w)[..., None]
+    var = (c * c) @ w
     var += F32(eps)
-    c /= np.sqrt(var)
+    c /= np.sqrt(var)[..., None]
     return c
 
 
