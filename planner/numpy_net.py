@@ -106,6 +106,7 @@ def _relu(h):
         return np.maximum(h, 0, out=h)
     if _ZEROS.size < h.size:
         _ZEROS = np.zeros(h.size, F32)
+        _ZEROS.flags.writeable = False  # shared by every call: read only
     return np.maximum(h, _ZEROS[:h.size].reshape(h.shape), out=h)
 
 
@@ -431,29 +432,46 @@ class NumpyNetwork:
         """planner.fmref.FMRef.refine: (M, T, 2) displacements -> refined cumulative modes (M, T, 2)."""
         s = F32(self.fm["scale"])
         x0 = np.cumsum(y_ref, -2) / s
-        zq = self._lin("fmref.phi_q", q)[:, None]  # the same at every step
+        # the velocity MLP's first Linear on [phi_q(q), phi_x(x) + step_emb, phi_tau(tau)] is a sum of one Linear per
+        # part: q's and the step embedding's are the same at every flow step (once a plan), tau's once per flow time,
+        # and phi_x folds into x's (a (2, d) map), instead of a (M, T, 3d) concatenation a step (float32 rounding)
+        w0, b0 = self._w("fmref.mlp.0")
+        d = self.d
+        fixed = (self._lin("fmref.phi_q", q) @ w0[:d])[:, None] + self._fm_const()
         x = x0
         for tk in [(k + 0.5) / S for k in range(S)]:
-            v = self._velocity(zq, x, tk)
+            v = self._velocity(fixed, x, tk)
             if solver == "heun":  # trapezoidal predictor-corrector over the same step
-                v2 = self._velocity(zq, x + v / F32(S), min(tk + 1.0 / S, 1.0))
+                v2 = self._velocity(fixed, x + v / F32(S), min(tk + 1.0 / S, 1.0))
                 x = x + F32(0.5) * (v + v2) / F32(S)
             else:
                 x = x + v / F32(S)
         eta = F32(self.fm["eta_min"]) + F32(self.fm["eta_max"]) * _sigmoid(self.p["fmref.g_flow"])
         return s * (x0 + eta * (x - x0))
 
-    def _velocity(self, zq, x, tau: float):
+    def _fm_const(self):
+        """(T, d): the velocity MLP's first Linear of phi_x's bias + the step embedding, plus its own bias."""
+        c = self._flow_cache.get("const")
+        if c is None:
+            w0, b0 = self._w("fmref.mlp.0")
+            d = self.d
+            c = self._flow_cache["const"] = (self.p["fmref.phi_x.bias"] + self.p["fmref.step_emb"][0]) @ w0[d:2 * d] + b0
+            self._flow_cache["x"] = self.wt["fmref.phi_x"] @ w0[d:2 * d]  # (2, d)
+        return c
+
+    def _velocity(self, fixed, x, tau: float):
+        """The flow's velocity (M, T, 2) at x (M, T, 2) and flow time tau; fixed (M, T, d): refine's per-plan part."""
         zt = self._flow_cache.get(tau)
-        if zt is None:  # phi_tau of the time embedding: a constant per flow time
-            half = self.d // 2
+        if zt is None:  # phi_tau of the time embedding through the MLP's first Linear: a constant per flow time
+            half, d = self.d // 2, self.d
             f = np.exp(F32(-math.log(1000.0)) * np.arange(half, dtype=F32) / F32(half))
             a = F32(tau) * F32(1000.0) * f
             e = np.concatenate([np.sin(a), np.cos(a)])
-            zt = self._flow_cache[tau] = self._lin("fmref.phi_tau.2", _silu(self._lin("fmref.phi_tau.0", e)))
-        B, T, d = x.shape[0], self.T, self.d
-        zx = self._lin("fmref.phi_x", x) + self.p["fmref.step_emb"][0]
-        z = np.concatenate([np.broadcast_to(zq, (B, T, d)), zx, np.broadcast_to(zt, (B, T, d))], -1)
-        h = self._lin("fmref.mlp.2", _silu(self._lin("fmref.mlp.0", z)))
+            zt = self._lin("fmref.phi_tau.2", _silu(self._lin("fmref.phi_tau.0", e)))
+            zt = self._flow_cache[tau] = zt @ self._w("fmref.mlp.0")[0][2 * d:]
+        pre = x @ self._flow_cache["x"]
+        pre += fixed
+        pre += zt
+        h = self._lin("fmref.mlp.2", _silu(pre))
         h = self._enc_layer("fmref.trans", self._ln("fmref.ln", h))
         return self._lin("fmref.vel.2", _silu(self._lin("fmref.vel.0", h)))
