@@ -126,6 +126,15 @@ def _silu(x):
     return x * _sigmoid(x)
 
 
+def _mm(x, w):
+    """x (..., k) @ w (k, ...), x's leading axes taken as one: numpy's matmul runs one BLAS call per leading index of
+    a stacked operand (the point encoder's 64 polylines x (20, 64) @ (64, 64): 221 us; as one (1280, 64) product: 92
+    us; the same to float32 rounding)."""
+    if x.ndim > 2 and x.flags.c_contiguous:
+        return (x.reshape(-1, x.shape[-1]) @ w).reshape(*x.shape[:-1], *w.shape[1:])
+    return x @ w
+
+
 _MEAN_W: dict = {}
 
 
@@ -138,8 +147,8 @@ def _normalise(x, eps: float):
     w = _MEAN_W.get(n)
     if w is None:
         w = _MEAN_W[n] = np.full(n, 1.0 / n, F32)
-    c = x - (x @ w)[..., None]
-    var = (c * c) @ w
+    c = x - _mm(x, w)[..., None]
+    var = _mm(c * c, w)
     var += F32(eps)
     c /= np.sqrt(var)[..., None]
     return c
@@ -198,7 +207,7 @@ class NumpyNetwork:
 
     def _lin(self, name: str, x):
         wt, b = self._w(name)
-        y = x @ wt
+        y = _mm(x, wt)
         if b is not None:
             y += b
         return y
@@ -206,7 +215,7 @@ class NumpyNetwork:
     def _ln_lin(self, ln: str, lin: str, x, eps: float = 1e-5):
         """Linear `lin` of LayerNorm `ln` of x."""
         wt, b = self._folded(ln, lin)
-        y = _normalise(x, eps) @ wt
+        y = _mm(_normalise(x, eps), wt)
         y += b
         return y
 
@@ -267,8 +276,8 @@ class NumpyNetwork:
         h = self._mlp("pt_enc1", np.concatenate([pl / ps, (pl - ctr) / F32(5.0), vec], -1))
         if len(h):  # pt_enc2 on [h, max h]: its first Linear as two (the max's part once per polyline)
             w0, b0 = self._w("pt_enc2.0")
-            h2 = h @ w0[:self.d]
-            h2 += _max_points(h, keepdims=True) @ w0[self.d:] + b0
+            h2 = _mm(h, w0[:self.d])
+            h2 += _mm(_max_points(h, keepdims=True), w0[self.d:]) + b0
             h = _max_points(self._ln_lin("pt_enc2.2", "pt_enc2.3", _relu(h2)))
         else:
             h = np.zeros((0, self.d), F32)
@@ -469,7 +478,7 @@ class NumpyNetwork:
             e = np.concatenate([np.sin(a), np.cos(a)])
             zt = self._lin("fmref.phi_tau.2", _silu(self._lin("fmref.phi_tau.0", e)))
             zt = self._flow_cache[tau] = zt @ self._w("fmref.mlp.0")[0][2 * d:]
-        pre = x @ self._flow_cache["x"]
+        pre = _mm(x, self._flow_cache["x"])
         pre += fixed
         pre += zt
         h = self._lin("fmref.mlp.2", _silu(pre))
