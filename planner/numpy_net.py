@@ -2,10 +2,12 @@
 
 Why: at batch 1 the network is a few hundred small operations, so its cost is per operation, and torch's
 per-operation cost (even as frozen TorchScript, planner.traced) is several times numpy's; importing torch
-also costs seconds, once per process (`cosim sim` start-up, every batch worker). The arithmetic is
-planner.model's, in float32, operation for operation (tests/planner/test_numpy_net.py compares the two on
-real and random frames); training, the diagnostics and the temporal models other than the (vanilla or
-selective) SSM stay on torch (`momadv2:engine=torch`).
+also costs seconds, once per process (`cosim sim` start-up, every batch worker). The function is
+planner.model's, in float32, to float32 rounding: some products are regrouped where numpy pays per call or per
+pass (LayerNorms folded into the Linears they feed, FM-Ref's first Linear split by input, stacked operands as one
+BLAS product, LayerNorm's sums as products); tests/planner/test_numpy_net.py compares the two engines on real and
+random frames. Training, the diagnostics and the temporal models other than the (vanilla or selective) SSM stay
+on torch (`momadv2:engine=torch`).
 
 Weights come from the checkpoint once (that conversion imports torch) and are kept as .npz beside the
 traces (cosim.cache), keyed by the checkpoint's bytes: later processes read the .npz alone.
@@ -21,9 +23,9 @@ import numpy as np
 
 from cosim.cache import cache_dir
 from planner.features import EGO_SCALE
+from planner.numpy_ops import F32, max_points, mm, normalise, relu, sigmoid, silu, softplus
 
 NUMPY_TEMPORAL = ("ssm", "vssm")  # the temporal models this engine runs (the others: engine=torch)
-F32 = np.float32
 
 
 def uses_torch(opts: str) -> bool:
@@ -80,80 +82,6 @@ def load_weights(ckpt: str, digest: str) -> tuple[dict, dict, dict, dict]:
     return cfg, sd, variants, meta
 
 
-# ---- layers -------------------------------------------------------------------------------------------------
-def _softplus(x):  # torch's: beta 1, linear above 20
-    return np.where(x > 20.0, x, np.log1p(np.exp(np.minimum(x, 20.0)))).astype(F32, copy=False)
-
-
-def _sigmoid(x):  # the tanh form: no overflow for large |x|
-    if not isinstance(x, np.ndarray) or x.ndim == 0:
-        return (F32(0.5) * (F32(1.0) + np.tanh(F32(0.5) * x))).astype(F32)
-    y = x * F32(0.5)  # the same operations in place: two temporaries fewer
-    np.tanh(y, out=y)
-    y += F32(1.0)
-    y *= F32(0.5)
-    return y.astype(F32, copy=False)
-
-
-_ZEROS = np.zeros(0, F32)
-
-
-def _relu(h):
-    """max(h, 0) in place. A large array against zeros of its shape: numpy's maximum against a scalar runs a loop
-    ~4x slower (1280 x 64 float32: 68 against 15 us; the same values)."""
-    global _ZEROS
-    if h.size < 4096:
-        return np.maximum(h, 0, out=h)
-    if _ZEROS.size < h.size:
-        _ZEROS = np.zeros(h.size, F32)
-        _ZEROS.flags.writeable = False  # shared by every call: read only
-    return np.maximum(h, _ZEROS[:h.size].reshape(h.shape), out=h)
-
-
-def _max_points(h, keepdims: bool = False):
-    """h.max(1) of (P, n, d) as a halving tree of elementwise maxima: the same values (a maximum is exact) in about
-    half the time of numpy's reduction over the middle axis ((64, 20, 64) float32: 79 against 42 us)."""
-    while h.shape[1] > 1:
-        half = h.shape[1] // 2
-        m = np.maximum(h[:, :half], h[:, half:2 * half])
-        if h.shape[1] % 2:
-            np.maximum(m[:, :1], h[:, 2 * half:], out=m[:, :1])
-        h = m
-    return h if keepdims else h[:, 0]
-
-
-def _silu(x):
-    return x * _sigmoid(x)
-
-
-def _mm(x, w):
-    """x (..., k) @ w (k, ...), x's leading axes taken as one: numpy's matmul runs one BLAS call per leading index of
-    a stacked operand (the point encoder's 64 polylines x (20, 64) @ (64, 64): 221 us; as one (1280, 64) product: 92
-    us; the same to float32 rounding)."""
-    if x.ndim > 2 and x.flags.c_contiguous:
-        return (x.reshape(-1, x.shape[-1]) @ w).reshape(*x.shape[:-1], *w.shape[1:])
-    return x @ w
-
-
-_MEAN_W: dict = {}
-
-
-def _normalise(x, eps: float):
-    """LayerNorm without its scale and shift, over the last axis (biased variance, as torch). The mean and the
-    variance as products with a (n,) vector of 1/n: BLAS's dot instead of numpy's reduction over a short last
-    axis, and five passes over x instead of nine ((1280, 64) float32: 231 against 142 us; the same to float32
-    rounding, ~5e-7 on unit outputs)."""
-    n = x.shape[-1]
-    w = _MEAN_W.get(n)
-    if w is None:
-        w = _MEAN_W[n] = np.full(n, 1.0 / n, F32)
-    c = x - _mm(x, w)[..., None]
-    var = _mm(c * c, w)
-    var += F32(eps)
-    c /= np.sqrt(var)[..., None]
-    return c
-
-
 class NumpyNetwork:
     """planner.model.MomADv2Model's inference (base, stage2 with SSM-Q, refine head, FM-Ref) on numpy."""
 
@@ -207,7 +135,7 @@ class NumpyNetwork:
 
     def _lin(self, name: str, x):
         wt, b = self._w(name)
-        y = _mm(x, wt)
+        y = mm(x, wt)
         if b is not None:
             y += b
         return y
@@ -215,16 +143,16 @@ class NumpyNetwork:
     def _ln_lin(self, ln: str, lin: str, x, eps: float = 1e-5):
         """Linear `lin` of LayerNorm `ln` of x."""
         wt, b = self._folded(ln, lin)
-        y = _mm(_normalise(x, eps), wt)
+        y = mm(normalise(x, eps), wt)
         y += b
         return y
 
     def _ln(self, name: str, x, eps: float = 1e-5):
-        return _normalise(x, eps) * self.p[f"{name}.weight"] + self.p[f"{name}.bias"]
+        return normalise(x, eps) * self.p[f"{name}.weight"] + self.p[f"{name}.bias"]
 
     def _mlp(self, name: str, x):  # planner.model.mlp: Linear, ReLU, LayerNorm, Linear
         h = self._lin(f"{name}.0", x)
-        return self._ln_lin(f"{name}.2", f"{name}.3", _relu(h))
+        return self._ln_lin(f"{name}.2", f"{name}.3", relu(h))
 
     def _attend(self, name: str, qq, kk, vv):
         """Scaled dot-product attention over heads, then the output projection: (..., L, d) projected inputs (the
@@ -258,7 +186,7 @@ class NumpyNetwork:
     def _enc_layer(self, name: str, x):  # nn.TransformerEncoderLayer, norm_first, ReLU
         x = x + self._self_attn(f"{name}.norm1", f"{name}.self_attn", x)
         h = self._ln_lin(f"{name}.norm2", f"{name}.linear1", x)
-        return x + self._lin(f"{name}.linear2", _relu(h))
+        return x + self._lin(f"{name}.linear2", relu(h))
 
     # -- the network --
     def base(self, f: dict) -> tuple:
@@ -276,9 +204,9 @@ class NumpyNetwork:
         h = self._mlp("pt_enc1", np.concatenate([pl / ps, (pl - ctr) / F32(5.0), vec], -1))
         if len(h):  # pt_enc2 on [h, max h]: its first Linear as two (the max's part once per polyline)
             w0, b0 = self._w("pt_enc2.0")
-            h2 = _mm(h, w0[:self.d])
-            h2 += _mm(_max_points(h, keepdims=True), w0[self.d:]) + b0
-            h = _max_points(self._ln_lin("pt_enc2.2", "pt_enc2.3", _relu(h2)))
+            h2 = mm(h, w0[:self.d])
+            h2 += mm(max_points(h, keepdims=True), w0[self.d:]) + b0
+            h = max_points(self._ln_lin("pt_enc2.2", "pt_enc2.3", relu(h2)))
         else:
             h = np.zeros((0, self.d), F32)
         att = np.asarray(f["poly_attrs"], F32)
@@ -301,11 +229,11 @@ class NumpyNetwork:
             n = f"dec.{i}"
             q = q + self._self_attn(f"{n}.n1", f"{n}.sa", q)
             wt, b = self._folded(f"{n}.n2", f"{n}.ca#in")
-            qq = _normalise(q, 1e-5) @ wt[:, :d] + b[:d]
+            qq = normalise(q, 1e-5) @ wt[:, :d] + b[:d]
             kv = mem @ self._wt_in(f"{n}.ca")[:, d:] + self.p[f"{n}.ca.in_proj_bias"][d:]
             q = q + self._attend(f"{n}.ca", qq, kv[:, :d], kv[:, d:])
             h = self._ln_lin(f"{n}.n3", f"{n}.ff.0", q)
-            q = q + self._lin(f"{n}.ff.2", _relu(h))
+            q = q + self._lin(f"{n}.ff.2", relu(h))
         cls = self._mlp("heads.cls", q)[:, 0]
         Y = self.anchor_disp + self._mlp("heads.reg", q).reshape(self.N, self.T, 2)
         return q, cls, Y
@@ -374,7 +302,7 @@ class NumpyNetwork:
         r = min(n_valid / c["K0"], 1.0)
         if st == "full":
             dm = np.where(m[:, None], dsafe, F32(1e4)).min(0)
-            r = F32(r) * _sigmoid((F32(c["d0"]) - dm) / F32(c["gamma_d"]))
+            r = F32(r) * sigmoid((F32(c["d0"]) - dm) / F32(c["gamma_d"]))
         else:
             r = np.full(M, r, F32)
         if n_valid == 0:  # eq. 15: exactly Q when no entry is valid
@@ -383,8 +311,8 @@ class NumpyNetwork:
         Z = np.concatenate([hist_tok, Q[None]], 0).transpose(1, 0, 2)  # (M, K + 1, d)
         H = self._temporal(Z)
         dQ = np.tanh(H - Q)
-        gate = (_sigmoid(self.p["ssmq.g_global"]) * r[:, None]
-                * _sigmoid(self._lin("ssmq.cand_gate", np.concatenate([Q, H], -1))) * F32(c["res_scale"]))
+        gate = (sigmoid(self.p["ssmq.g_global"]) * r[:, None]
+                * sigmoid(self._lin("ssmq.cand_gate", np.concatenate([Q, H], -1))) * F32(c["res_scale"]))
         U = gate * dQ
         lim = F32(c["rho"]) * np.linalg.norm(Q, axis=-1, keepdims=True)
         U = U * np.minimum(lim / (np.linalg.norm(U, axis=-1, keepdims=True) + F32(1e-12)), F32(1.0))
@@ -408,14 +336,14 @@ class NumpyNetwork:
         out = p[f"{name}.conv.bias"] + up[:, 0:L] * w[:, 0]
         for j in range(1, kc):
             out = out + up[:, j:j + L] * w[:, j]
-        u = _silu(out)
+        u = silu(out)
         A = -np.exp(p[f"{name}.A_log"])  # (d_in, N)
         selective = f"{name}.x_proj.weight" in p
         if selective:
             dbc = self._lin(f"{name}.x_proj", u)
             ns = A.shape[1]
             r = dbc.shape[-1] - 2 * ns
-            dt = _softplus(self._lin(f"{name}.dt_proj", dbc[..., :r]))
+            dt = softplus(self._lin(f"{name}.dt_proj", dbc[..., :r]))
             Bm, Cm = dbc[..., r:r + ns], dbc[..., r + ns:]
         else:
             dt = np.broadcast_to(np.exp(p[f"{name}.dt_log"]), u.shape)
@@ -433,7 +361,7 @@ class NumpyNetwork:
                     ys.append((hs * p[f"{name}.C"]).sum(-1))
         if last_only:
             x, u, z = x[:, -1:], u[:, -1:], z[:, -1:]
-        yy = (np.stack(ys, 1) + u * p[f"{name}.D"]) * _silu(z)
+        yy = (np.stack(ys, 1) + u * p[f"{name}.D"]) * silu(z)
         return x + self._lin(f"{name}.out_proj", yy)
 
     # -- FM-Ref --
@@ -455,7 +383,7 @@ class NumpyNetwork:
                 x = x + F32(0.5) * (v + v2) / F32(S)
             else:
                 x = x + v / F32(S)
-        eta = F32(self.fm["eta_min"]) + F32(self.fm["eta_max"]) * _sigmoid(self.p["fmref.g_flow"])
+        eta = F32(self.fm["eta_min"]) + F32(self.fm["eta_max"]) * sigmoid(self.p["fmref.g_flow"])
         return s * (x0 + eta * (x - x0))
 
     def _fm_const(self):
@@ -476,11 +404,11 @@ class NumpyNetwork:
             f = np.exp(F32(-math.log(1000.0)) * np.arange(half, dtype=F32) / F32(half))
             a = F32(tau) * F32(1000.0) * f
             e = np.concatenate([np.sin(a), np.cos(a)])
-            zt = self._lin("fmref.phi_tau.2", _silu(self._lin("fmref.phi_tau.0", e)))
+            zt = self._lin("fmref.phi_tau.2", silu(self._lin("fmref.phi_tau.0", e)))
             zt = self._flow_cache[tau] = zt @ self._w("fmref.mlp.0")[0][2 * d:]
-        pre = _mm(x, self._flow_cache["x"])
+        pre = mm(x, self._flow_cache["x"])
         pre += fixed
         pre += zt
-        h = self._lin("fmref.mlp.2", _silu(pre))
+        h = self._lin("fmref.mlp.2", silu(pre))
         h = self._enc_layer("fmref.trans", self._ln("fmref.ln", h))
-        return self._lin("fmref.vel.2", _silu(self._lin("fmref.vel.0", h)))
+        return self._lin("fmref.vel.2", silu(self._lin("fmref.vel.0", h)))

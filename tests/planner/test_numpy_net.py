@@ -176,17 +176,3 @@ def test_the_batch_preloads_torch_exactly_for_the_torch_engine(opts):
     assert ("planner.traced" in preload_modules(["pdm", f"momadv2:{opts}"])) == uses_torch(opts)
     assert preload_modules(["pdm", "idm"]) == ()
 
-
-@pytest.mark.parametrize("n", [1, 2, 3, 5, 7, 20])
-def test_the_point_maxima_and_relu_are_numpys(n):
-    """The halving tree over a polyline's points and the in-place ReLU (against zeros where the array is large)
-    give numpy's own max over the axis and maximum with 0, bit for bit, whatever the number of points."""
-    from planner.numpy_net import _max_points, _relu
-
-    rng = np.random.default_rng(n)
-    h = rng.standard_normal((64, n, 64)).astype(np.float32)
-    assert np.array_equal(_max_points(h), h.max(1))
-    assert np.array_equal(_max_points(h, keepdims=True), h.max(1, keepdims=True))
-    for shape in [(3, 5), (1280, 64)]:  # below and above the size that takes the zeros
-        x = rng.standard_normal(shape).astype(np.float32)
-        assert np.array_equal(_relu(x.copy()), np.maximum(x, 0))
