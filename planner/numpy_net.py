@@ -372,32 +372,32 @@ class NumpyNetwork:
         # the velocity MLP's first Linear on [phi_q(q), phi_x(x) + step_emb, phi_tau(tau)] is a sum of one Linear per
         # part: q's and the step embedding's are the same at every flow step (once a plan), tau's once per flow time,
         # and phi_x folds into x's (a (2, d) map), instead of a (M, T, 3d) concatenation a step (float32 rounding)
-        w0, b0 = self._w("fmref.mlp.0")
-        d = self.d
-        fixed = (self._lin("fmref.phi_q", q) @ w0[:d])[:, None] + self._fm_const()
+        const, x_map = self._fm_const()
+        fixed = (self._lin("fmref.phi_q", q) @ self._w("fmref.mlp.0")[0][:self.d])[:, None] + const
         x = x0
         for tk in [(k + 0.5) / S for k in range(S)]:
-            v = self._velocity(fixed, x, tk)
+            v = self._velocity(fixed, x_map, x, tk)
             if solver == "heun":  # trapezoidal predictor-corrector over the same step
-                v2 = self._velocity(fixed, x + v / F32(S), min(tk + 1.0 / S, 1.0))
+                v2 = self._velocity(fixed, x_map, x + v / F32(S), min(tk + 1.0 / S, 1.0))
                 x = x + F32(0.5) * (v + v2) / F32(S)
             else:
                 x = x + v / F32(S)
         eta = F32(self.fm["eta_min"]) + F32(self.fm["eta_max"]) * sigmoid(self.p["fmref.g_flow"])
         return s * (x0 + eta * (x - x0))
 
-    def _fm_const(self):
-        """(T, d): the velocity MLP's first Linear of phi_x's bias + the step embedding, plus its own bias."""
-        c = self._flow_cache.get("const")
-        if c is None:
+    def _fm_const(self) -> tuple:
+        """The velocity MLP's first Linear, its weight-only parts: (T, d) of phi_x's bias + the step embedding plus its
+        own bias, and the (2, d) map of x through phi_x's weight."""
+        out = self._flow_cache.get("const")
+        if out is None:
             w0, b0 = self._w("fmref.mlp.0")
-            d = self.d
-            c = self._flow_cache["const"] = (self.p["fmref.phi_x.bias"] + self.p["fmref.step_emb"][0]) @ w0[d:2 * d] + b0
-            self._flow_cache["x"] = self.wt["fmref.phi_x"] @ w0[d:2 * d]  # (2, d)
-        return c
+            wx = w0[self.d:2 * self.d]
+            out = self._flow_cache["const"] = ((self.p["fmref.phi_x.bias"] + self.p["fmref.step_emb"][0]) @ wx + b0,
+                                               self.wt["fmref.phi_x"] @ wx)
+        return out
 
-    def _velocity(self, fixed, x, tau: float):
-        """The flow's velocity (M, T, 2) at x (M, T, 2) and flow time tau; fixed (M, T, d): refine's per-plan part."""
+    def _velocity(self, fixed, x_map, x, tau: float):
+        """The flow's velocity (M, T, 2) at x (M, T, 2) and flow time tau; fixed (M, T, d) and x_map (2, d): refine's."""
         zt = self._flow_cache.get(tau)
         if zt is None:  # phi_tau of the time embedding through the MLP's first Linear: a constant per flow time
             half, d = self.d // 2, self.d
@@ -406,7 +406,7 @@ class NumpyNetwork:
             e = np.concatenate([np.sin(a), np.cos(a)])
             zt = self._lin("fmref.phi_tau.2", silu(self._lin("fmref.phi_tau.0", e)))
             zt = self._flow_cache[tau] = zt @ self._w("fmref.mlp.0")[0][2 * d:]
-        pre = mm(x, self._flow_cache["x"])
+        pre = mm(x, x_map)
         pre += fixed
         pre += zt
         h = self._lin("fmref.mlp.2", silu(pre))
