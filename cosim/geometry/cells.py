@@ -17,7 +17,8 @@ then cuts the cell into two sides each wholly inside or wholly outside (no other
 :func:`classify_cells` decides once which side is inside (by its centre, as the interior scan found it, or by
 the exact test at a corner where the line passes by the centre: :func:`corner_sides`), and a point there
 needs only the side of that one line and the boundary rule for that edge (:func:`half_plane_inside`): the
-exact test's answer, as both are exact away from the edge and share its boundary rule at the edge.
+exact test's answer, as both are exact away from the edge and share its boundary rule at the edge. Cells two edges
+come near are decided in :mod:`cosim.geometry.corners`.
 """
 
 from __future__ import annotations
@@ -93,9 +94,9 @@ def row_bands(y0: np.ndarray, y1: np.ndarray, edge_poly: np.ndarray, origin: np.
 
 
 def _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, margin_m
-             ) -> tuple[np.ndarray, np.ndarray]:
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Codes ``key * n_poly + poly`` (unique, sorted) of the cells each edge passes within margin_m of, and per code
-    its only such edge (-1 where several are).
+    its only such edge (-1 where several are) and its two such edges, lower index first (-1 where not two).
 
     Per edge, per grid column its x-range (grown by the margin) meets: the y-range of the edge's part
     inside that column strip, grown by the margin, gives the rows. Exact for a square margin, which
@@ -127,7 +128,10 @@ def _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, 
     np.not_equal(codes[1:], codes[:-1], out=first[1:])
     start = np.flatnonzero(first)
     n_edges = np.diff(np.append(start, codes.shape[0]))
-    return codes[start], np.where(n_edges == 1, edge[start], -1)
+    second = edge[np.minimum(start + 1, codes.shape[0] - 1)]
+    two = n_edges == 2
+    return (codes[start], np.where(n_edges == 1, edge[start], -1),
+            np.where(two, np.minimum(edge[start], second), -1), np.where(two, np.maximum(edge[start], second), -1))
 
 
 def _interior_cells(x0, y0, y1, dx, dy, edge_poly, n_poly, origin, cell_m, n_cols, n_rows):
@@ -159,12 +163,13 @@ def _interior_cells(x0, y0, y1, dx, dy, edge_poly, n_poly, origin, cell_m, n_col
 
 def classify_cells(offsets: np.ndarray, edges: tuple, x1: np.ndarray, origin: np.ndarray, cell_m: float,
                    n_cols: int, n_rows: int, eps_m: float
-                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Registered (cell key, polygon, full, edge, side) entries ``(M,)`` each, sorted by key then polygon. edge: the
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Registered (cell key, polygon, full, edge, side, pair) entries ``(M,)`` each, sorted by key then polygon. edge: the
     only edge of the polygon that comes near a touched cell (-1 for a full cell or where several do); side: int8,
     +1 where the cell's inside is left of that edge's line (the cross product of the edge and the point, from the
     edge's start, is positive), -1 right, 0 undecided (:func:`corner_sides` decides those: the line passes within
-    the margin of the cell's centre) or no such edge.
+    the margin of the cell's centre) or no such edge; pair ``(M, 2)``: the two edges of the polygon that come near a
+    touched cell where exactly two do (:func:`cosim.geometry.corners.two_edge_tables` decides those), else -1.
 
     offsets ``(P+1,)``; edges as in :func:`even_odd_inside` and the edge ends' x1."""
     x0, y0, y1, dx, dy, len2 = edges
@@ -172,10 +177,10 @@ def classify_cells(offsets: np.ndarray, edges: tuple, x1: np.ndarray, origin: np
     n_poly = counts.shape[0]
     empty = np.zeros(0, np.int64)
     if x0.shape[0] == 0:
-        return empty, empty, np.zeros(0, bool), empty, np.zeros(0, np.int8)
+        return empty, empty, np.zeros(0, bool), empty, np.zeros(0, np.int8), np.zeros((0, 2), np.int64)
     edge_poly = np.repeat(np.arange(n_poly), counts)
     margin = cell_margin_m(eps_m, cell_m)
-    touched, edge = _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, margin)
+    touched, edge, pa, pb = _touched(x0, y0, x1, y1, edge_poly, n_poly, origin, cell_m, n_cols, n_rows, margin)
     interior = _interior_cells(x0, y0, y1, dx, dy, edge_poly, n_poly, origin, cell_m, n_cols, n_rows)
     # a one-edge cell's side: that of its centre, inside or not as the interior scan found it, where the centre is
     # clear of the edge's line (then only that line separates it from any other point of the cell)
@@ -199,9 +204,10 @@ def classify_cells(offsets: np.ndarray, edges: tuple, x1: np.ndarray, origin: np
     full = np.concatenate([np.zeros(touched.shape[0], bool), np.ones(full_codes.shape[0], bool)])
     edge = np.concatenate([edge, np.full(full_codes.shape[0], -1, edge.dtype)])
     side = np.concatenate([side, np.zeros(full_codes.shape[0], np.int8)])
+    pair = np.concatenate([np.stack([pa, pb], 1), np.full((full_codes.shape[0], 2), -1, pa.dtype)])
     order = np.argsort(codes, kind="stable")
-    codes, full, edge, side = codes[order], full[order], edge[order], side[order]
-    return codes // n_poly, codes % n_poly, full, edge, side
+    codes, full, edge, side, pair = codes[order], full[order], edge[order], side[order], pair[order]
+    return codes // n_poly, codes % n_poly, full, edge, side, pair
 
 
 def corner_sides(keys: np.ndarray, polys: np.ndarray, edge: np.ndarray, index_edges: tuple, band: tuple,

@@ -6,8 +6,10 @@ registers each polygon in the cells of a uniform ``cell_m`` grid that it fills o
 neighbourhood its boundary crosses (sparse: only occupied cells are stored; see
 :mod:`cosim.geometry.cells`). A point in a filled cell is inside without a test; a point in a cell
 that one edge of the polygon crosses is inside by the side of that edge's line decided when the index
-was built (and the boundary rule for that edge); only the pairs whose cell several edges come near run
-the even-odd crossing-number test, vectorised over all (candidate pair × edge) rows at once.
+was built (and the boundary rule for that edge); one in a cell two edges come near (a corner) by its sides
+of the two lines, whose four answers the build decided (:mod:`cosim.geometry.corners`); only the pairs whose
+cell more edges come near run the even-odd crossing-number test, vectorised over all (candidate pair × edge)
+rows at once.
 
 Semantics match ``shapely`` ``contains`` (as used by NAVSIM's ``shapely.vectorized.contains``):
 a point is reported only if it is *strictly* inside; a point within ``boundary_eps_m`` of any edge
@@ -28,6 +30,7 @@ import numpy as np
 from cosim.arrays import unique
 from cosim.geometry.cells import (cell_margin_m, classify_cells, corner_sides, even_odd_inside, half_plane_inside,
                                   ragged_arange as _ragged_arange, row_bands)
+from cosim.geometry.corners import two_edge_inside, two_edge_tables
 
 __all__ = ["Membership", "PolygonIndex"]
 
@@ -143,7 +146,9 @@ class PolygonIndex:
         cell_polys: ``(M,)`` int64 polygon ids per cell, ascending within a cell.
         cell_full: ``(M,)`` bool: the polygon fills that cell (every point strictly inside).
         cell_edge, cell_side: ``(M,)`` the polygon's only edge near that cell and the side of its line that is
-            inside (+1 left, -1 right), or 0 where the exact test decides (cosim.geometry.cells.classify_cells).
+            inside (+1 left, -1 right; cosim.geometry.cells.classify_cells), 2 where two edges are near (cell_edge
+            and cell_edge2) and cell_table's bits answer (cosim.geometry.corners), or 0 where the exact test decides.
+        cell_edge2, cell_table: ``(M,)`` the second near edge and the table of a two-edge entry (0 elsewhere).
         cell_start: ``(n_rows * n_cols + 1,)`` CSR offsets of every cell of the grid into
             ``cell_polys`` when the grid has at most DENSE_CELLS cells (else empty: a sorted search).
         band_keys, band_offsets, band_edges: CSR of the edges of polygon p that a point in grid row r
@@ -172,6 +177,8 @@ class PolygonIndex:
     cell_full: np.ndarray
     cell_edge: np.ndarray
     cell_side: np.ndarray
+    cell_edge2: np.ndarray
+    cell_table: np.ndarray
     cell_start: np.ndarray
     band_keys: np.ndarray
     band_offsets: np.ndarray
@@ -247,8 +254,8 @@ class PolygonIndex:
         n_rows = int(np.floor(extent[1] / cell_m)) + 1
         edges = (x0, y0, y1, dx, dy, len2)
         if classified is None:
-            keys, entry_poly, full, entry_edge, side = classify_cells(offsets, edges, x1, origin, cell_m, n_cols,
-                                                                      n_rows, boundary_eps_m)
+            keys, entry_poly, full, entry_edge, side, pair = classify_cells(offsets, edges, x1, origin, cell_m, n_cols,
+                                                                            n_rows, boundary_eps_m)
             cell_keys, first = np.unique(keys, return_index=True)
             cell_offsets = np.concatenate([first, [keys.shape[0]]]).astype(np.int64)
             edge_poly = np.repeat(np.arange(n_poly), counts)
@@ -256,17 +263,23 @@ class PolygonIndex:
             band_keys, b_first = np.unique(b_keys, return_index=True)
             band_offsets = np.concatenate([b_first, [b_keys.shape[0]]]).astype(np.int64)
             band_start = _dense_starts(b_keys, n_poly * n_rows)
+            lookup = (lambda k: _csr_slots(band_start, band_keys, band_offsets, k), b_edges)
             todo = np.flatnonzero((entry_edge >= 0) & (side == 0))  # the line passes by the cell's centre
             if todo.shape[0]:
-                side[todo] = corner_sides(keys[todo], entry_poly[todo], entry_edge[todo], edges,
-                                          (lambda k: _csr_slots(band_start, band_keys, band_offsets, k), b_edges),
+                side[todo] = corner_sides(keys[todo], entry_poly[todo], entry_edge[todo], edges, lookup,
                                           origin, cell_m, n_cols, n_rows, boundary_eps_m)
+            two = np.flatnonzero(pair[:, 0] >= 0)
+            edge2, table = np.zeros(keys.shape[0], np.int64), np.zeros(keys.shape[0], np.uint8)
+            tab, ok = two_edge_tables(keys[two], entry_poly[two], pair[two, 0], pair[two, 1], edges, (x1, y1), lookup,
+                                      origin, cell_m, n_cols, n_rows, boundary_eps_m)
+            two = two[ok]
+            side[two], entry_edge[two], edge2[two], table[two] = 2, pair[two, 0], pair[two, 1], tab[ok]
             entry_edge = np.where(side != 0, entry_edge, 0)
         else:  # the CSR arrays as classified() gave them; the sorted entry keys are their runs
-            kinds = {"cell_full": bool, "cell_side": np.int8}
+            kinds = {"cell_full": bool, "cell_side": np.int8, "cell_table": np.uint8}
             c = {k: np.asarray(v).astype(kinds.get(k, np.int64)) for k, v in classified.items()}
             cell_keys, cell_offsets, entry_poly, full = c["cell_keys"], c["cell_offsets"], c["cell_polys"], c["cell_full"]
-            entry_edge, side = c["cell_edge"], c["cell_side"]
+            entry_edge, side, edge2, table = c["cell_edge"], c["cell_side"], c["cell_edge2"], c["cell_table"]
             band_keys, band_offsets, b_edges = c["band_keys"], c["band_offsets"], c["band_edges"]
             keys = np.repeat(cell_keys, np.diff(cell_offsets))
             b_keys = np.repeat(band_keys, np.diff(band_offsets))
@@ -294,6 +307,8 @@ class PolygonIndex:
             cell_full=_readonly(full),
             cell_edge=_readonly(entry_edge.astype(np.int64)),
             cell_side=_readonly(side.astype(np.int8)),
+            cell_edge2=_readonly(edge2.astype(np.int64)),
+            cell_table=_readonly(table.astype(np.uint8)),
             cell_start=_readonly(_dense_starts(keys, n_cols * n_rows)),
             band_keys=_readonly(band_keys.astype(np.int64)),
             band_offsets=_readonly(band_offsets),
@@ -305,8 +320,8 @@ class PolygonIndex:
         """What build(classified=) needs to skip the classification: the cell and band CSR arrays, as int32
         where they fit (half the bytes on disk; the rest of the index is cheap to rebuild from the polygons)."""
         out = {}
-        for k in ("cell_keys", "cell_offsets", "cell_polys", "cell_full", "cell_edge", "cell_side", "band_keys",
-                  "band_offsets", "band_edges"):
+        for k in ("cell_keys", "cell_offsets", "cell_polys", "cell_full", "cell_edge", "cell_side", "cell_edge2",
+                  "cell_table", "band_keys", "band_offsets", "band_edges"):
             v = getattr(self, k)
             small = v.dtype == np.int64 and (v.size == 0 or (v.min() >= 0 and v.max() < 2 ** 31))
             out[k] = v.astype(np.int32) if small else v
@@ -380,13 +395,20 @@ class PolygonIndex:
         has one (nearly every pair on a road map), else by the band's exact test."""
         px, py = pts[:, 0][cand_pt], pts[:, 1][cand_pt]  # a column view gathers faster than pts[idx, 0]
         side = self.cell_side[slot]
-        quick = side != 0
-        if quick.all():
+        one = side * side == 1
+        if one.all():
             return half_plane_inside(px, py, self.cell_edge[slot], side, self._edges(), self.boundary_eps_m)
         out = np.empty(cand_pt.shape[0], bool)
-        q, rest = np.flatnonzero(quick), np.flatnonzero(~quick)
+        q = np.flatnonzero(one)
         out[q] = half_plane_inside(px[q], py[q], self.cell_edge[slot[q]], side[q], self._edges(), self.boundary_eps_m)
-        out[rest] = self._band_inside(px[rest], py[rest], cand_poly[rest])
+        two = np.flatnonzero(side == 2)
+        if two.shape[0]:
+            s2 = slot[two]
+            out[two] = two_edge_inside(px[two], py[two], self.cell_edge[s2], self.cell_edge2[s2], self.cell_table[s2],
+                                       self._edges(), self.boundary_eps_m)
+        rest = np.flatnonzero(side == 0)
+        if rest.shape[0]:
+            out[rest] = self._band_inside(px[rest], py[rest], cand_poly[rest])
         return out
 
     def query(self, points: np.ndarray, poly_mask: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
