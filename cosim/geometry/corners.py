@@ -11,7 +11,10 @@ line's chord through the cell lies on its edge, or the edge's far end and its ne
 
 The index asks the exact test once per region at a point of it in the grown cell, clear of both lines, and keeps the
 four answers as bits; a query point then needs two cross products, a bit and the two edges' boundary rule
-(:func:`two_edge_inside`). A region that meets the grown cell (one of its vertices there, to rounding) without such a
+(:func:`two_edge_inside`). At a corner (the edge A ending at the vertex V where B starts, the turn det = A x B not 0)
+one test answers all four regions: crossing A or B flips the answer and crossing a line beyond V does not, and with
+c_B = -t det on A before V, c_A = -t det on B after V (t > 0), the two edges bound the region of sides (s, s),
+s = det < 0, from the three others, which answer alike. A region that meets the grown cell (one of its vertices there, to rounding) without such a
 point (a sliver) leaves the entry to the exact test, as do entries with a zero-length edge.
 """
 
@@ -88,9 +91,18 @@ def two_edge_tables(keys: np.ndarray, polys: np.ndarray, e1: np.ndarray, e2: np.
     # polygons have): the regions of the mixed patterns are that line itself, every point of which in the cell lies
     # on one of the two edges (the boundary rule answers). Not a spike (the line beyond its tip is on neither edge).
     x1, y1 = ends
-    joint = ((x1[e1] == x0[e2]) & (y1[e1] == y0[e2])) | ((x1[e2] == x0[e1]) & (y1[e2] == y0[e1]))
-    on = joint & (dx[e1] * dy[e2] - dy[e1] * dx[e2] == 0.0) & (dx[e1] * dx[e2] + dy[e1] * dy[e2] > 0.0)
-    decided[:] = (len2[e1] > 0) & (len2[e2] > 0)
+    a1 = (x1[e1] == x0[e2]) & (y1[e1] == y0[e2])  # e1 ends where e2 starts
+    a2 = (x1[e2] == x0[e1]) & (y1[e2] == y0[e1])
+    turn = dx[e1] * dy[e2] - dy[e1] * dx[e2]
+    on = (a1 | a2) & (turn == 0.0) & (dx[e1] * dx[e2] + dy[e1] * dy[e2] > 0.0)
+    # a corner (the two edges meet at a vertex at an angle): crossing an edge flips the answer and crossing a line
+    # beyond the vertex does not, so the region on the sides (s, s) differs from the other three, s: the turn from
+    # the edge that ends at the vertex to the one that starts there is clockwise (the module's docstring); one exact
+    # test answers all four
+    det = np.where(a1, turn, -turn)
+    corner = (a1 != a2) & (np.abs(det) > 1e-9 * norm[0] * norm[1])
+    odd = np.where(det < 0.0, 3, 0).astype(np.uint8)
+    tested, all_clear = np.zeros(k, bool), np.ones(k, bool)
     pts, owner, bit = [], [], []
     for b, (s, (b1, b2)) in enumerate(zip(sides, _PATTERNS)):
         n = s.sum(1)
@@ -103,16 +115,23 @@ def two_edge_tables(keys: np.ndarray, polys: np.ndarray, e1: np.ndarray, e2: np.
         for (lx, ly, ldx, ldy), nm, want in zip(lines, norm, (b1, b2)):
             c = (px - lx) * ldy - (py - ly) * ldx
             clear &= (c > clear_m * nm) if want else (c < -clear_m * nm)
-        decided &= clear | ~present
-        use = np.flatnonzero(clear)
+        all_clear &= clear | ~present
+        use = np.flatnonzero(clear & ~(corner & tested))  # a corner's first region with a test point only
+        tested |= clear
         pts.append(np.c_[px[use], py[use]])
         owner.append(use)
         bit.append(np.full(use.shape[0], b, np.uint8))
+    decided[:] = (len2[e1] > 0) & (len2[e2] > 0) & np.where(corner, tested, all_clear)
     pts, owner, bit = np.concatenate(pts), np.concatenate(owner), np.concatenate(bit)
     # the test point lies within the margin of the cell, so of its row: the row's band holds every edge it can meet
     start, count = lookup(polys[owner] * n_rows + row[owner])
     inside = even_odd_inside(pts[:, 0], pts[:, 1], start, count, band_edges, index_edges, eps_m)
-    np.bitwise_or.at(table, owner[inside], (np.uint8(1) << bit[inside]).astype(np.uint8))
+    at = corner[owner]
+    o, r = owner[~at], inside[~at]
+    np.bitwise_or.at(table, o[r], (np.uint8(1) << bit[~at][r]).astype(np.uint8))
+    o = owner[at]
+    rest = inside[at] != (bit[at] == odd[o])  # the three regions' answer
+    table[o] = np.where(rest, np.uint8(15), np.uint8(0)) ^ (np.uint8(1) << odd[o])
     return table, decided
 
 
