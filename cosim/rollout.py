@@ -13,7 +13,7 @@ from typing import Callable
 import numpy as np
 
 from cosim.control import StateIndex as S
-from cosim.control import fit_reference_profiles, make_state, plan_to_reference
+from cosim.control import make_state, plan_to_reference
 from cosim.control.single import SingleTracker
 from cosim.errors import InputError
 from cosim.map.netmap import MapData
@@ -161,8 +161,7 @@ class _Loop:
             t2 = time.perf_counter()
             self.ref = plan_to_reference(self.state, poses, dt_plan, cfg.tracking_horizon_s, cfg.step_s)[None]
             # floats, the plan's steps until the next frame in one pass
-            self.tracker = SingleTracker(self.ref[0], fit_reference_profiles(self.ref, cfg.step_s),
-                                         chunk_steps=cfg.plan_every_steps)
+            self.tracker = SingleTracker.for_plan(self.ref[0], cfg.step_s, chunk_steps=cfg.plan_every_steps)
             self.k_in_plan = 0
             self.stage["fit"] += time.perf_counter() - t2
         self.log.frames.append(FrameRecord(self.frame_id, prev_id, step, snap.time_s, obs.command, self.progress,

@@ -46,7 +46,6 @@ Implementation notes (same numbers as NAVSIM's tracker, to ~1e-13 on the states;
 
 from __future__ import annotations
 
-from collections import deque
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -243,45 +242,12 @@ def _tridiagonal_floats(a: list, rhs: list, w: float) -> list:
     return out
 
 
-# The last few small batches' fits, each row by its bytes. The rollout fits its plan's reference alone just after the
-# planner tracked the same reference among its proposals (PDM-Closed's and MomADv2's rules: the chosen plan is one of
-# them, bit for bit); a row's profiles are its own whatever it is batched with (row_product, the float and array
-# curvature paths: tests/control/test_lqr.py), so that fit is found here. Large batches (the EP reference's) are
-# never asked again and are not kept.
-_RECENT_BATCH_MAX = 16
-_RECENT: deque = deque(maxlen=4)  # (dt_s, cfg, {row bytes: row}, ReferenceProfiles)
-
-
-def _recent_fit(poses: np.ndarray, dt_s: float, cfg: LQRConfig) -> ReferenceProfiles | None:
-    """One reference (1, T+1, 3) found among the kept batches' rows: its profiles (copies), else None."""
-    key = poses[0].tobytes()
-    for d, c, rows, prof in tuple(_RECENT):
-        i = rows.get(key)
-        if i is not None and d == dt_s and c == cfg:
-            return ReferenceProfiles(prof.velocity_mps[i:i + 1].copy(), prof.acceleration_mps2[i:i + 1].copy(),
-                                     prof.curvature_1pm[i:i + 1].copy(), prof.curvature_rate_1pms[i:i + 1].copy(), d)
-    return None
-
-
 def fit_reference_profiles(ref_poses: np.ndarray, dt_s: float, cfg: LQRConfig = LQRConfig()) -> ReferenceProfiles:
     """ref_poses (B, T+1, 3) [x, y, heading] at dt_s spacing -> fitted velocity / curvature profiles."""
     poses = np.asarray(ref_poses, dtype=np.float64)
     if poses.ndim != 3 or poses.shape[1] < 3 or poses.shape[2] != 3:
         raise ValueError(f"ref_poses must be (B, T+1>=3, 3), got {poses.shape}")
     dt_s = float(dt_s)
-    if poses.shape[0] == 1:
-        found = _recent_fit(poses, dt_s, cfg)
-        if found is not None:
-            return found
-    out = _fit(poses, dt_s, cfg)
-    if 1 < poses.shape[0] <= _RECENT_BATCH_MAX:  # kept as copies: what the caller does with its arrays is its own
-        kept = ReferenceProfiles(out.velocity_mps.copy(), out.acceleration_mps2.copy(), out.curvature_1pm.copy(),
-                                 out.curvature_rate_1pms.copy(), dt_s)
-        _RECENT.append((dt_s, cfg, {r.tobytes(): i for i, r in enumerate(poses)}, kept))
-    return out
-
-
-def _fit(poses: np.ndarray, dt_s: float, cfg: LQRConfig) -> ReferenceProfiles:
     diff = np.diff(poses, axis=1)  # (B, T, 3)
     n = diff.shape[1]
     head = poses[:, :-1, 2]

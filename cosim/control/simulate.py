@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import operator
+from collections import deque
 from itertools import chain
 
 import numpy as np
@@ -38,8 +39,31 @@ def simulate(
     init = np.broadcast_to(np.asarray(initial_states, dtype=np.float64), (b, N_STATE))
     profiles = fit_reference_profiles(ref, dt_s, lqr)
     tracking = TrackingReference(ref, profiles, lqr)  # the reference's share of every step, once
+    if 1 < b <= _RECENT_BATCH_MAX:
+        _RECENT.append((float(dt_s), lqr, {r.tobytes(): i for i, r in enumerate(ref)}, tracking))
     track = _track_floats if b <= FLOAT_LOOP_MAX_BATCH else _track
     return track(tracking, init, bicycle_step_s(dt_s), lqr, bicycle)
+
+
+# The last few small batches' tracking shares, each proposal by its reference's bytes. The rollout tracks the plan
+# its planner chose among proposals it had just tracked from the same state (PDM-Closed's and MomADv2's rules score
+# plans as executed, cosim.scoring.executed): its controller finds that proposal's share here (SingleTracker.for_plan)
+# instead of fitting and preparing it again (0.26 of 0.58 ms a plan, PDM-Closed on the junction). A proposal's fit
+# and share are its own whatever it is batched with (tests/control), so they are the same bits. The EP reference's
+# hundreds of proposals a call are never asked again and are not kept.
+_RECENT_BATCH_MAX = 16
+_RECENT: deque = deque(maxlen=4)  # (dt_s, lqr, {reference bytes: proposal}, TrackingReference)
+
+
+def recent_tracking(ref_poses: np.ndarray, dt_s: float, lqr: LQRConfig) -> tuple[TrackingReference, int] | None:
+    """(tracking share, proposal) of a reference (T+1, 3) among the last small batches simulate tracked at dt_s
+    with lqr, or None. The share is the batch's: read only."""
+    key = np.asarray(ref_poses, dtype=np.float64).tobytes()
+    for d, c, rows, tracking in tuple(_RECENT):
+        j = rows.get(key)
+        if j is not None and d == dt_s and c == lqr:
+            return tracking, j
+    return None
 
 
 # up to this many proposals, each is tracked on Python floats (~2.2 us a step) rather than all on numpy

@@ -3,7 +3,8 @@
 The closed loop tracks one plan at 10 Hz; numpy's per-call overhead on arrays of one vehicle cost
 ~0.2 ms a step. :class:`SingleTracker` holds one plan's reference (fitted once per plan by the
 batched :func:`~cosim.control.lqr.fit_reference_profiles`, its per-step share by
-:class:`~cosim.control.lqr.TrackingReference`) as floats and steps it with the float loop the rule
+:class:`~cosim.control.lqr.TrackingReference`, or for a plan its planner has just tracked among its proposals that
+proposal's share: :meth:`SingleTracker.for_plan`) as floats and steps it with the float loop the rule
 selection tracks small batches with (:func:`~cosim.control.simulate.track_float_steps`: the batched
 tracker's operations in its order), so its states are bit-identical to the batched tracker's
 (tests/control/test_single.py). The state it returned last is carried on as floats (its tangent of the
@@ -15,8 +16,8 @@ from __future__ import annotations
 import numpy as np
 
 from cosim.control.bicycle import BicycleConfig
-from cosim.control.lqr import LQRConfig, ReferenceProfiles, TrackingReference
-from cosim.control.simulate import float_constants, float_state, track_float_steps
+from cosim.control.lqr import LQRConfig, ReferenceProfiles, TrackingReference, fit_reference_profiles
+from cosim.control.simulate import float_constants, float_state, recent_tracking, track_float_steps
 
 
 class SingleTracker:
@@ -29,12 +30,14 @@ class SingleTracker:
     controller 42-55 -> 26-33 us a step, measured; ~16 us for one warm step in process). The same bits either
     way (tests/control/test_single.py)."""
 
-    def __init__(self, ref_poses: np.ndarray, profiles: ReferenceProfiles, lqr: LQRConfig = LQRConfig(),
-                 bicycle: BicycleConfig = BicycleConfig(), chunk_steps: int = 1):
+    def __init__(self, ref_poses: np.ndarray, profiles: ReferenceProfiles | None, lqr: LQRConfig = LQRConfig(),
+                 bicycle: BicycleConfig = BicycleConfig(), chunk_steps: int = 1,
+                 tracking: tuple[TrackingReference, int] | None = None):
         ref = np.asarray(ref_poses, dtype=np.float64).reshape(-1, 3)
-        self._tr = TrackingReference(ref[None], profiles, lqr)  # the reference's share, as the batched tracker has it
-        tr = self._tr
-        self._ref = [a[:, 0].tolist() for a in (tr.x, tr.y, tr.heading, tr.sin, tr.cos, tr.v_ref, tr.k0, tr.k1,
+        # the reference's share, as the batched tracker has it: its own, or (share, column) of a batch that has it
+        tr, j = (TrackingReference(ref[None], profiles, lqr), 0) if tracking is None else tracking
+        self._tr = tr
+        self._ref = [a[:, j].tolist() for a in (tr.x, tr.y, tr.heading, tr.sin, tr.cos, tr.v_ref, tr.k0, tr.k1,
                                                  tr.ka, tr.kb, tr.kc)]
         self._k_max = ref.shape[0] - 2  # the last reference step; later steps track it again, as the rollout asks
         self.lqr, self.bic = lqr, bicycle
@@ -43,6 +46,17 @@ class SingleTracker:
         self._ahead: list = []  # [(k, dt_s, state), ...] computed, not yet asked for (in order)
         self._last: np.ndarray | None = None  # the state returned last
         self._end: np.ndarray | None = None  # the last state computed; self._fs are its floats
+
+    @classmethod
+    def for_plan(cls, ref_poses: np.ndarray, dt_s: float, lqr: LQRConfig = LQRConfig(),
+                 bicycle: BicycleConfig = BicycleConfig(), chunk_steps: int = 1) -> "SingleTracker":
+        """The tracker of a plan's reference (T+1, 3) at dt_s: the share the planner's own tracking of it prepared
+        where it has one (cosim.control.simulate.recent_tracking), else fitted now; the same bits either way."""
+        found = recent_tracking(ref_poses, dt_s, lqr)
+        if found is not None:
+            return cls(ref_poses, None, lqr, bicycle, chunk_steps, tracking=found)
+        ref = np.asarray(ref_poses, dtype=np.float64).reshape(1, -1, 3)
+        return cls(ref[0], fit_reference_profiles(ref, dt_s, lqr), lqr, bicycle, chunk_steps)
 
     def step(self, state: np.ndarray, k: int, dt_s: float) -> np.ndarray:
         """The state (11,) after one step of dt_s tracking reference step k (read-only: the rollout's log and

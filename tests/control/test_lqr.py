@@ -267,50 +267,16 @@ def _fields(p):
     return (p.velocity_mps, p.acceleration_mps2, p.curvature_1pm, p.curvature_rate_1pms)
 
 
-def test_a_reference_fitted_alone_is_its_row_of_a_batch(monkeypatch):
-    # what the kept fits rest on (the rollout fits its plan alone after the planner fitted it among its proposals):
-    # a row's profiles do not depend on the batch, bit for bit, the exact route at the threshold included
+def test_a_reference_fitted_alone_is_its_row_of_a_batch():
+    # what the rollout's tracker rests on when it takes the planner's own tracking of its plan
+    # (cosim.control.simulate.recent_tracking): a row's profiles do not depend on the batch, bit for bit, NAVSIM's
+    # exact route at the stopping threshold included
     from cosim.control import lqr
 
     refs = _references(np.random.default_rng(12))
-    monkeypatch.setattr(lqr, "_RECENT", lqr.deque(maxlen=4))
     batch = fit_reference_profiles(refs, DT)
     assert np.any(np.abs(batch.velocity_mps[2] - 0.2) <= lqr._THRESHOLD_BAND_MPS)  # the exact route is taken
     for i in range(len(refs)):
-        lqr._RECENT.clear()
         alone = fit_reference_profiles(refs[i:i + 1], DT)
         for a, b in zip(_fields(alone), _fields(batch)):
             np.testing.assert_array_equal(a[0], b[i])
-
-
-def test_a_reference_of_a_recent_batch_is_answered_from_it(monkeypatch):
-    from cosim.control import lqr
-
-    refs = _references(np.random.default_rng(13))
-    monkeypatch.setattr(lqr, "_RECENT", lqr.deque(maxlen=4))
-    fitted = []
-    real_fit = lqr._fit
-    monkeypatch.setattr(lqr, "_fit", lambda p, d, c: fitted.append(p.shape[0]) or real_fit(p, d, c))
-    batch = fit_reference_profiles(refs, DT)
-    assert fitted == [len(refs)]
-    got = fit_reference_profiles(refs[4:5], DT)  # found: no fit
-    assert fitted == [len(refs)]
-    for a, b in zip(_fields(got), _fields(batch)):
-        np.testing.assert_array_equal(a[0], b[4])
-    got.velocity_mps[:] = -1.0  # the caller's arrays are its own
-    batch.curvature_1pm[:] = -1.0
-    again = fit_reference_profiles(refs[4:5], DT)
-    assert (again.velocity_mps > -1.0).all() and (again.curvature_1pm > -1.0).all()
-    # another reference (one bit off), another step or another config: fitted
-    off = refs[4:5].copy()
-    off[0, 7, 0] = np.nextafter(off[0, 7, 0], np.inf)
-    fit_reference_profiles(off, DT)
-    fit_reference_profiles(refs[4:5], 0.05)
-    fit_reference_profiles(refs[4:5], DT, LQRConfig(jerk_penalty=1e-3))
-    assert fitted == [len(refs), 1, 1, 1]
-    # a large batch (the EP reference's) is not kept
-    many = np.concatenate([refs] * 2)
-    lqr._RECENT.clear()
-    fit_reference_profiles(many, DT)
-    fit_reference_profiles(many[:1], DT)
-    assert fitted[-2:] == [len(many), 1]

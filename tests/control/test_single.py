@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from cosim.control import fit_reference_profiles, lqr_control, make_state, plan_to_reference, propagate
+from cosim.control.lqr import TrackingReference
 from cosim.control.single import SingleTracker
 
 
@@ -51,3 +52,63 @@ def test_the_state_it_returns_is_read_only():
     out = SingleTracker(ref[0], fit_reference_profiles(ref, 0.1)).step(st, 0, 0.1)
     with pytest.raises(ValueError):
         out[0] = 1.0
+
+
+def _proposals(rng, n=9):
+    st = make_state(rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-3, 3), rng.uniform(2, 12), 0.5)
+    plans = [_plan(rng, st, rng.uniform(0, 14), rng.uniform(-0.05, 0.05), 0.1) for _ in range(n)]
+    plans[1][:] = plans[1][0]  # a standing plan
+    return st, np.stack([plan_to_reference(st, p, 0.5, 4.0, 0.1) for p in plans])
+
+
+def test_a_plan_the_planner_tracked_is_tracked_with_its_share(monkeypatch):
+    # the rollout's tracker of a plan the planner had just tracked among its proposals (simulate, a small batch)
+    # takes that proposal's share and fits nothing; its states are the batch's, bit for bit
+    from cosim.control import simulate as sim_fn
+    import cosim.control.single as single
+    import sys
+
+    sim = sys.modules["cosim.control.simulate"]
+    monkeypatch.setattr(sim, "_RECENT", sim.deque(maxlen=4))
+    fits = []
+    real = single.fit_reference_profiles
+    monkeypatch.setattr(single, "fit_reference_profiles", lambda r, d, c: fits.append(r.shape[0]) or real(r, d, c))
+    st, refs = _proposals(np.random.default_rng(21))
+    states = sim_fn(refs, st, 0.1)
+    h = sys.modules["cosim.control.simulate"].bicycle_step_s(0.1)  # the bicycle step simulate takes (NAVSIM's)
+    for j in range(len(refs)):
+        found = SingleTracker.for_plan(refs[j], 0.1, chunk_steps=5)
+        a = st
+        for k in range(refs.shape[1] - 1):
+            a = found.step(a, k, h)
+            np.testing.assert_array_equal(a, states[j, k + 1])
+    for j in range(len(refs)):  # at the rollout's step, as the tracker fitted on its own
+        found, own = SingleTracker.for_plan(refs[j], 0.1, chunk_steps=5), SingleTracker(refs[j], real(refs[j:j + 1], 0.1))
+        a = b = st
+        for k in range(refs.shape[1] - 1):
+            a, b = found.step(a, k, 0.1), own.step(b, k, 0.1)
+            np.testing.assert_array_equal(a, b)
+    assert fits == []
+    # another reference (one bit off), another step, another config, a large batch (not kept): fitted
+    from cosim.control import LQRConfig
+
+    off = refs[3].copy()
+    off[9, 1] = np.nextafter(off[9, 1], np.inf)
+    SingleTracker.for_plan(off, 0.1)
+    SingleTracker.for_plan(refs[3], 0.05)
+    SingleTracker.for_plan(refs[3], 0.1, LQRConfig(jerk_penalty=1e-3))
+    sim._RECENT.clear()
+    sim_fn(np.concatenate([refs] * 2), st, 0.1)
+    SingleTracker.for_plan(refs[3], 0.1)
+    assert fits == [1, 1, 1, 1]
+
+
+def test_a_plan_tracked_alone_has_its_share_in_a_batch():
+    # the share a batch prepares for a proposal (cosim.control.lqr.TrackingReference) is the one it would have alone
+    st, refs = _proposals(np.random.default_rng(22))
+    batch = TrackingReference(refs, fit_reference_profiles(refs, 0.1))
+    names = ("x", "y", "heading", "sin", "cos", "v_ref", "k0", "k1", "ka", "kb", "kc")
+    for j in range(len(refs)):
+        alone = TrackingReference(refs[j:j + 1], fit_reference_profiles(refs[j:j + 1], 0.1))
+        for n in names:
+            np.testing.assert_array_equal(getattr(alone, n)[:, 0], getattr(batch, n)[:, j])
