@@ -14,8 +14,9 @@ four answers as bits; a query point then needs two cross products, a bit and the
 (:func:`two_edge_inside`). At a corner (the edge A ending at the vertex V where B starts, the turn det = A x B not 0)
 one test answers all four regions: crossing A or B flips the answer and crossing a line beyond V does not, and with
 c_B = -t det on A before V, c_A = -t det on B after V (t > 0), the two edges bound the region of sides (s, s),
-s = det < 0, from the three others, which answer alike. A region that meets the grown cell (one of its vertices there, to rounding) without such a
-point (a sliver) leaves the entry to the exact test, as do entries with a zero-length edge.
+s = det < 0, from the three others, which answer alike. A region that meets the grown cell (one of its vertices
+there, to rounding) without such a point (a sliver) leaves the entry to the exact test, as do entries with a
+zero-length edge.
 """
 
 from __future__ import annotations

@@ -83,7 +83,8 @@ def test_a_plan_the_planner_tracked_is_tracked_with_its_share(monkeypatch):
             a = found.step(a, k, h)
             np.testing.assert_array_equal(a, states[j, k + 1])
     for j in range(len(refs)):  # at the rollout's step, as the tracker fitted on its own
-        found, own = SingleTracker.for_plan(refs[j], 0.1, chunk_steps=5), SingleTracker(refs[j], real(refs[j:j + 1], 0.1))
+        found = SingleTracker.for_plan(refs[j], 0.1, chunk_steps=5)
+        own = SingleTracker(refs[j], real(refs[j:j + 1], 0.1))
         a = b = st
         for k in range(refs.shape[1] - 1):
             a, b = found.step(a, k, 0.1), own.step(b, k, 0.1)
