@@ -48,7 +48,7 @@ def simulate(
 # The last few small batches' tracking shares, each proposal by its reference's bytes. The rollout tracks the plan
 # its planner chose among proposals it had just tracked from the same state (PDM-Closed's and MomADv2's rules score
 # plans as executed, cosim.scoring.executed): its controller finds that proposal's share here (SingleTracker.for_plan)
-# instead of fitting and preparing it again (0.26 of 0.58 ms a plan, PDM-Closed on the junction). A proposal's fit
+# instead of fitting and preparing it again (0.35 of 0.60 ms a plan, PDM-Closed on the junction). A proposal's fit
 # and share are its own whatever it is batched with (tests/control), so they are the same bits. The EP reference's
 # hundreds of proposals a call are never asked again and are not kept.
 _RECENT_BATCH_MAX = 16
