@@ -16,7 +16,14 @@ import sys
 import tempfile
 import time
 
-import numpy as np
+from cosim.threads import blas_threads, single_thread
+
+if __name__ == "__main__":
+    # `make bench` times what `cosim sim` and the batch run: one BLAS thread, set before NumPy loads OpenBLAS (it
+    # had timed its in-process rollouts and MomADv2's latency with OpenBLAS's default, a thread per core)
+    single_thread()
+
+import numpy as np  # noqa: E402
 
 # (key, what, where in the results, op, target): every figure the performance issue names; a figure that
 # could not be measured (its planner failed, a step was skipped) is reported as MISSED, never dropped
@@ -334,7 +341,7 @@ def main(argv=None) -> int:
     # MomADv2 plans on numpy (planner.numpy_net): torch is never imported here (as in `cosim sim`, the recorder's
     # fork is cheaper in a process without it)
     res: dict = {"scenario": {"net": a.net, "routes": a.routes, "seconds": a.seconds, "seed": 0},
-                 "machine": {"cpus": os.cpu_count()}, "planners": {}}
+                 "machine": {"cpus": os.cpu_count(), "blas_threads": blas_threads()}, "planners": {}}
     tmp = tempfile.mkdtemp(prefix="cosim-bench-")
     try:
         return _bench(a, res, tmp)
@@ -525,7 +532,8 @@ def format_bench(res: dict) -> str:
     if all(sp):
         L.append("  machine's phase (start / end of the bench): a Python float loop "
                  f"{sp[0]['python_loop_ns']:.0f} / {sp[1]['python_loop_ns']:.0f} ns an iteration, a numpy call on 8 elements "
-                 f"{sp[0]['numpy_call_us']:.2f} / {sp[1]['numpy_call_us']:.2f} us")
+                 f"{sp[0]['numpy_call_us']:.2f} / {sp[1]['numpy_call_us']:.2f} us; NumPy's BLAS on "
+                 f"{res['machine'].get('blas_threads') or '?'} thread(s)")
     L.append(f"  {'planner':<10}{'sumo':>7}{'io':>7}{'obs/fr':>8}{'plan':>8}{'ctrl':>7}{'rec':>7}{'step':>7}{'x bare':>8}{'RTF':>8}")
     for p, r in res["planners"].items():
         if "error" in r:

@@ -7,12 +7,10 @@ import os
 import sys
 import time
 
-# One BLAS thread per process, set before NumPy loads OpenBLAS (a user's own setting wins): the evaluator's
-# matrices are small, and OpenBLAS's second thread spins on the core the expert reference, the scoring
-# beside the rollout or another batch worker needs (`cosim sim` junction 60 s with MomADv2, 4 alternating
-# pairs: CPU time 12.5 -> 9.7 s, the wait for the expert reference 0.9-1.4 -> 0.3-0.4 s, wall -9 %).
-for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_var, "1")
+from cosim.threads import single_thread
+
+# one BLAS thread per process, set before NumPy loads OpenBLAS (cosim.threads says why; a user's own setting wins)
+single_thread()
 
 from cosim import inputs  # noqa: E402
 from cosim.errors import InputError  # noqa: E402

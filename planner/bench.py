@@ -10,7 +10,12 @@ import argparse
 import sys
 import time
 
-import numpy as np
+from cosim.threads import single_thread
+
+if __name__ == "__main__":  # one BLAS thread, as `cosim sim` plans (set before NumPy loads OpenBLAS)
+    single_thread()
+
+import numpy as np  # noqa: E402
 
 
 def synthetic_obs(frame: int, rng, n_agents=32, n_polys=64):
@@ -35,7 +40,7 @@ def measure(opts: str = "", n: int = 300) -> dict:
     (no map here, so the learned choice) and the network alone (features to FM-Ref), p50/p90/p99 in ms."""
     from planner.agent import MomADv2Planner
 
-    p = MomADv2Planner.from_spec(opts)  # one thread: the torch engine sets it (MomADv2Planner.model)
+    p = MomADv2Planner.from_spec(opts)  # torch sets one thread (the engine); BLAS has the process's (main)
     rng = np.random.default_rng(0)
     obs = [synthetic_obs(i, rng) for i in range(n + 20)]
     p.reset(None, None, 0)

@@ -7,6 +7,7 @@ import subprocess
 import sys
 
 from cosim.bench import TARGET_SPECS
+from cosim.threads import SINGLE_THREAD_ENV
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -15,9 +16,11 @@ def test_bench_reports_every_target_and_a_failing_planner_as_missed(tmp_path):
     out = tmp_path / "bench.json"
     scratch = tmp_path / "tmp"
     scratch.mkdir()
+    # no thread setting of the caller's (the suite's own process may have set one): the bench sets its own
+    env = {k: v for k, v in os.environ.items() if k not in SINGLE_THREAD_ENV} | {"TMPDIR": str(scratch)}
     r = subprocess.run([sys.executable, "-m", "cosim.bench", "--seconds", "6", "--planners", "pdm,idm,momadv2:ckpt=absent.pt",
                         "--no-scaling", "--repeat", "2", "--whole-seconds", "3,5", "--out", str(out)],
-                       cwd=ROOT, capture_output=True, text=True, timeout=600, env=dict(os.environ, TMPDIR=str(scratch)))
+                       cwd=ROOT, capture_output=True, text=True, timeout=600, env=env)
     assert r.returncode == 0, r.stderr[-2000:]
     assert not any(p.name.startswith(("cosim-bench-", "tmp")) for p in scratch.iterdir())  # its rollouts are not kept
     res = json.loads(out.read_text())
@@ -48,5 +51,8 @@ def test_bench_reports_every_target_and_a_failing_planner_as_missed(tmp_path):
         speed = res["machine"][when]
         assert speed["python_loop_ns"] > 0 and speed["numpy_call_us"] > 0, when
     assert "machine's phase (start / end of the bench)" in text
+    # it times what `cosim sim` and the batch run: NumPy's BLAS on one thread
+    if (os.cpu_count() or 1) > 1:
+        assert res["machine"]["blas_threads"] == 1 and "BLAS on 1 thread" in text
     # where scoring's time goes: the EP reference (PDM-Closed re-planned at every frame) beside the whole
     assert res["scoring"]["score_reference_ms"] > 0 and "for the EP reference" in text

@@ -14,7 +14,7 @@ import signal
 import time
 from multiprocessing.connection import wait
 
-from cosim.batch.threads import SINGLE_THREAD_ENV
+from cosim.threads import SINGLE_THREAD_ENV
 
 PRELOAD_ENV = "COSIM_BATCH_PRELOAD"  # extra modules for the forkserver to import (see cosim.batch._preload)
 

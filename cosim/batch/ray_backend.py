@@ -15,7 +15,7 @@ import logging
 import os
 import time
 
-from cosim.batch.threads import SINGLE_THREAD_ENV
+from cosim.threads import SINGLE_THREAD_ENV
 from cosim.errors import InputError
 
 _remote = None

@@ -16,7 +16,7 @@ import tempfile
 import time
 import traceback
 
-from cosim.batch.threads import single_thread
+from cosim.threads import single_thread
 from cosim.errors import InputError
 from cosim.inputs import net_name
 from cosim.random_trips import GENERATED
