@@ -19,8 +19,7 @@ import time
 from cosim.threads import blas_threads, single_thread
 
 if __name__ == "__main__":
-    # `make bench` times what `cosim sim` and the batch run: one BLAS thread, set before NumPy loads OpenBLAS (it
-    # had timed its in-process rollouts and MomADv2's latency with OpenBLAS's default, a thread per core)
+    # `make bench` times what `cosim sim` and the batch run: one BLAS thread, set before NumPy loads OpenBLAS
     single_thread()
 
 import numpy as np  # noqa: E402

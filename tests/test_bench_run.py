@@ -7,7 +7,7 @@ import subprocess
 import sys
 
 from cosim.bench import TARGET_SPECS
-from cosim.threads import SINGLE_THREAD_ENV
+from cosim.threads import SINGLE_THREAD_ENV, blas_threads
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -52,7 +52,7 @@ def test_bench_reports_every_target_and_a_failing_planner_as_missed(tmp_path):
         assert speed["python_loop_ns"] > 0 and speed["numpy_call_us"] > 0, when
     assert "machine's phase (start / end of the bench)" in text
     # it times what `cosim sim` and the batch run: NumPy's BLAS on one thread
-    if (os.cpu_count() or 1) > 1:
+    if (os.cpu_count() or 1) > 1 and blas_threads() is not None:  # an OpenBLAS that can be asked, on several cores
         assert res["machine"]["blas_threads"] == 1 and "BLAS on 1 thread" in text
     # where scoring's time goes: the EP reference (PDM-Closed re-planned at every frame) beside the whole
     assert res["scoring"]["score_reference_ms"] > 0 and "for the EP reference" in text

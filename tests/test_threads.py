@@ -7,10 +7,11 @@ import sys
 
 import pytest
 
-from cosim.threads import SINGLE_THREAD_ENV
+from cosim.threads import SINGLE_THREAD_ENV, blas_threads
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-MULTI_CORE = pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="OpenBLAS runs one thread on one core anyway")
+pytestmark = [pytest.mark.skipif((os.cpu_count() or 1) < 2, reason="OpenBLAS runs one thread on one core anyway"),
+              pytest.mark.skipif(blas_threads() is None, reason="NumPy's BLAS here is not an OpenBLAS that can be asked")]
 
 
 def _threads(code: str, **env) -> int | None:
@@ -22,13 +23,11 @@ def _threads(code: str, **env) -> int | None:
     return None if out == "None" else int(out)
 
 
-@MULTI_CORE
 def test_the_readout_is_what_openblas_runs():
     assert _threads("import numpy", OPENBLAS_NUM_THREADS="1") == 1
     assert _threads("import numpy", OPENBLAS_NUM_THREADS="2") == 2
 
 
-@MULTI_CORE
 def test_the_cli_and_the_bench_run_one_blas_thread_unless_the_user_sets_theirs():
     assert _threads("import cosim.cli, numpy") == 1
     assert _threads("import cosim.cli, numpy", OPENBLAS_NUM_THREADS="2") == 2  # the user's setting wins
